@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Install the workbench into .venv and start it: the browser UI on http://127.0.0.1:8080.
+# Extra arguments go to `workbench`, e.g. `bash scripts/start.sh --play intercept_ball`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install.sh
+exec .venv/bin/workbench "$@"

@@ -1,0 +1,136 @@
+"""Move to ball: arrive at the ball with the mouth on it, facing a target."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+from workbench.api import Skill, param, point_segment_distance
+
+
+@dataclass(frozen=True)
+class MoveToBallParams:
+    behind_distance_m: float = param(
+        doc="lines up this far behind the ball before the final approach", min=0.12, max=0.8, step=0.01
+    )
+    clearance_m: float = param(doc="keeps this far from the ball while going around it", min=0.05, max=0.5, step=0.01)
+    approach_speed_mps: float = param(doc="top speed of the final approach", min=0.1, max=3.0, step=0.05)
+    align_tolerance_deg: float = param(doc="heading error allowed before the final approach", min=1.0, max=45.0, step=1.0)
+    lateral_tolerance_m: float = param(doc="off-line error allowed in the final approach", min=0.01, max=0.2, step=0.005)
+    ball_lookahead_s: float = param(doc="aims where a moving ball will be this much later", min=0.0, max=1.0, step=0.05)
+    patience_s: float = param(doc="frustrated after this long without getting 2 cm closer", min=0.2, max=10.0, step=0.1)
+    widen_step_m: float = param(doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01)
+
+
+class State(enum.Enum):
+    GO_BEHIND = "go behind"
+    APPROACH = "approach"
+    ARRIVED = "arrived"
+
+
+class MoveToBall(Skill):
+    """Drive behind the ball on the line to the target, then onto it, mouth first."""
+
+    Params = MoveToBallParams
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.target: tuple[float, float] | None = None
+        self.state = State.GO_BEHIND
+        self.extra_clearance_m = 0.0
+        self.distance_m = math.inf
+
+    def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
+        """``target``: the point to face (default: the centre of their goal)."""
+        self.target = None if target is None else (float(target[0]), float(target[1]))
+
+    def aim(self) -> tuple[float, float]:
+        return self.target if self.target is not None else self.system.field.their_goal
+
+    def initialize(self) -> None:
+        self.state = State.GO_BEHIND
+        self.extra_clearance_m = 0.0
+        self.best_m = math.inf
+        self.best_at_s = 0.0
+        self.distance_m = math.inf
+
+    def execute(self) -> None:
+        p, me, ball = self.params, self.me, self.frame.ball
+        rob = self.system.robot
+        bx, by = ball.x + ball.vx * p.ball_lookahead_s, ball.y + ball.vy * p.ball_lookahead_s
+        tx, ty = self.aim()
+        facing = math.atan2(ty - by, tx - bx)
+        ux, uy = math.cos(facing), math.sin(facing)
+        contact = rob.front_distance_m + self.system.ball.radius_m
+        final_x, final_y = bx - ux * contact, by - uy * contact
+        # Robot position in the ball's frame: along < 0 is behind the ball.
+        rx, ry = me.x - bx, me.y - by
+        along, lateral = rx * ux + ry * uy, -rx * uy + ry * ux
+        heading_err = abs(math.remainder(facing - me.heading, math.tau))
+        self.distance_m = math.hypot(me.x - final_x, me.y - final_y)
+        self.along_m, self.lateral_m = along, lateral
+
+        lined_up = (
+            along < -contact + 0.02
+            and abs(lateral) < p.lateral_tolerance_m
+            and heading_err < math.radians(p.align_tolerance_deg)
+        )
+        if self.state is State.GO_BEHIND and lined_up:
+            self.state = State.APPROACH
+        elif self.state is not State.GO_BEHIND and (
+            abs(lateral) > 2 * p.lateral_tolerance_m or along > -contact + 0.04
+        ):
+            self.state = State.GO_BEHIND
+        if self.state is not State.GO_BEHIND:
+            self.state = State.ARRIVED if self.is_finished() else State.APPROACH
+
+        cmd = self.command
+        cmd.dribble = False
+        if self.state is State.GO_BEHIND:
+            behind = p.behind_distance_m + self.extra_clearance_m
+            gx, gy = bx - ux * behind, by - uy * behind
+            keep_off = rob.radius_m + self.system.ball.radius_m + p.clearance_m + self.extra_clearance_m
+            d, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
+            if d < keep_off and along > -behind * 0.9:
+                # The straight way would hit the ball: go round it on our side.
+                side = 1.0 if lateral >= 0 else -1.0
+                gx = bx - ux * min(max(-along, 0.0), behind) * 0.5 - uy * side * keep_off
+                gy = by - uy * min(max(-along, 0.0), behind) * 0.5 + ux * side * keep_off
+                self.debug.point(gx, gy, "orange")
+            cmd.set_pose(gx, gy, facing)
+            cmd.max_speed_mps = 0.0
+        else:
+            cmd.set_pose(final_x, final_y, facing)
+            cmd.max_speed_mps = p.approach_speed_mps
+        self.debug.line(bx, by, tx, ty, "yellow")
+
+    def evaluate(self) -> bool:
+        if self.is_finished():
+            return True
+        t = self.timer.elapsed_s()
+        if self.distance_m < self.best_m - 0.02:
+            self.best_m, self.best_at_s = self.distance_m, t
+        return t - self.best_at_s < self.params.patience_s
+
+    def update(self) -> None:
+        if self.last_evaluation is False:
+            # Going straight does not work (blocked, or the ball keeps moving): go round wider.
+            self.extra_clearance_m = min(self.extra_clearance_m + self.params.widen_step_m, 0.5)
+            self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()
+
+    def is_finished(self, tolerance: float = 0.0) -> bool:
+        """Ball in the mouth and facing the target within the align tolerance."""
+        if not self.has_ball(margin_m=0.02 + tolerance):
+            return False
+        me, (tx, ty) = self.me, self.aim()
+        facing = math.atan2(ty - me.y, tx - me.x)
+        return abs(math.remainder(facing - me.heading, math.tau)) < math.radians(self.params.align_tolerance_deg)
+
+    def exposed_values(self) -> dict[str, float | str | bool]:
+        return {
+            "distance_m": self.distance_m,
+            "along_m": getattr(self, "along_m", 0.0),
+            "lateral_m": getattr(self, "lateral_m", 0.0),
+            "extra_clearance_m": self.extra_clearance_m,
+        }

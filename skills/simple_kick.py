@@ -1,0 +1,133 @@
+"""Simple kick: take the ball and kick it into the widest opening of their goal."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+from workbench.api import Skill, param
+
+
+@dataclass(frozen=True)
+class SimpleKickParams:
+    kick_speed_mps: float = param(doc="kick speed (the rules cap it at 6.5)", min=0.5, max=6.5, step=0.1)
+    post_margin_m: float = param(doc="aims at least this far inside the posts", min=0.0, max=0.3, step=0.01)
+    shadow_margin_m: float = param(doc="widens each opponent's shadow on the goal by this", min=0.0, max=0.2, step=0.005)
+    aim_tolerance_deg: float = param(doc="kicks when the heading is this close to the aim", min=0.2, max=15.0, step=0.1)
+    aim_tolerance_step_deg: float = param(doc="tolerance added each time aiming is frustrated", min=0.0, max=5.0, step=0.1)
+    max_aim_tolerance_deg: float = param(doc="tolerance never grows past this", min=0.2, max=20.0, step=0.1)
+    align_timeout_s: float = param(doc="frustrated after holding the ball this long without a shot", min=0.1, max=5.0, step=0.05)
+
+
+class State(enum.Enum):
+    GET_BALL = "get ball"
+    AIM = "aim"
+    KICKED = "kicked"
+
+
+class SimpleKick(Skill):
+    """Get behind the ball facing the widest gap in their goal, then kick."""
+
+    Params = SimpleKickParams
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.state = State.GET_BALL
+        self.aim_tolerance_deg: float | None = None  # adapted; None = the param's
+        self.aim_x, self.aim_y = self.system.field.their_goal
+        self.opening_deg = 0.0
+
+    def initialize(self) -> None:
+        self.state = State.GET_BALL
+        self.holding_since_s: float | None = None
+        self.kicks = 0
+
+    def tolerance_deg(self) -> float:
+        return self.params.aim_tolerance_deg if self.aim_tolerance_deg is None else self.aim_tolerance_deg
+
+    def widest_opening(self, bx: float, by: float) -> tuple[float, float]:
+        """(aim angle, opening width) in radians, of the widest gap seen from the ball."""
+        f, p = self.system.field, self.params
+        gx = f.half_length_m
+        half = f.goal_width_m / 2 - p.post_margin_m
+        lo, hi = math.atan2(-half - by, gx - bx), math.atan2(half - by, gx - bx)
+        blocked = []
+        reach = self.system.robot.radius_m + self.system.ball.radius_m + p.shadow_margin_m
+        for team in (self.frame.theirs, self.frame.ours):
+            for r in team.values():
+                if (team is self.frame.ours and r.robot_id == self.robot_id) or r.x <= bx:
+                    continue
+                d = math.hypot(r.x - bx, r.y - by)
+                centre = math.atan2(r.y - by, r.x - bx)
+                width = math.asin(min(1.0, reach / d))
+                blocked.append((centre - width, centre + width))
+        gaps = []
+        start = lo
+        for b_lo, b_hi in sorted(blocked):
+            if b_lo > start:
+                gaps.append((start, min(b_lo, hi)))
+            start = max(start, b_hi)
+        if start < hi:
+            gaps.append((start, hi))
+        gaps = [(a, b) for a, b in gaps if b > a]
+        if not gaps:
+            return (lo + hi) / 2, 0.0
+        a, b = max(gaps, key=lambda g: g[1] - g[0])
+        return (a + b) / 2, b - a
+
+    def execute(self) -> None:
+        p, ball, me = self.params, self.frame.ball, self.me
+        if self.state is State.KICKED:
+            self.command.set_pose(me.x, me.y, me.heading)
+            self.command.dribble = False
+            return
+        angle, opening = self.widest_opening(ball.x, ball.y)
+        self.opening_deg = math.degrees(opening)
+        gx = self.system.field.half_length_m
+        self.aim_x, self.aim_y = gx, ball.y + (gx - ball.x) * math.tan(angle)
+        self.debug.line(ball.x, ball.y, self.aim_x, self.aim_y, "red")
+        move_to_ball = self.skill_set.get_skill("move_to_ball")
+        move_to_ball.configure(target=(self.aim_x, self.aim_y))
+        move_to_ball.run()
+        if not self.has_ball(0.03):
+            self.state, self.holding_since_s = State.GET_BALL, None
+            return
+        self.state = State.AIM
+        if self.holding_since_s is None:
+            self.holding_since_s = self.frame.time_s
+        self.command.dribble = True
+        heading_to_aim = math.atan2(self.aim_y - me.y, self.aim_x - me.x)
+        error = abs(math.remainder(heading_to_aim - me.heading, math.tau))
+        if error <= math.radians(self.tolerance_deg()):
+            self.command.kick(p.kick_speed_mps)
+            self.command.dribble = False
+            self.kicks += 1
+            self.state = State.KICKED
+
+    def evaluate(self) -> bool:
+        """Frustrated when holding the ball too long without a shot it dares to take."""
+        if self.state is not State.AIM or self.holding_since_s is None:
+            return True
+        return self.frame.time_s - self.holding_since_s < self.params.align_timeout_s
+
+    def update(self) -> None:
+        if self.last_evaluation is False:
+            # Can't line up that precisely: accept a rougher shot, and measure from now.
+            p = self.params
+            self.aim_tolerance_deg = min(self.tolerance_deg() + p.aim_tolerance_step_deg, p.max_aim_tolerance_deg)
+            self.holding_since_s = self.frame.time_s
+
+    def is_finished(self, tolerance: float = 0.0) -> bool:
+        """Kicked, and the ball is on its way toward their goal."""
+        ball = self.frame.ball
+        return self.state is State.KICKED and ball.vx > 0.5 - tolerance
+
+    def exposed_values(self) -> dict[str, float | str | bool]:
+        return {
+            "opening_deg": self.opening_deg,
+            "aim_y_m": self.aim_y,
+            "aim_tolerance_deg": self.tolerance_deg(),
+            "kicks": getattr(self, "kicks", 0),
+        }
+

@@ -1,0 +1,281 @@
+"""The ``workbench`` command: serve, run, check, list, new-skill.
+
+Exit status: 0 fine, 1 ``check`` found problems, 2 bad usage or bad input (one clear line).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+from typing import Any, NoReturn
+
+import yaml
+
+from workbench.params import ParamsError, param_specs
+from workbench.play import Play, load_play
+from workbench.runner import RunSummary, Session, TrialResult, run_trials
+from workbench.vision import VisionPreset
+from workbench.workspace import Workspace, WorkspaceError
+
+__all__ = ["main"]
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+
+
+class UsageError(Exception):
+    """Bad usage or bad input: reported in one line, exit status 2."""
+
+
+def default_workspace() -> Path:
+    """The current folder if it is a workspace, else the one this package ships in."""
+    cwd = Path.cwd()
+    if all((cwd / d).is_dir() for d in ("skills", "params", "plays")):
+        return cwd
+    return REPO_ROOT
+
+
+def open_workspace(path: str | None) -> Workspace:
+    try:
+        return Workspace(Path(path) if path else default_workspace())
+    except WorkspaceError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def load_named_play(ws: Workspace, name: str) -> Play:
+    names = ws.play_names()
+    if name not in names:
+        raise UsageError(f"unknown play {name!r}; plays: {', '.join(names) or '(none)'}")
+    catalog = ws.skills()
+    try:
+        return load_play(ws.play_file(name), skill_names=set(catalog.classes))
+    except ParamsError as exc:
+        raise UsageError(f"play {name!r} is not usable: {exc}") from None
+
+
+def parse_sets(ws: Workspace, items: list[str]) -> dict[str, dict[str, Any]]:
+    """``--set SKILL.PARAM=VALUE`` items as overrides, each checked against the skill's schema."""
+    catalog = ws.skills()
+    out: dict[str, dict[str, Any]] = {}
+    for item in items:
+        match = re.fullmatch(r"([A-Za-z_]\w*)\.([A-Za-z_]\w*)=(.*)", item)
+        if not match:
+            raise UsageError(f"bad --set {item!r}: expected SKILL.PARAM=VALUE")
+        skill, key, raw = match.groups()
+        cls = catalog.classes.get(skill)
+        if cls is None:
+            raise UsageError(f"bad --set {item!r}: no skill {skill!r} (skills: {', '.join(catalog.classes)})")
+        specs = {s.name: s for s in param_specs(cls.Params)} if cls.Params else {}
+        if key not in specs:
+            raise UsageError(f"bad --set {item!r}: {skill} has no param {key!r} (params: {', '.join(specs)})")
+        try:
+            value = specs[key].coerce(yaml.safe_load(raw))
+        except (ValueError, yaml.YAMLError) as exc:
+            raise UsageError(f"bad --set {item!r}: {exc}") from None
+        out.setdefault(skill, {})[key] = value.value if hasattr(value, "value") else value
+    return out
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    ws = open_workspace(args.workspace)
+    if args.all == bool(args.play):
+        raise UsageError("give a PLAY or --all (not both)")
+    if args.trials < 1:
+        raise UsageError(f"--trials must be at least 1, got {args.trials}")
+    names = ws.play_names() if args.all else [args.play]
+    plays = [load_named_play(ws, n) for n in names]
+    overrides = parse_sets(ws, args.set or [])
+    vision = VisionPreset(args.vision)
+    summaries: list[RunSummary] = []
+    for play in plays:
+        def progress(r: TrialResult, play: Play = play) -> None:
+            if not args.json and sys.stderr.isatty():
+                print(f"\r{play.name}: trial seed {r.seed}: {r.outcome.value:8s}", end="", file=sys.stderr)
+
+        try:
+            summary = run_trials(
+                ws, play, trials=args.trials, seed=args.seed, vision=vision, overrides=overrides, on_trial=progress
+            )
+        except ParamsError as exc:
+            raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
+        if not args.json and sys.stderr.isatty():
+            print("\r\033[K", end="", file=sys.stderr)
+        summaries.append(summary)
+        if not args.json:
+            print(format_summary(summary))
+    if args.json:
+        data = [s.to_json() for s in summaries]
+        print(json.dumps(data if args.all else data[0], indent=2))
+    return 0
+
+
+def format_summary(s: RunSummary) -> str:
+    d = s.to_json()
+    median = f"{d['median_time_s']:.2f} s" if d["median_time_s"] is not None else "-"
+    outcomes = ", ".join(f"{k} {v}" for k, v in d["outcomes"].items() if v)
+    lines = [
+        f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%), "
+        f"median time {median}, {s.vision} vision, seed {s.seed} ({outcomes})"
+    ]
+    for r in s.results:
+        if r.outcome.value != "success" and len(s.results) <= 10:
+            lines.append(f"  seed {r.seed}: {r.outcome.value} at {r.time_s:.2f} s: {r.reason}")
+    return "\n".join(lines)
+
+
+def check_workspace(ws: Workspace) -> list[str]:
+    """Every problem with the workspace's skills, params files and plays, as lines."""
+    problems: list[str] = []
+    try:
+        ws.system()
+    except ParamsError as exc:
+        return [str(p) for p in exc.problems]
+    catalog = ws.skills()
+    problems += [str(p) for p in catalog.problems]
+    for name, cls in catalog.classes.items():
+        if cls.Params is not None and not param_specs(cls.Params):
+            problems.append(f"{ws.skills_dir / (name + '.py')}: Params has no fields")
+    problems += [str(p) for p in ws.check_params_files(catalog)]
+    for name in ws.play_names():
+        try:
+            play = load_play(ws.play_file(name), skill_names=set(catalog.classes))
+            Session(ws, play, seed=0, catalog=catalog)
+        except ParamsError as exc:
+            problems += [str(p) for p in exc.problems if str(p) not in problems]
+    return problems
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    ws = open_workspace(args.workspace)
+    problems = check_workspace(ws)
+    for line in problems:
+        print(line)
+    catalog = ws.skills()
+    print(
+        f"{len(catalog.classes)} skills, {len(ws.play_names())} plays: "
+        + (f"{len(problems)} problem(s)" if problems else "no problems")
+    )
+    return 1 if problems else 0
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    ws = open_workspace(args.workspace)
+    catalog = ws.skills()
+    skills = []
+    for name, cls in catalog.classes.items():
+        doc = (cls.__doc__ or "").strip().splitlines()
+        skills.append({"name": name, "doc": doc[0] if doc else "", "params": str(ws.params_dir / f"{name}.yaml")})
+    plays = []
+    for name in ws.play_names():
+        try:
+            play = load_play(ws.play_file(name))
+            plays.append({"name": name, "skill": play.skill, "description": play.description})
+        except ParamsError:
+            plays.append({"name": name, "skill": None, "description": "(does not load: see workbench check)"})
+    if args.json:
+        print(json.dumps({"skills": skills, "plays": plays}, indent=2))
+        return 0
+    print("skills:")
+    for s in skills:
+        print(f"  {s['name']:24s} {s['doc']}")
+    print("plays:")
+    for p in plays:
+        print(f"  {p['name']:24s} {p['skill'] or '':20s} {p['description']}")
+    return 0
+
+
+def cmd_new_skill(args: argparse.Namespace) -> int:
+    from workbench.templates import write_new_skill
+
+    ws = open_workspace(args.workspace)
+    if not re.fullmatch(r"[a-z][a-z0-9_]*", args.name) or args.name == "system":
+        raise UsageError(f"bad skill name {args.name!r}: use snake_case letters, digits and _, not 'system'")
+    try:
+        written = write_new_skill(ws, args.name)
+    except FileExistsError as exc:
+        raise UsageError(f"{exc.filename} already exists; nothing written") from None
+    for path in written:
+        print(f"wrote {path}")
+    print(f"try it: workbench run {args.name}")
+    return 0
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    from workbench.ui.server import serve
+
+    ws = open_workspace(args.workspace)
+    names = ws.play_names()
+    if not names:
+        raise UsageError(f"{ws.plays_dir} has no plays")
+    play = args.play or names[0]
+    if play not in names:
+        raise UsageError(f"unknown play {play!r}; plays: {', '.join(names)}")
+    return serve(ws, host=args.host, port=args.port, play=play, seed=args.seed, vision=VisionPreset(args.vision))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="workbench", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command")
+
+    def common(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--workspace", metavar="DIR", help="folder with skills/, params/, plays/ (default: here)")
+
+    p = sub.add_parser("serve", help="start the browser workbench (the default command)")
+    common(p)
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: the page writes files)")
+    p.add_argument("--port", type=int, default=8080)
+    p.add_argument("--play", help="play preselected (default: the first)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    p.set_defaults(func=cmd_serve)
+
+    p = sub.add_parser("run", help="run a play headless")
+    common(p)
+    p.add_argument("play", nargs="?", help="the play to run")
+    p.add_argument("--all", action="store_true", help="run every play")
+    p.add_argument("--trials", type=int, default=1)
+    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i")
+    p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="override a param (repeatable)")
+    p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("check", help="load every skill, params file and play; report every problem")
+    common(p)
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("list", help="list skills and plays")
+    common(p)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_list)
+
+    p = sub.add_parser("new-skill", help="write a new skill, its params file and its play from a template")
+    common(p)
+    p.add_argument("name", help="snake_case name: the file stem everywhere")
+    p.set_defaults(func=cmd_new_skill)
+    return parser
+
+
+def fail(message: str) -> NoReturn:
+    print(f"workbench: error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    parser = build_parser()
+    if not argv or argv[0].startswith("-") and argv[0] not in ("-h", "--help"):
+        argv = ["serve", *argv]
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except UsageError as exc:
+        fail(str(exc))
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

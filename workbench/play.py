@@ -1,0 +1,345 @@
+"""Skill plays: a setup, the skill under test, validations and a timeout (``plays/<name>.yaml``).
+
+Wherever the setup takes a number, ``[lo, hi]`` draws it uniformly from the run's seed, so
+one play file is a whole family of test situations. See ``plays/move_to_ball.yaml`` for a
+commented example of every key.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from workbench.params import ParamsError, Problem, node_mapping, read_yaml_node
+from workbench.validation import ARG_TYPES, KINDS, Mode, Validation
+
+__all__ = ["Behaviour", "Play", "load_play"]
+
+
+class Behaviour(enum.Enum):
+    """What an opponent robot does during a play."""
+
+    STATIC = "static"  # stands still
+    PATH = "path"  # drives its waypoints in a loop at speed_mps
+    CHASE_BALL = "chase_ball"  # drives at the ball
+    GOALIE = "goalie"  # on its goal line, following the ball's y
+    BLOCK = "block"  # between the ball and its goal, distance_m from the ball
+
+
+@dataclass(frozen=True, slots=True)
+class Scalar:
+    """A number, or a range drawn uniformly per run."""
+
+    lo: float
+    hi: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return self.lo if self.lo == self.hi else float(rng.uniform(self.lo, self.hi))
+
+
+@dataclass(frozen=True, slots=True)
+class RobotSetup:
+    robot_id: int
+    x: Scalar
+    y: Scalar
+    heading_deg: Scalar | None  # None: face the ball
+    skill: str | None = None  # ours only
+    args: dict[str, Any] = field(default_factory=dict)
+    behaviour: Behaviour = Behaviour.STATIC  # theirs only
+    path: tuple[tuple[float, float], ...] = ()
+    speed_mps: float = 1.0
+    distance_m: float = 0.5
+
+
+@dataclass(frozen=True, slots=True)
+class BallSetup:
+    x: Scalar
+    y: Scalar
+    speed_mps: Scalar
+    direction_deg: Scalar | None  # heading of the velocity; None: toward ``toward``
+    toward: tuple[Scalar, Scalar] | None
+
+
+@dataclass(frozen=True, slots=True)
+class Play:
+    name: str
+    file: Path
+    description: str
+    skill: str
+    division: str | None
+    timeout_s: float
+    ball: BallSetup
+    ours: tuple[RobotSetup, ...]
+    theirs: tuple[RobotSetup, ...]
+    params: dict[str, dict[str, Any]]
+    validations: tuple[Validation, ...]
+
+
+class _Reader:
+    """Walks YAML nodes, collecting every problem with its key and line."""
+
+    def __init__(self, file: str) -> None:
+        self.file = file
+        self.problems: list[Problem] = []
+
+    def fail(self, key: str, message: str, node: yaml.Node | None) -> None:
+        line = node.start_mark.line + 1 if node is not None else None
+        self.problems.append(Problem(self.file, message, key=key, line=line))
+
+    def mapping(
+        self, node: yaml.Node, key: str, *, required: set[str], optional: set[str]
+    ) -> dict[str, tuple[Any, yaml.Node]] | None:
+        try:
+            m = node_mapping(node, file=self.file, key=key)
+        except ParamsError as exc:
+            self.problems.extend(exc.problems)
+            return None
+        for k, (_, n) in m.items():
+            if k not in required | optional:
+                allowed = ", ".join(sorted(required | optional))
+                self.fail(f"{key}.{k}" if key else k, f"unknown key (allowed: {allowed})", n)
+        for k in sorted(required - m.keys()):
+            self.fail(f"{key}.{k}" if key else k, "missing key", node)
+        return m
+
+    def number(self, value: Any, key: str, node: yaml.Node, *, lo: float = -math.inf) -> float | None:
+        if isinstance(value, bool) or not isinstance(value, int | float) or not lo <= value < math.inf:
+            self.fail(key, f"got {value!r}, expected a number" + (f" >= {lo}" if lo > -math.inf else ""), node)
+            return None
+        return float(value)
+
+    def scalar(self, value: Any, key: str, node: yaml.Node) -> Scalar:
+        """A number or a [lo, hi] range."""
+        if isinstance(value, list):
+            if len(value) == 2 and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+                lo, hi = float(value[0]), float(value[1])
+                if lo <= hi:
+                    return Scalar(lo, hi)
+            self.fail(key, f"got {value!r}, expected a number or a range [lo, hi] with lo <= hi", node)
+            return Scalar(0.0, 0.0)
+        v = self.number(value, key, node)
+        return Scalar(v or 0.0, v or 0.0)
+
+    def point(self, value: Any, key: str, node: yaml.Node, *, ranges: bool) -> tuple[Scalar, Scalar]:
+        if not isinstance(value, list) or len(value) != 2:
+            self.fail(key, f"got {value!r}, expected a point [x, y]", node)
+            return (Scalar(0, 0), Scalar(0, 0))
+        items = node.value if isinstance(node, yaml.SequenceNode) else [node, node]
+        x, y = (self.scalar(v, f"{key}[{i}]", n) for i, (v, n) in enumerate(zip(value, items, strict=True)))
+        if not ranges and (x.lo != x.hi or y.lo != y.hi):
+            self.fail(key, "expected fixed numbers here, not ranges", node)
+        return (x, y)
+
+
+def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:
+    """Read and check a play file; ParamsError listing every problem if it is not usable.
+
+    ``skill_names`` (the discovered skills), when given, is used to check skill references.
+    """
+    r = _Reader(str(path))
+    root = read_yaml_node(path)
+    if root is None:
+        raise ParamsError([Problem(str(path), "empty play file")])
+    m = r.mapping(
+        root,
+        "",
+        required={"skill", "timeout_s", "ball", "ours", "validations"},
+        optional={"description", "division", "theirs", "params"},
+    )
+    if m is None:
+        raise ParamsError(r.problems)
+
+    def get(key: str) -> tuple[Any, yaml.Node | None]:
+        return m.get(key, (None, None))
+
+    skill, skill_node = get("skill")
+    if skill is not None and not isinstance(skill, str):
+        r.fail("skill", f"got {skill!r}, expected a skill name", skill_node)
+    elif skill_names is not None and skill is not None and skill not in skill_names:
+        r.fail("skill", f"no skill {skill!r} in skills/ (known: {', '.join(sorted(skill_names))})", skill_node)
+    division, division_node = get("division")
+    if division is not None and division not in ("A", "B"):
+        r.fail("division", f"got {division!r}, expected A or B", division_node)
+    timeout_value, timeout_node = get("timeout_s")
+    timeout_s = 0.0
+    if timeout_node is not None:
+        timeout_s = r.number(timeout_value, "timeout_s", timeout_node, lo=0.01) or 0.0
+
+    ball = _ball(r, *get("ball")) if "ball" in m else None
+    ours = _robots(r, *get("ours"), "ours", skill_names) if "ours" in m else ()
+    theirs = _robots(r, *get("theirs"), "theirs", skill_names) if "theirs" in m else ()
+    params = _params(r, *get("params"), skill_names) if "params" in m else {}
+    validations = _validations(r, *get("validations"), {s.robot_id for s in ours}) if "validations" in m else ()
+    if r.problems:
+        raise ParamsError(r.problems)
+    assert ball is not None
+    return Play(
+        name=path.stem,
+        file=path,
+        description=str(get("description")[0] or ""),
+        skill=skill,
+        division=division,
+        timeout_s=timeout_s,
+        ball=ball,
+        ours=ours,
+        theirs=theirs,
+        params=params,
+        validations=validations,
+    )
+
+
+def _ball(r: _Reader, _: Any, node: yaml.Node) -> BallSetup | None:
+    m = r.mapping(node, "ball", required={"position"}, optional={"speed_mps", "direction_deg", "toward"})
+    if m is None:
+        return None
+    x, y = r.point(*m["position"], "ball.position", ranges=True) if "position" in m else (Scalar(0, 0),) * 2
+    speed = r.scalar(*m["speed_mps"], "ball.speed_mps") if "speed_mps" in m else Scalar(0, 0)
+    direction = r.scalar(*m["direction_deg"], "ball.direction_deg") if "direction_deg" in m else None
+    toward = r.point(*m["toward"], "ball.toward", ranges=True) if "toward" in m else None
+    if direction is not None and toward is not None:
+        r.fail("ball", "give direction_deg or toward, not both", node)
+    if speed.hi > 0 and direction is None and toward is None:
+        r.fail("ball", "a moving ball needs direction_deg or toward", node)
+    return BallSetup(x, y, speed, direction, toward)
+
+
+def _robots(
+    r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set[str] | None
+) -> tuple[RobotSetup, ...]:
+    if not isinstance(value, list):
+        r.fail(team, "expected a list of robots", node)
+        return ()
+    out = []
+    seen: set[int] = set()
+    ours = team == "ours"
+    required = {"id", "position"}
+    optional = {"heading_deg", "skill", "args"} if ours else {"heading_deg", "behaviour", "path", "speed_mps", "distance_m"}
+    for i, item in enumerate(node.value):
+        key = f"{team}[{i}]"
+        m = r.mapping(item, key, required=required, optional=optional)
+        if m is None or "id" not in m:
+            continue
+        rid, rid_node = m["id"]
+        if isinstance(rid, bool) or not isinstance(rid, int) or rid < 0:
+            r.fail(f"{key}.id", f"got {rid!r}, expected a robot id >= 0", rid_node)
+            continue
+        if rid in seen:
+            r.fail(f"{key}.id", f"robot id {rid} appears twice", rid_node)
+        seen.add(rid)
+        x, y = r.point(*m["position"], f"{key}.position", ranges=True) if "position" in m else (Scalar(0, 0),) * 2
+        heading = r.scalar(*m["heading_deg"], f"{key}.heading_deg") if "heading_deg" in m else None
+        setup = RobotSetup(rid, x, y, heading)
+        if ours:
+            skill, skill_node = m.get("skill", (None, None))
+            if skill is not None and (not isinstance(skill, str) or (skill_names is not None and skill not in skill_names)):
+                r.fail(f"{key}.skill", f"no skill {skill!r} in skills/", skill_node)
+            args, args_node = m.get("args", ({}, None))
+            if not isinstance(args, dict):
+                r.fail(f"{key}.args", f"got {args!r}, expected a mapping of the skill's arguments", args_node)
+                args = {}
+            setup = RobotSetup(rid, x, y, heading, skill=skill, args=args)
+        else:
+            beh_value, beh_node = m.get("behaviour", ("static", None))
+            try:
+                behaviour = Behaviour(beh_value)
+            except ValueError:
+                allowed = ", ".join(b.value for b in Behaviour)
+                r.fail(f"{key}.behaviour", f"got {beh_value!r}, expected one of {allowed}", beh_node)
+                behaviour = Behaviour.STATIC
+            path: list[tuple[float, float]] = []
+            if "path" in m:
+                pv, pn = m["path"]
+                if not isinstance(pv, list) or not pv:
+                    r.fail(f"{key}.path", "expected a list of points [x, y]", pn)
+                else:
+                    for j, (pt, ptn) in enumerate(zip(pv, pn.value, strict=True)):
+                        px, py = r.point(pt, f"{key}.path[{j}]", ptn, ranges=False)
+                        path.append((px.lo, py.lo))
+            if behaviour is Behaviour.PATH and not path:
+                r.fail(f"{key}.path", "behaviour 'path' needs a path", item)
+            speed = r.number(*m["speed_mps"], f"{key}.speed_mps", lo=0.0) if "speed_mps" in m else 1.0
+            dist = r.number(*m["distance_m"], f"{key}.distance_m", lo=0.0) if "distance_m" in m else 0.5
+            setup = RobotSetup(
+                rid, x, y, heading, behaviour=behaviour, path=tuple(path), speed_mps=speed or 0.0, distance_m=dist or 0.0
+            )
+        out.append(setup)
+    return tuple(out)
+
+
+def _params(r: _Reader, value: Any, node: yaml.Node, skill_names: set[str] | None) -> dict[str, dict[str, Any]]:
+    if not isinstance(value, dict) or not all(isinstance(v, dict) for v in value.values()):
+        r.fail("params", "expected skill: {param: value} overrides", node)
+        return {}
+    if skill_names is not None:
+        for name in value:
+            if name not in skill_names:
+                r.fail(f"params.{name}", f"no skill {name!r} in skills/", node)
+    return {str(k): dict(v) for k, v in value.items()}
+
+
+def _validations(r: _Reader, value: Any, node: yaml.Node, robot_ids: set[int]) -> tuple[Validation, ...]:
+    if not isinstance(value, list) or not value:
+        r.fail("validations", "expected a non-empty list", node)
+        return ()
+    out = []
+    for i, item in enumerate(node.value):
+        key = f"validations[{i}]"
+        entry = value[i]
+        if not isinstance(entry, dict):
+            r.fail(key, "expected {eventually|always: kind, ...args}", item)
+            continue
+        modes = [m for m in Mode if m.value in entry]
+        if len(modes) != 1:
+            r.fail(key, "give exactly one of 'eventually: KIND' or 'always: KIND'", item)
+            continue
+        mode = modes[0]
+        kind_name = entry[mode.value]
+        kind = KINDS.get(kind_name)
+        if kind is None:
+            r.fail(f"{key}.{mode.value}", f"unknown validation {kind_name!r} (known: {', '.join(KINDS)})", item)
+            continue
+        args: dict[str, Any] = dict(kind.optional)
+        hold_s = 0.0
+        for arg, arg_value in entry.items():
+            if arg == mode.value:
+                continue
+            if arg == "hold_s" and mode is Mode.EVENTUALLY:
+                hold_s = r.number(arg_value, f"{key}.hold_s", item, lo=0.0) or 0.0
+                continue
+            if arg not in kind.args and arg not in kind.optional:
+                allowed = ", ".join([*kind.args, *kind.optional, *(["hold_s"] if mode is Mode.EVENTUALLY else [])])
+                r.fail(f"{key}.{arg}", f"unknown argument of {kind_name} (allowed: {allowed})", item)
+                continue
+            args[arg] = _arg(r, kind.args.get(arg, "float"), arg_value, f"{key}.{arg}", item, robot_ids)
+        for arg in kind.args:
+            if arg not in entry:
+                r.fail(f"{key}.{arg}", f"missing argument of {kind_name}: {ARG_TYPES[kind.args[arg]]}", item)
+        out.append(Validation(mode, kind_name, args, hold_s))
+    return tuple(out)
+
+
+def _arg(r: _Reader, kind: str, value: Any, key: str, node: yaml.Node, robot_ids: set[int]) -> Any:
+    if kind == "robot":
+        if value not in robot_ids or isinstance(value, bool):
+            r.fail(key, f"got {value!r}, expected one of our robots' ids {sorted(robot_ids)}", node)
+        return value
+    if kind == "point":
+        if (
+            isinstance(value, list)
+            and len(value) == 2
+            and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+        ):
+            return (float(value[0]), float(value[1]))
+        r.fail(key, f"got {value!r}, expected a point [x, y]", node)
+        return (0.0, 0.0)
+    if kind == "goal":
+        if value not in ("ours", "theirs"):
+            r.fail(key, f"got {value!r}, expected 'ours' or 'theirs'", node)
+        return value
+    return r.number(value, key, node) or 0.0

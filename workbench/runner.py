@@ -1,0 +1,423 @@
+"""The frame loop: a Session runs one skill play, frame by frame, headless or under the UI.
+
+A :class:`Session` is the whole runtime of one play: simulator, vision, our robots' SkillSets,
+opponents, motion control, validations. Drivers (the command line, tests, the browser UI)
+call :meth:`Session.step` and read its state between frames; anything that changes the
+session from another thread goes through :meth:`Session.submit`, which runs it at the next
+frame boundary.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import queue
+import statistics
+import traceback
+from collections import deque
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from workbench.destination import Destination
+from workbench.motion import MotionController
+from workbench.opponents import Opponent
+from workbench.params import ParamsError, Problem, params_to_dict
+from workbench.physics import Simulator
+from workbench.play import Play, RobotSetup
+from workbench.skill import Event, EventKind, Skill, Strategy
+from workbench.skill_set import ParamSource, SkillSet
+from workbench.validation import Mode
+from workbench.vision import VisionModule, VisionPreset
+from workbench.workspace import SkillCatalog, Workspace
+from workbench.world import RobotCommand, RobotKey, Team
+
+__all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
+
+
+class Outcome(enum.Enum):
+    SUCCESS = "success"
+    FAILURE = "failure"
+    TIMEOUT = "timeout"
+
+
+@dataclass(frozen=True, slots=True)
+class TrialResult:
+    seed: int
+    outcome: Outcome
+    time_s: float
+    frames: int
+    reason: str
+
+
+@dataclass(slots=True)
+class Assignment:
+    """Which skill a robot runs in this play, and whether it was stopped by an error."""
+
+    robot_id: int
+    skill: Skill
+    stopped: bool = False
+
+
+@dataclass(slots=True)
+class ValidationStatus:
+    holds: bool = False
+    since_s: float | None = None  # eventually: when it started holding
+    satisfied: bool = False
+
+
+@dataclass
+class _Setup:
+    """What a seed drew from a play's ranges."""
+
+    ball: tuple[float, float, float, float]
+    ours: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
+    theirs: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
+
+
+def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
+    """Draw every random range of the play, always in the same order (ball, ours, theirs)."""
+    b = play.ball
+    bx, by = b.x.draw(rng), b.y.draw(rng)
+    speed = b.speed_mps.draw(rng)
+    if b.toward is not None:
+        tx, ty = b.toward[0].draw(rng), b.toward[1].draw(rng)
+        direction = math.atan2(ty - by, tx - bx)
+    else:
+        direction = math.radians(b.direction_deg.draw(rng)) if b.direction_deg is not None else 0.0
+    setup = _Setup((bx, by, speed * math.cos(direction), speed * math.sin(direction)))
+    for team, out in ((play.ours, setup.ours), (play.theirs, setup.theirs)):
+        for r in team:
+            x, y = r.x.draw(rng), r.y.draw(rng)
+            h = math.radians(r.heading_deg.draw(rng)) if r.heading_deg is not None else math.atan2(by - y, bx - x)
+            out.append((r, x, y, h))
+    return setup
+
+
+class Session:
+    """One play's runtime. ``reset`` rebuilds the world from the play with a seed."""
+
+    def __init__(
+        self,
+        workspace: Workspace,
+        play: Play,
+        *,
+        seed: int = 0,
+        vision: VisionPreset = VisionPreset.PERFECT,
+        overrides: Mapping[str, Mapping[str, Any]] | None = None,
+        catalog: SkillCatalog | None = None,
+        on_event: Callable[[Event], None] | None = None,
+    ) -> None:
+        self.workspace = workspace
+        self.play = play
+        self.catalog = catalog or workspace.skills()
+        self.vision_preset = vision
+        self.system = workspace.system(play.division)
+        merged: dict[str, dict[str, Any]] = {k: dict(v) for k, v in play.params.items()}
+        for skill, values in (overrides or {}).items():
+            merged.setdefault(skill, {}).update(values)
+        self.params = ParamSource(workspace.params_dir, merged)
+        self.events: deque[Event] = deque(maxlen=500)
+        self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
+        self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
+        self.seed = seed
+        self.reset(seed)
+
+    # ----- building ------------------------------------------------------------------------
+
+    def reset(self, seed: int | None = None) -> None:
+        """Rebuild the world from the play (same seed unless given). ParamsError if unusable."""
+        if seed is not None:
+            self.seed = seed
+        system = self.system
+        setup = draw_setup(self.play, np.random.default_rng(self.seed))
+        self.sim = Simulator(system)
+        for r, x, y, h in setup.ours:
+            self.sim.add_robot(Team.OURS, r.robot_id, x, y, h)
+        for r, x, y, h in setup.theirs:
+            self.sim.add_robot(Team.THEIRS, r.robot_id, x, y, h)
+        bx, by, bvx, bvy = setup.ball
+        self.sim.set_ball(bx, by, 0.0, bvx, bvy)
+        # The vision noise has its own stream, so a play's setup does not depend on the preset.
+        self.vision = VisionModule(
+            self.vision_preset,
+            frame_dt_s=system.loop.frame_dt_s,
+            rng=np.random.default_rng([self.seed, 1]),
+        )
+        self.vision.observe(0, 0.0, self.sim.ball(), self.sim.robots())
+        self.strategy = Strategy(self._report)
+        self.skill_sets: dict[int, SkillSet] = {}
+        self.destinations: dict[int, Destination] = {}
+        self.assignments: dict[int, Assignment] = {}
+        problems: list[Problem] = []
+        for i, (r, x, y, h) in enumerate(setup.ours):
+            dest = Destination(x, y, h)
+            skill_set = SkillSet(
+                r.robot_id,
+                self.catalog.classes,
+                system=system,
+                vision=self.vision,
+                strategy=self.strategy,
+                destination=dest,
+            )
+            self.strategy.add_robot(r.robot_id, skill_set, dest)
+            self.skill_sets[r.robot_id] = skill_set
+            self.destinations[r.robot_id] = dest
+            problems.extend(p for p in skill_set.load_skill_params(self.params) if p not in problems)
+            if r.skill is not None:
+                skill = skill_set.get_skill(r.skill)
+                try:
+                    skill.configure(**r.args)
+                except (TypeError, ValueError) as exc:
+                    problems.append(Problem(str(self.play.file), str(exc), key=f"ours[{i}].args"))
+                self.assignments[r.robot_id] = Assignment(r.robot_id, skill)
+        if problems:
+            raise ParamsError(problems)
+        self.opponents: dict[int, Opponent] = {
+            r.robot_id: Opponent(r, system.field, system.robot.radius_m) for r, *_ in setup.theirs
+        }
+        self.controllers: dict[RobotKey, MotionController] = {
+            key: MotionController(system.robot)
+            for key in [(Team.OURS, r.robot_id) for r, *_ in setup.ours]
+            + [(Team.THEIRS, r.robot_id) for r, *_ in setup.theirs]
+        }
+        self.frame_number = 0
+        self.outcome: Outcome | None = None
+        self.reason = ""
+        self.validation_status = [ValidationStatus() for _ in self.play.validations]
+        self._commands: dict[RobotKey, RobotCommand] = {}
+
+    # ----- driving -------------------------------------------------------------------------
+
+    @property
+    def time_s(self) -> float:
+        return self.sim.time_s
+
+    @property
+    def frame_dt_s(self) -> float:
+        return self.system.loop.frame_dt_s
+
+    def submit(self, change: Callable[[], None]) -> None:
+        """Run ``change`` at the next frame boundary, on the thread that steps (thread-safe)."""
+        self._inbox.put(change)
+
+    def apply_pending(self) -> None:
+        """Run the submitted changes now (``step`` does this first; call it while paused)."""
+        while True:
+            try:
+                change = self._inbox.get_nowait()
+            except queue.Empty:
+                return
+            change()
+
+    def step(self) -> None:
+        """One frame: vision -> skills -> evaluate/update -> motion control -> physics -> reset."""
+        self.apply_pending()
+        if self.outcome is not None:
+            return
+        sim, vision = self.sim, self.vision
+        frame = vision.observe(self.frame_number, sim.time_s, sim.ball(), sim.robots())
+        for skill_set in self.skill_sets.values():
+            skill_set.debug.clear()
+        for a in self.assignments.values():
+            if not a.stopped:
+                try:
+                    a.skill.run()
+                except Exception:
+                    self._stop(a.robot_id, a.skill, "execute")
+        for robot_id, skill_set in self.skill_sets.items():
+            failed = skill_set.evaluate_skills() + skill_set.update_skills()
+            if failed:
+                self._stop(robot_id, failed[0], None)
+        dt = self.frame_dt_s
+        commands = self._commands
+        for robot_id, dest in self.destinations.items():
+            key = (Team.OURS, robot_id)
+            commands[key] = self.controllers[key].control(frame.ours[robot_id], dest, dt)
+        if self.opponents:
+            ball = sim.ball()
+            for robot_id, opponent in self.opponents.items():
+                key = (Team.THEIRS, robot_id)
+                me = sim.robot(key)
+                dest = opponent.decide(me, ball)
+                commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
+        sim.step(commands)
+        for skill_set in self.skill_sets.values():
+            skill_set.reset_skills()
+        self.frame_number += 1
+        self._judge()
+
+    def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
+        """Step until the play has an outcome (the headless runner)."""
+        limit = max_frames if max_frames is not None else math.ceil(self.play.timeout_s / self.frame_dt_s) + 2
+        while self.outcome is None and self.frame_number < limit:
+            self.step()
+        if self.outcome is None:
+            self.outcome, self.reason = Outcome.TIMEOUT, "stopped before the play ended"
+        return TrialResult(self.seed, self.outcome, round(self.time_s, 6), self.frame_number, self.reason)
+
+    # ----- changes between frames ----------------------------------------------------------
+
+    def reload_params(self, skill_names: Iterable[str] | None = None) -> list[Problem]:
+        """``load_skill_params`` on every robot's SkillSet (validate, then swap or keep).
+
+        Call it between frames (``submit`` it from other threads). Returns the problems; a
+        skill whose file is bad keeps its previous good values.
+        """
+        names = None if skill_names is None else list(skill_names)
+        self.params.invalidate(names)
+        problems: list[Problem] = []
+        for skill_set in self.skill_sets.values():
+            problems.extend(p for p in skill_set.load_skill_params(self.params, names) if p not in problems)
+        if problems:
+            self._report(Event(EventKind.PARAMS_ERROR, "\n".join(map(str, problems)), self.time_s))
+        else:
+            what = "all skills" if names is None else ", ".join(names)
+            self._report(Event(EventKind.PARAMS_LOADED, f"params reloaded: {what}", self.time_s))
+        return problems
+
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.sim.set_ball(x, y, 0.0, vx, vy)
+
+    def move_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
+        self.sim.place_robot(key, x, y, heading)
+        self.controllers[key].reset()
+
+    # ----- reading -------------------------------------------------------------------------
+
+    def assigned_skill(self, robot_id: int) -> Skill | None:
+        a = self.assignments.get(robot_id)
+        return a.skill if a is not None else None
+
+    def params_in_use(self) -> dict[str, dict[str, Any]]:
+        """The parameter values in force, per skill (every skill of the SkillSets)."""
+        out: dict[str, dict[str, Any]] = {}
+        for skill_set in self.skill_sets.values():
+            for name, skill in skill_set.skills.items():
+                if skill.params is not None and name not in out:
+                    out[name] = params_to_dict(skill.params)
+        return out
+
+    # ----- internals -----------------------------------------------------------------------
+
+    def _report(self, event: Event) -> None:
+        self.events.append(event)
+        for listener in self._listeners:
+            listener(event)
+
+    def add_listener(self, listener: Callable[[Event], None]) -> None:
+        self._listeners.append(listener)
+
+    def _stop(self, robot_id: int, skill: Skill, hook: str | None) -> None:
+        """Stop a robot whose skill raised: it holds still; the rest of the loop goes on."""
+        a = self.assignments.get(robot_id)
+        if a is None or a.stopped:
+            return
+        a.stopped = True
+        if hook is not None:  # evaluate/update errors were reported by the SkillSet
+            self._report(
+                Event(
+                    EventKind.SKILL_ERROR,
+                    f"{skill.get_name()}.{hook}() on robot {robot_id} raised; robot stopped",
+                    self.time_s,
+                    robot_id=robot_id,
+                    skill=skill.get_name(),
+                    traceback=skill.last_error or traceback.format_exc(),
+                )
+            )
+        me = self.vision.current.ours[robot_id]
+        self.destinations[robot_id].hold(me.x, me.y, me.heading)
+
+    def _judge(self) -> None:
+        t = self.time_s
+        all_done = True
+        for v, status in zip(self.play.validations, self.validation_status, strict=True):
+            ok = v.holds(self)
+            status.holds = ok
+            if v.mode is Mode.ALWAYS:
+                if not ok:
+                    self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
+                    return
+                continue
+            if ok:
+                if status.since_s is None:
+                    status.since_s = t
+                status.satisfied = t - status.since_s >= v.hold_s - 1e-9
+            else:
+                status.since_s, status.satisfied = None, False
+            all_done = all_done and status.satisfied
+        if all_done:
+            self.outcome, self.reason = Outcome.SUCCESS, "all validations held"
+            return
+        if self.assignments and all(a.stopped for a in self.assignments.values()):
+            errors = [a.skill.get_name() for a in self.assignments.values()]
+            self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised"
+            return
+        if t >= self.play.timeout_s - 1e-9:
+            pending = [v.label for v, s in zip(self.play.validations, self.validation_status, strict=True)
+                       if v.mode is Mode.EVENTUALLY and not s.satisfied]
+            self.outcome, self.reason = Outcome.TIMEOUT, "not reached: " + "; ".join(pending)
+
+
+@dataclass(frozen=True, slots=True)
+class RunSummary:
+    play: str
+    seed: int
+    vision: str
+    results: list[TrialResult]
+    params: dict[str, dict[str, Any]]
+
+    @property
+    def successes(self) -> int:
+        return sum(r.outcome is Outcome.SUCCESS for r in self.results)
+
+    def median_time_s(self) -> float | None:
+        times = [r.time_s for r in self.results if r.outcome is Outcome.SUCCESS]
+        return round(statistics.median(times), 4) if times else None
+
+    def to_json(self) -> dict[str, Any]:
+        n = len(self.results)
+        return {
+            "play": self.play,
+            "trials": n,
+            "seed": self.seed,
+            "vision": self.vision,
+            "successes": self.successes,
+            "success_rate": self.successes / n if n else 0.0,
+            "median_time_s": self.median_time_s(),
+            "outcomes": {o.value: sum(r.outcome is o for r in self.results) for o in Outcome},
+            "trials_detail": [
+                {"seed": r.seed, "outcome": r.outcome.value, "time_s": r.time_s, "frames": r.frames, "reason": r.reason}
+                for r in self.results
+            ],
+            "params": self.params,
+        }
+
+
+def run_trials(
+    workspace: Workspace,
+    play: Play,
+    *,
+    trials: int = 1,
+    seed: int = 0,
+    vision: VisionPreset = VisionPreset.PERFECT,
+    overrides: Mapping[str, Mapping[str, Any]] | None = None,
+    on_trial: Callable[[TrialResult], None] | None = None,
+) -> RunSummary:
+    """Run a play ``trials`` times headless; trial i uses seed ``seed + i``."""
+    session: Session | None = None
+    results = []
+    for i in range(trials):
+        if session is None:
+            session = Session(workspace, play, seed=seed + i, vision=vision, overrides=overrides)
+        else:
+            session.reset(seed + i)
+        result = session.run_to_end()
+        results.append(result)
+        if on_trial is not None:
+            on_trial(result)
+    assert session is not None or trials == 0
+    params = session.params_in_use() if session is not None else {}
+    return RunSummary(play.name, seed, vision.value, results, params)

@@ -1,0 +1,149 @@
+"""A robot's SkillSet: its own instance of every discovered skill, and the params they load."""
+
+from __future__ import annotations
+
+import traceback
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from workbench.destination import Destination
+from workbench.params import ParamsError, Problem, load_params_file
+from workbench.skill import DebugDraw, Event, EventKind, Skill, Strategy
+from workbench.system import SystemParams
+from workbench.vision import VisionModule
+
+__all__ = ["ParamSource", "SkillSet"]
+
+
+class ParamSource:
+    """Reads ``params/<skill>.yaml`` files, applying overrides (a play's, ``--set``'s).
+
+    Each file is read and validated once per generation, however many robots load it; a
+    reload starts a new generation for the files that changed (validate-then-swap).
+    """
+
+    def __init__(self, params_dir: Path, overrides: Mapping[str, Mapping[str, Any]] | None = None) -> None:
+        self.params_dir = params_dir
+        self.overrides: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}
+        self._cache: dict[str, Any] = {}
+
+    def path(self, skill_name: str) -> Path:
+        return self.params_dir / f"{skill_name}.yaml"
+
+    def load(self, skill_name: str, cls: type) -> Any:
+        """The validated params of one skill (cached); ParamsError if its file is bad."""
+        hit = self._cache.get(skill_name)
+        if hit is None:
+            try:
+                hit = load_params_file(cls, self.path(skill_name), overrides=self.overrides.get(skill_name))
+            except ParamsError as exc:
+                hit = exc
+            self._cache[skill_name] = hit
+        if isinstance(hit, ParamsError):
+            raise hit
+        return hit
+
+    def invalidate(self, skill_names: Iterable[str] | None = None) -> None:
+        """Forget cached files so the next load reads them again (all when None)."""
+        if skill_names is None:
+            self._cache.clear()
+        else:
+            for name in skill_names:
+                self._cache.pop(name, None)
+
+
+class SkillSet:
+    """Every skill, once, for one robot; and the operations the seed runs on all of them."""
+
+    def __init__(
+        self,
+        robot_id: int,
+        skill_classes: Mapping[str, type[Skill]],
+        *,
+        system: SystemParams,
+        vision: VisionModule,
+        strategy: Strategy,
+        destination: Destination,
+    ) -> None:
+        self.robot_id = robot_id
+        self.destination = destination
+        self.debug = DebugDraw()
+        self.strategy = strategy
+        self.skills: dict[str, Skill] = {}
+        for name, cls in skill_classes.items():
+            self.skills[name] = cls(
+                robot_id=robot_id,
+                skill_set=self,
+                system=system,
+                vision=vision,
+                strategy=strategy,
+                command=destination,
+                debug=self.debug,
+            )
+
+    def get_skill(self, name: str) -> Skill:
+        try:
+            return self.skills[name]
+        except KeyError:
+            raise KeyError(f"no skill {name!r}; skills: {', '.join(self.skills)}") from None
+
+    def ran_this_frame(self) -> list[Skill]:
+        return [s for s in self.skills.values() if s.has_been_run]
+
+    def evaluate_skills(self) -> list[Skill]:
+        """Call ``evaluate`` on every skill that ran this frame; keep result and frustration.
+
+        Returns the skills whose evaluate raised (they are reported, and the caller stops them).
+        """
+        failed = []
+        for skill in self.ran_this_frame():
+            try:
+                ok = bool(skill.evaluate())
+            except Exception:
+                failed.append(self._failed(skill, "evaluate"))
+                continue
+            skill.last_evaluation = ok
+            if ok:
+                skill.frustrated_since_s = None
+            elif skill.frustrated_since_s is None:
+                skill.frustrated_since_s = skill.frame.time_s
+        return failed
+
+    def update_skills(self) -> list[Skill]:
+        """Call ``update`` on every skill that ran this frame; returns those that raised."""
+        failed = []
+        for skill in self.ran_this_frame():
+            try:
+                skill.update()
+            except Exception:
+                failed.append(self._failed(skill, "update"))
+        return failed
+
+    def load_skill_params(self, source: ParamSource, names: Iterable[str] | None = None) -> list[Problem]:
+        """``load_values`` on every skill (or the named ones); the problems of those that failed."""
+        problems: list[Problem] = []
+        for name in self.skills if names is None else names:
+            skill = self.skills.get(name)
+            if skill is not None:
+                problems.extend(skill.load_values(source))
+        return problems
+
+    def reset_skills(self) -> None:
+        """Let every skill run again next frame."""
+        for skill in self.skills.values():
+            skill.has_been_run = False
+
+    def _failed(self, skill: Skill, hook: str) -> Skill:
+        skill.last_error = traceback.format_exc()
+        self.strategy.report(
+            Event(
+                EventKind.SKILL_ERROR,
+                f"{skill.get_name()}.{hook}() on robot {self.robot_id} raised",
+                skill.frame.time_s,
+                robot_id=self.robot_id,
+                skill=skill.get_name(),
+                traceback=skill.last_error,
+            )
+        )
+        return skill

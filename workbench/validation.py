@@ -1,0 +1,160 @@
+"""Validations: what must hold *eventually* or *always* in a skill play.
+
+Each kind is a predicate on the true world (and the skills' own flags), with declared
+arguments so that a play file is checked before it runs. A play succeeds in the first frame
+in which every ``eventually`` validation holds (each for its ``hold_s``); it fails in the
+first frame an ``always`` validation does not hold.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from workbench.world import Team
+
+if TYPE_CHECKING:
+    from workbench.runner import Session
+
+__all__ = ["KINDS", "Mode", "Validation", "ValidationKind"]
+
+
+class Mode(enum.Enum):
+    EVENTUALLY = "eventually"
+    ALWAYS = "always"
+
+
+# Argument types a validation may declare; the play parser checks values against them.
+ARG_TYPES = {"robot": "robot id", "point": "[x, y]", "float": "number", "goal": "'ours' or 'theirs'"}
+
+
+@dataclass(frozen=True, slots=True)
+class ValidationKind:
+    doc: str
+    check: Callable[[Session, dict[str, Any]], bool]
+    args: dict[str, str]  # name -> one of ARG_TYPES
+    optional: dict[str, Any] = field(default_factory=dict)  # name -> default
+
+
+def _robot(s: Session, a: dict[str, Any]):
+    return s.sim.robot((Team.OURS, a["robot"]))
+
+
+def _has_ball(s: Session, a: dict[str, Any]) -> bool:
+    return s.sim.possession() == (Team.OURS, a["robot"])
+
+
+def _near_point(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    return math.hypot(r.x - a["point"][0], r.y - a["point"][1]) <= a["distance_m"]
+
+
+def _near_ball(s: Session, a: dict[str, Any]) -> bool:
+    r, b = _robot(s, a), s.sim.ball()
+    return math.hypot(r.x - b.x, r.y - b.y) <= a["distance_m"]
+
+
+def _ball_near_point(s: Session, a: dict[str, Any]) -> bool:
+    b = s.sim.ball()
+    return math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
+
+
+def _ball_speed_below(s: Session, a: dict[str, Any]) -> bool:
+    b = s.sim.ball()
+    return math.hypot(b.vx, b.vy) < a["speed_mps"]
+
+
+def _ball_in_goal(s: Session, a: dict[str, Any]) -> bool:
+    return s.sim.goal_scored() is (Team.OURS if a["goal"] == "ours" else Team.THEIRS)
+
+
+def _faces_point(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    want = math.atan2(a["point"][1] - r.y, a["point"][0] - r.x)
+    return abs(math.remainder(want - r.heading, math.tau)) <= math.radians(a["tolerance_deg"])
+
+
+def _skill_finished(s: Session, a: dict[str, Any]) -> bool:
+    skill = s.assigned_skill(a["robot"])
+    return skill is not None and skill.is_finished(a["tolerance"])
+
+
+def _not_frustrated(s: Session, a: dict[str, Any]) -> bool:
+    skill = s.assigned_skill(a["robot"])
+    return skill is None or skill.frustrated_for_s <= a["seconds"]
+
+
+def _robot_in_field(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    return s.system.field.in_field(r.x, r.y, a["margin_m"])
+
+
+def _ball_in_field(s: Session, a: dict[str, Any]) -> bool:
+    return not s.sim.ball_out_of_field()
+
+
+def _robot_outside_defense_area(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    f = s.system.field
+    return not (f.in_defense_area(r.x, r.y, ours=True) or f.in_defense_area(r.x, r.y, ours=False))
+
+
+KINDS: dict[str, ValidationKind] = {
+    "robot_has_ball": ValidationKind("our robot holds the ball in its mouth", _has_ball, {"robot": "robot"}),
+    "robot_near_point": ValidationKind(
+        "our robot within distance_m of point", _near_point, {"robot": "robot", "point": "point", "distance_m": "float"}
+    ),
+    "robot_near_ball": ValidationKind(
+        "our robot's centre within distance_m of the ball", _near_ball, {"robot": "robot", "distance_m": "float"}
+    ),
+    "robot_faces_point": ValidationKind(
+        "our robot's heading points at point within tolerance_deg",
+        _faces_point,
+        {"robot": "robot", "point": "point", "tolerance_deg": "float"},
+    ),
+    "ball_near_point": ValidationKind(
+        "the ball within distance_m of point", _ball_near_point, {"point": "point", "distance_m": "float"}
+    ),
+    "ball_speed_below": ValidationKind("the ball slower than speed_mps", _ball_speed_below, {"speed_mps": "float"}),
+    "ball_in_goal": ValidationKind("the ball inside a goal ('theirs' = the one we attack)", _ball_in_goal, {"goal": "goal"}),
+    "ball_not_in_goal": ValidationKind(
+        "the ball not inside a goal", lambda s, a: not _ball_in_goal(s, a), {"goal": "goal"}
+    ),
+    "ball_in_field": ValidationKind("the ball inside the field lines", _ball_in_field, {}),
+    "skill_finished": ValidationKind(
+        "the robot's assigned skill says it is finished", _skill_finished, {"robot": "robot"}, {"tolerance": 0.0}
+    ),
+    "not_frustrated_longer_than": ValidationKind(
+        "the robot's assigned skill is never frustrated for longer than seconds",
+        _not_frustrated,
+        {"robot": "robot", "seconds": "float"},
+    ),
+    "robot_in_field": ValidationKind(
+        "our robot inside the field lines, grown by margin_m", _robot_in_field, {"robot": "robot"}, {"margin_m": 0.1}
+    ),
+    "robot_outside_defense_areas": ValidationKind(
+        "our robot's centre outside both defense areas", _robot_outside_defense_area, {"robot": "robot"}
+    ),
+}
+
+
+@dataclass(frozen=True, slots=True)
+class Validation:
+    """One line of a play's ``validations:``."""
+
+    mode: Mode
+    kind: str
+    args: dict[str, Any]
+    hold_s: float = 0.0
+
+    @property
+    def label(self) -> str:
+        shown = ", ".join(f"{k}={v}" for k, v in self.args.items())
+        hold = f" for {self.hold_s:g} s" if self.hold_s else ""
+        return f"{self.mode.value} {self.kind}({shown}){hold}"
+
+    def holds(self, session: Session) -> bool:
+        return KINDS[self.kind].check(session, self.args)

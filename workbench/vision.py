@@ -1,0 +1,184 @@
+"""The vision module: all that skills know of the world, one frame at a time.
+
+``perfect`` hands over the true world. ``realistic`` behaves like SSL-Vision plus a team's
+tracker: Gaussian position and heading noise, about 35 ms of delay, dropped detections, and
+velocities estimated by an alpha-beta filter from the noisy positions (never the true ones).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from workbench.geometry import wrap_angle
+from workbench.world import BallState, RobotState, Team
+
+__all__ = ["BallObservation", "RobotObservation", "VisionFrame", "VisionModule", "VisionPreset"]
+
+
+class VisionPreset(enum.Enum):
+    PERFECT = "perfect"
+    REALISTIC = "realistic"
+
+
+@dataclass(slots=True)
+class BallObservation:
+    x: float
+    y: float
+    z: float
+    vx: float
+    vy: float
+    seen: bool = True  # False: not detected this frame, the tracker's estimate
+
+    @property
+    def speed(self) -> float:
+        return math.hypot(self.vx, self.vy)
+
+
+@dataclass(slots=True)
+class RobotObservation:
+    team: Team
+    robot_id: int
+    x: float
+    y: float
+    heading: float
+    vx: float
+    vy: float
+    omega: float
+    seen: bool = True
+
+
+@dataclass(slots=True)
+class VisionFrame:
+    """One vision frame: what the skills see this frame."""
+
+    frame_number: int
+    time_s: float
+    ball: BallObservation
+    ours: dict[int, RobotObservation] = field(default_factory=dict)
+    theirs: dict[int, RobotObservation] = field(default_factory=dict)
+
+    def robot(self, team: Team, robot_id: int) -> RobotObservation:
+        return (self.ours if team is Team.OURS else self.theirs)[robot_id]
+
+
+@dataclass(frozen=True, slots=True)
+class _Realism:
+    position_noise_m: float = 0.002
+    ball_noise_m: float = 0.002
+    heading_noise_rad: float = 0.01
+    delay_s: float = 0.035
+    drop_probability: float = 0.05
+    alpha: float = 0.5  # alpha-beta tracker gains
+    beta: float = 0.1
+
+
+class _Track:
+    """Alpha-beta tracker for one object's (x, y[, heading])."""
+
+    __slots__ = ("x", "y", "h", "vx", "vy", "w", "started")
+
+    def __init__(self) -> None:
+        self.x = self.y = self.h = self.vx = self.vy = self.w = 0.0
+        self.started = False
+
+    def update(self, x: float | None, y: float, h: float, dt: float, a: float, b: float) -> None:
+        if not self.started:
+            if x is not None:
+                self.x, self.y, self.h, self.started = x, y, h, True
+            return
+        px, py, ph = self.x + self.vx * dt, self.y + self.vy * dt, self.h + self.w * dt
+        if x is None:  # dropped: coast on the prediction
+            self.x, self.y, self.h = px, py, ph
+            return
+        rx, ry, rh = x - px, y - py, wrap_angle(h - ph)
+        self.x, self.y, self.h = px + a * rx, py + a * ry, wrap_angle(ph + a * rh)
+        self.vx += b * rx / dt
+        self.vy += b * ry / dt
+        self.w += b * rh / dt
+
+
+class VisionModule:
+    """Turns the true world into the frame skills see; ``current`` is the latest frame."""
+
+    def __init__(self, preset: VisionPreset, *, frame_dt_s: float, rng: np.random.Generator) -> None:
+        self.preset = preset
+        self.frame_dt_s = frame_dt_s
+        self._rng = rng
+        self._realism = _Realism()
+        self._delay_frames = round(self._realism.delay_s / frame_dt_s)
+        self._pending: deque[tuple[BallState, list[RobotState]]] = deque()
+        self._tracks: dict[tuple[Team, int], _Track] = {}
+        self._ball_track = _Track()
+        self.current: VisionFrame = VisionFrame(0, 0.0, BallObservation(0, 0, 0, 0, 0, seen=False))
+
+    def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
+        """Build (and keep as ``current``) the frame for this instant of the true world."""
+        if self.preset is VisionPreset.PERFECT:
+            frame = VisionFrame(frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy))
+            for r in robots:
+                obs = RobotObservation(r.team, r.robot_id, r.x, r.y, r.heading, r.vx, r.vy, r.omega)
+                (frame.ours if r.team is Team.OURS else frame.theirs)[r.robot_id] = obs
+        else:
+            frame = self._realistic(frame_number, time_s, ball, robots)
+        self.current = frame
+        return frame
+
+    def _realistic(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
+        cfg, rng, dt = self._realism, self._rng, self.frame_dt_s
+        # Snapshot copies: the simulator's objects change under us.
+        self._pending.append(
+            (
+                BallState(ball.x, ball.y, ball.z),
+                [RobotState(r.team, r.robot_id, r.x, r.y, r.heading) for r in robots],
+            )
+        )
+        if len(self._pending) <= self._delay_frames:
+            seen_ball, seen_robots = self._pending[0]
+        else:
+            seen_ball, seen_robots = self._pending.popleft()
+        # One draw of every random number a frame, in a fixed order: reproducible by seed.
+        n = len(seen_robots)
+        noise = rng.normal(size=3 * n + 2)
+        drops = rng.random(n + 1) < cfg.drop_probability
+        bt = self._ball_track
+        if drops[n]:
+            bt.update(None, 0.0, 0.0, dt, cfg.alpha, cfg.beta)
+        else:
+            bt.update(
+                seen_ball.x + noise[3 * n] * cfg.ball_noise_m,
+                seen_ball.y + noise[3 * n + 1] * cfg.ball_noise_m,
+                0.0,
+                dt,
+                cfg.alpha,
+                cfg.beta,
+            )
+        frame = VisionFrame(
+            frame_number,
+            time_s,
+            BallObservation(bt.x, bt.y, seen_ball.z, bt.vx, bt.vy, seen=not drops[n]),
+        )
+        for i, r in enumerate(seen_robots):
+            track = self._tracks.get((r.team, r.robot_id))
+            if track is None:
+                track = self._tracks[(r.team, r.robot_id)] = _Track()
+            if drops[i]:
+                track.update(None, 0.0, 0.0, dt, cfg.alpha, cfg.beta)
+            else:
+                track.update(
+                    r.x + noise[3 * i] * cfg.position_noise_m,
+                    r.y + noise[3 * i + 1] * cfg.position_noise_m,
+                    r.heading + noise[3 * i + 2] * cfg.heading_noise_rad,
+                    dt,
+                    cfg.alpha,
+                    cfg.beta,
+                )
+            obs = RobotObservation(
+                r.team, r.robot_id, track.x, track.y, track.h, track.vx, track.vy, track.w, seen=not drops[i]
+            )
+            (frame.ours if r.team is Team.OURS else frame.theirs)[r.robot_id] = obs
+        return frame

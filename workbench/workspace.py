@@ -1,0 +1,118 @@
+"""A workspace: a folder with ``skills/``, ``params/`` and ``plays/``; the one content loader.
+
+The framework reaches content only through here. Skills are found by globbing
+``skills/*.py``: a file holding one :class:`Skill` subclass is a skill named by its stem.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from workbench.params import ParamsError, Problem
+from workbench.skill import Skill
+from workbench.system import SYSTEM_FILE, SystemParams, load_system
+
+__all__ = ["SkillCatalog", "Workspace", "WorkspaceError"]
+
+RESERVED_NAMES = {"system"}
+
+
+class WorkspaceError(Exception):
+    """The workspace itself cannot be used (missing folders)."""
+
+
+@dataclass(slots=True)
+class SkillCatalog:
+    """Discovered skill classes by name, and the problems of files that did not load."""
+
+    classes: dict[str, type[Skill]] = field(default_factory=dict)
+    problems: list[Problem] = field(default_factory=list)
+
+
+class Workspace:
+    def __init__(self, root: Path) -> None:
+        self.root = root.resolve()
+        for sub in ("skills", "params", "plays"):
+            if not (self.root / sub).is_dir():
+                raise WorkspaceError(f"{self.root} is not a workspace: it has no {sub}/ folder")
+        self.skills_dir = self.root / "skills"
+        self.params_dir = self.root / "params"
+        self.plays_dir = self.root / "plays"
+        self._catalog: SkillCatalog | None = None
+
+    @property
+    def system_file(self) -> Path:
+        return self.params_dir / SYSTEM_FILE
+
+    def system(self, division: str | None = None) -> SystemParams:
+        return load_system(self.system_file, division=division)
+
+    def skill_files(self) -> list[Path]:
+        return sorted(p for p in self.skills_dir.glob("*.py") if not p.name.startswith("_"))
+
+    def play_names(self) -> list[str]:
+        return sorted(p.stem for p in self.plays_dir.glob("*.yaml"))
+
+    def play_file(self, name: str) -> Path:
+        return self.plays_dir / f"{name}.yaml"
+
+    def skills(self) -> SkillCatalog:
+        """Import every skill file once (cached for this Workspace object)."""
+        if self._catalog is None:
+            self._catalog = self._discover()
+        return self._catalog
+
+    def _discover(self) -> SkillCatalog:
+        catalog = SkillCatalog()
+        for path in self.skill_files():
+            name = path.stem
+            if name in RESERVED_NAMES:
+                catalog.problems.append(Problem(str(path), f"{name!r} is a reserved name; rename the file"))
+                continue
+            module_name = f"workbench_content_{abs(hash(str(self.root)))}.skills.{name}"
+            try:
+                spec = importlib.util.spec_from_file_location(module_name, path)
+                assert spec is not None and spec.loader is not None
+                module = importlib.util.module_from_spec(spec)
+                sys.modules[module_name] = module
+                spec.loader.exec_module(module)
+            except Exception:
+                sys.modules.pop(module_name, None)
+                tb = traceback.format_exc(limit=-3)
+                catalog.problems.append(Problem(str(path), f"failed to import:\n{tb}"))
+                continue
+            found = [
+                obj
+                for obj in vars(module).values()
+                if isinstance(obj, type) and issubclass(obj, Skill) and obj.__module__ == module_name
+            ]
+            if len(found) != 1:
+                what = "no Skill subclass" if not found else f"{len(found)} Skill subclasses"
+                catalog.problems.append(Problem(str(path), f"expected one Skill subclass, found {what}"))
+                continue
+            cls = found[0]
+            cls.name = name
+            catalog.classes[name] = cls
+        return catalog
+
+    def check_params_files(self, catalog: SkillCatalog) -> list[Problem]:
+        """Problems with every skill's params file (missing files and bad values)."""
+        from workbench.skill_set import ParamSource
+
+        source = ParamSource(self.params_dir)
+        problems: list[Problem] = []
+        for name, cls in catalog.classes.items():
+            if cls.Params is None:
+                continue
+            try:
+                source.load(name, cls.Params)
+            except ParamsError as exc:
+                problems.extend(exc.problems)
+        for path in sorted(self.params_dir.glob("*.yaml")):
+            if path.stem not in catalog.classes and path.name != SYSTEM_FILE:
+                problems.append(Problem(str(path), f"no skill named {path.stem!r} uses this file"))
+        return problems
