@@ -90,13 +90,16 @@ class MoveToBall(Skill):
         if self.state is State.GO_BEHIND:
             behind = p.behind_distance_m + self.extra_clearance_m
             gx, gy = bx - ux * behind, by - uy * behind
-            keep_off = rob.radius_m + self.system.ball.radius_m + p.clearance_m + self.extra_clearance_m
+            hit_m = rob.radius_m + self.system.ball.radius_m + 0.02
             d, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
-            if d < keep_off and along > -behind * 0.9:
-                # The straight way would hit the ball: go round it on our side.
-                side = 1.0 if lateral >= 0 else -1.0
-                gx = bx - ux * min(max(-along, 0.0), behind) * 0.5 - uy * side * keep_off
-                gy = by - uy * min(max(-along, 0.0), behind) * 0.5 + ux * side * keep_off
+            phi = math.atan2(lateral, along)  # pi = straight behind the ball
+            if d < hit_m and abs(phi) < math.radians(150):
+                # The straight way would hit the ball: orbit it, 60 degrees at a time.
+                keep_off = rob.radius_m + self.system.ball.radius_m + p.clearance_m + self.extra_clearance_m
+                step = math.copysign(math.radians(60), phi if phi != 0 else 1.0)
+                nxt = phi + step if abs(phi + step) < math.pi else math.copysign(math.pi, phi)
+                ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
+                gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
                 self.debug.point(gx, gy, "orange")
             cmd.set_pose(gx, gy, facing)
             cmd.max_speed_mps = 0.0

@@ -13,6 +13,7 @@ from workbench.api import Skill, param
 class SimpleKickParams:
     kick_speed_mps: float = param(doc="kick speed (the rules cap it at 6.5)", min=0.5, max=6.5, step=0.1)
     post_margin_m: float = param(doc="aims at least this far inside the posts", min=0.0, max=0.3, step=0.01)
+    post_side_frac: float = param(doc="where in the gap to aim: 0.5 its middle, 1 the post side (away from a goalie)", min=0.0, max=1.0, step=0.05)
     shadow_margin_m: float = param(doc="widens each opponent's shadow on the goal by this", min=0.0, max=0.2, step=0.005)
     aim_tolerance_deg: float = param(doc="kicks when the heading is this close to the aim", min=0.2, max=15.0, step=0.1)
     aim_tolerance_step_deg: float = param(doc="tolerance added each time aiming is frustrated", min=0.0, max=5.0, step=0.1)
@@ -42,6 +43,7 @@ class SimpleKick(Skill):
         self.state = State.GET_BALL
         self.holding_since_s: float | None = None
         self.kicks = 0
+        self.kicked_at_s = 0.0
 
     def tolerance_deg(self) -> float:
         return self.params.aim_tolerance_deg if self.aim_tolerance_deg is None else self.aim_tolerance_deg
@@ -74,14 +76,22 @@ class SimpleKick(Skill):
         if not gaps:
             return (lo + hi) / 2, 0.0
         a, b = max(gaps, key=lambda g: g[1] - g[0])
-        return (a + b) / 2, b - a
+        # A gap between a post and a robot's shadow: aim toward the post, away from the robot.
+        frac = self.params.post_side_frac
+        if a == lo and b != hi:
+            frac = 1.0 - frac
+        elif a == lo and b == hi:
+            frac = 0.5
+        return a + (b - a) * frac, b - a
 
     def execute(self) -> None:
         p, ball, me = self.params, self.frame.ball, self.me
         if self.state is State.KICKED:
-            self.command.set_pose(me.x, me.y, me.heading)
-            self.command.dribble = False
-            return
+            if ball.speed > 0.5 or self.frame.time_s - self.kicked_at_s < 0.2:
+                self.command.set_pose(me.x, me.y, me.heading)
+                self.command.dribble = False
+                return
+            self.state = State.GET_BALL  # the kick did not take: go again
         angle, opening = self.widest_opening(ball.x, ball.y)
         self.opening_deg = math.degrees(opening)
         gx = self.system.field.half_length_m
@@ -99,10 +109,11 @@ class SimpleKick(Skill):
         self.command.dribble = True
         heading_to_aim = math.atan2(self.aim_y - me.y, self.aim_x - me.x)
         error = abs(math.remainder(heading_to_aim - me.heading, math.tau))
-        if error <= math.radians(self.tolerance_deg()):
+        if error <= math.radians(self.tolerance_deg()) and self.has_ball():
             self.command.kick(p.kick_speed_mps)
             self.command.dribble = False
             self.kicks += 1
+            self.kicked_at_s = self.frame.time_s
             self.state = State.KICKED
 
     def evaluate(self) -> bool:

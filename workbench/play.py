@@ -108,13 +108,13 @@ class _Reader:
             self.fail(f"{key}.{k}" if key else k, "missing key", node)
         return m
 
-    def number(self, value: Any, key: str, node: yaml.Node, *, lo: float = -math.inf) -> float | None:
+    def number(self, value: Any, node: yaml.Node, key: str, *, lo: float = -math.inf) -> float | None:
         if isinstance(value, bool) or not isinstance(value, int | float) or not lo <= value < math.inf:
             self.fail(key, f"got {value!r}, expected a number" + (f" >= {lo}" if lo > -math.inf else ""), node)
             return None
         return float(value)
 
-    def scalar(self, value: Any, key: str, node: yaml.Node) -> Scalar:
+    def scalar(self, value: Any, node: yaml.Node, key: str) -> Scalar:
         """A number or a [lo, hi] range."""
         if isinstance(value, list):
             if len(value) == 2 and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
@@ -123,15 +123,15 @@ class _Reader:
                     return Scalar(lo, hi)
             self.fail(key, f"got {value!r}, expected a number or a range [lo, hi] with lo <= hi", node)
             return Scalar(0.0, 0.0)
-        v = self.number(value, key, node)
+        v = self.number(value, node, key)
         return Scalar(v or 0.0, v or 0.0)
 
-    def point(self, value: Any, key: str, node: yaml.Node, *, ranges: bool) -> tuple[Scalar, Scalar]:
+    def point(self, value: Any, node: yaml.Node, key: str, *, ranges: bool) -> tuple[Scalar, Scalar]:
         if not isinstance(value, list) or len(value) != 2:
             self.fail(key, f"got {value!r}, expected a point [x, y]", node)
             return (Scalar(0, 0), Scalar(0, 0))
         items = node.value if isinstance(node, yaml.SequenceNode) else [node, node]
-        x, y = (self.scalar(v, f"{key}[{i}]", n) for i, (v, n) in enumerate(zip(value, items, strict=True)))
+        x, y = (self.scalar(v, n, f"{key}[{i}]") for i, (v, n) in enumerate(zip(value, items, strict=True)))
         if not ranges and (x.lo != x.hi or y.lo != y.hi):
             self.fail(key, "expected fixed numbers here, not ranges", node)
         return (x, y)
@@ -169,7 +169,7 @@ def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:
     timeout_value, timeout_node = get("timeout_s")
     timeout_s = 0.0
     if timeout_node is not None:
-        timeout_s = r.number(timeout_value, "timeout_s", timeout_node, lo=0.01) or 0.0
+        timeout_s = r.number(timeout_value, timeout_node, "timeout_s", lo=0.01) or 0.0
 
     ball = _ball(r, *get("ball")) if "ball" in m else None
     ours = _robots(r, *get("ours"), "ours", skill_names) if "ours" in m else ()
@@ -259,7 +259,7 @@ def _robots(
                     r.fail(f"{key}.path", "expected a list of points [x, y]", pn)
                 else:
                     for j, (pt, ptn) in enumerate(zip(pv, pn.value, strict=True)):
-                        px, py = r.point(pt, f"{key}.path[{j}]", ptn, ranges=False)
+                        px, py = r.point(pt, ptn, f"{key}.path[{j}]", ranges=False)
                         path.append((px.lo, py.lo))
             if behaviour is Behaviour.PATH and not path:
                 r.fail(f"{key}.path", "behaviour 'path' needs a path", item)
@@ -310,7 +310,7 @@ def _validations(r: _Reader, value: Any, node: yaml.Node, robot_ids: set[int]) -
             if arg == mode.value:
                 continue
             if arg == "hold_s" and mode is Mode.EVENTUALLY:
-                hold_s = r.number(arg_value, f"{key}.hold_s", item, lo=0.0) or 0.0
+                hold_s = r.number(arg_value, item, f"{key}.hold_s", lo=0.0) or 0.0
                 continue
             if arg not in kind.args and arg not in kind.optional:
                 allowed = ", ".join([*kind.args, *kind.optional, *(["hold_s"] if mode is Mode.EVENTUALLY else [])])
@@ -342,4 +342,4 @@ def _arg(r: _Reader, kind: str, value: Any, key: str, node: yaml.Node, robot_ids
         if value not in ("ours", "theirs"):
             r.fail(key, f"got {value!r}, expected 'ours' or 'theirs'", node)
         return value
-    return r.number(value, key, node) or 0.0
+    return r.number(value, node, key) or 0.0

@@ -188,12 +188,14 @@ class Session:
         self.reason = ""
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
         self._commands: dict[RobotKey, RobotCommand] = {}
+        self.ran_last_frame: dict[int, tuple[str, ...]] = {}
 
     # ----- driving -------------------------------------------------------------------------
 
     @property
     def time_s(self) -> float:
-        return self.sim.time_s
+        """Simulated time: frames times the frame period (no drift from summing steps)."""
+        return self.frame_number * self.system.loop.frame_dt_s
 
     @property
     def frame_dt_s(self) -> float:
@@ -218,7 +220,7 @@ class Session:
         if self.outcome is not None:
             return
         sim, vision = self.sim, self.vision
-        frame = vision.observe(self.frame_number, sim.time_s, sim.ball(), sim.robots())
+        frame = vision.observe(self.frame_number, self.time_s, sim.ball(), sim.robots())
         for skill_set in self.skill_sets.values():
             skill_set.debug.clear()
         for a in self.assignments.values():
@@ -244,6 +246,10 @@ class Session:
                 dest = opponent.decide(me, ball)
                 commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
         sim.step(commands)
+        # For the live panel: which skills ran this frame (reset_skills clears has_been_run).
+        self.ran_last_frame = {
+            rid: tuple(s.get_name() for s in ss.ran_this_frame()) for rid, ss in self.skill_sets.items()
+        }
         for skill_set in self.skill_sets.values():
             skill_set.reset_skills()
         self.frame_number += 1

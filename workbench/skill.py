@@ -257,12 +257,14 @@ class Skill:
         dx, dy = ball.x - me.x, ball.y - me.y
         return (c * dx + s * dy, -s * dx + c * dy)
 
-    def has_ball(self, margin_m: float = 0.02) -> bool:
-        """Vision says the ball sits in this robot's mouth (within ``margin_m`` of touching)."""
+    def has_ball(self, margin_m: float | None = None) -> bool:
+        """Vision says the ball sits in this robot's mouth: its surface within ``margin_m``
+        of the flat front (default: the kicker's own reach, ``mouth_catch_distance_m``)."""
         ahead, left = self.ball_in_robot_frame()
         robot, ball_r = self.system.robot, self.system.ball.radius_m
+        margin = robot.mouth_catch_distance_m if margin_m is None else margin_m
         return (
-            robot.front_distance_m - 0.01 <= ahead <= robot.front_distance_m + ball_r + margin_m
+            robot.front_distance_m - 0.01 <= ahead <= robot.front_distance_m + ball_r + margin
             and abs(left) <= robot.mouth_half_width_m
         )
 
