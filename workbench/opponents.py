@@ -9,34 +9,35 @@ from __future__ import annotations
 import math
 
 from workbench.destination import Destination
-from workbench.field import FieldGeometry
 from workbench.play import Behaviour, RobotSetup
+from workbench.system import SystemParams
 from workbench.world import BallState, RobotState
 
 __all__ = ["Opponent"]
 
 
 class Opponent:
-    def __init__(self, setup: RobotSetup, field: FieldGeometry, robot_radius_m: float) -> None:
+    def __init__(self, setup: RobotSetup, system: SystemParams, *, target: tuple[float, float] | None = None) -> None:
         self.setup = setup
-        self.field = field
-        self.radius_m = robot_radius_m
+        self.field = system.field
+        self.radius_m = system.robot.radius_m
+        self.contact_m = system.robot.front_distance_m + system.ball.radius_m
+        self.target = target
         self.destination = Destination()
         self._waypoint = 0
+        self.kicked = False
 
-    def decide(self, me: RobotState, ball: BallState) -> Destination:
+    def decide(self, me: RobotState, ball: BallState, *, holds_ball: bool, time_s: float) -> Destination:
         d, s, f = self.destination, self.setup, self.field
         face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
         d.max_speed_mps = s.speed_mps
+        d.dribble = False
         goal_x = f.half_length_m  # opponents defend the goal at +x
         match s.behaviour:
             case Behaviour.STATIC:
                 d.set_pose(me.x, me.y, me.heading)
             case Behaviour.PATH:
-                tx, ty = s.path[self._waypoint]
-                if math.hypot(tx - me.x, ty - me.y) < 0.05:
-                    self._waypoint = (self._waypoint + 1) % len(s.path)
-                    tx, ty = s.path[self._waypoint]
+                tx, ty = self._next_waypoint(me)
                 d.set_pose(tx, ty, face_ball)
             case Behaviour.CHASE_BALL:
                 dist = math.hypot(ball.x - me.x, ball.y - me.y)
@@ -53,4 +54,39 @@ class Opponent:
                 n = math.hypot(dx, dy) or 1.0
                 t = min(s.distance_m, n)
                 d.set_pose(ball.x + dx / n * t, ball.y + dy / n * t, face_ball)
+            case Behaviour.KICK_TO:
+                self._kick_to(me, ball, holds_ball, time_s)
+            case Behaviour.HOLD_BALL:
+                d.dribble = True
+                if holds_ball:
+                    if s.path:
+                        tx, ty = self._next_waypoint(me)
+                        d.set_pose(tx, ty, math.atan2(ty - me.y, tx - me.x) if math.hypot(tx - me.x, ty - me.y) > 0.1 else me.heading)
+                    else:
+                        d.set_pose(me.x, me.y, me.heading)
+                else:
+                    d.set_pose(ball.x - math.cos(face_ball) * self.contact_m, ball.y - math.sin(face_ball) * self.contact_m, face_ball)
         return d
+
+    def _next_waypoint(self, me: RobotState) -> tuple[float, float]:
+        path = self.setup.path
+        tx, ty = path[self._waypoint]
+        if math.hypot(tx - me.x, ty - me.y) < 0.05:
+            self._waypoint = (self._waypoint + 1) % len(path)
+            tx, ty = path[self._waypoint]
+        return tx, ty
+
+    def _kick_to(self, me: RobotState, ball: BallState, holds_ball: bool, time_s: float) -> None:
+        """Wait, line up behind the ball toward the target, kick once, then stand."""
+        d, s = self.destination, self.setup
+        assert self.target is not None
+        if self.kicked or time_s < s.wait_s:
+            d.set_pose(me.x, me.y, me.heading)
+            return
+        tx, ty = self.target
+        aim = math.atan2(ty - ball.y, tx - ball.x)
+        ux, uy = math.cos(aim), math.sin(aim)
+        d.set_pose(ball.x - ux * self.contact_m, ball.y - uy * self.contact_m, aim)
+        if holds_ball and abs(math.remainder(aim - me.heading, math.tau)) < math.radians(3):
+            d.kick(s.kick_speed_mps)
+            self.kicked = True

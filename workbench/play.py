@@ -30,6 +30,8 @@ class Behaviour(enum.Enum):
     CHASE_BALL = "chase_ball"  # drives at the ball
     GOALIE = "goalie"  # on its goal line, following the ball's y
     BLOCK = "block"  # between the ball and its goal, distance_m from the ball
+    KICK_TO = "kick_to"  # after wait_s, gets behind the ball and kicks it at target (a shot, a pass)
+    HOLD_BALL = "hold_ball"  # takes the ball on its dribbler and keeps it, driving its path if it has one
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,6 +57,9 @@ class RobotSetup:
     path: tuple[tuple[float, float], ...] = ()
     speed_mps: float = 1.0
     distance_m: float = 0.5
+    target: tuple[Scalar, Scalar] | None = None  # kick_to
+    kick_speed_mps: float = 4.0
+    wait_s: float = 0.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -219,7 +224,11 @@ def _robots(
     seen: set[int] = set()
     ours = team == "ours"
     required = {"id", "position"}
-    optional = {"heading_deg", "skill", "args"} if ours else {"heading_deg", "behaviour", "path", "speed_mps", "distance_m"}
+    optional = (
+        {"heading_deg", "skill", "args"}
+        if ours
+        else {"heading_deg", "behaviour", "path", "speed_mps", "distance_m", "target", "kick_speed_mps", "wait_s"}
+    )
     for i, item in enumerate(node.value):
         key = f"{team}[{i}]"
         m = r.mapping(item, key, required=required, optional=optional)
@@ -265,8 +274,23 @@ def _robots(
                 r.fail(f"{key}.path", "behaviour 'path' needs a path", item)
             speed = r.number(*m["speed_mps"], f"{key}.speed_mps", lo=0.0) if "speed_mps" in m else 1.0
             dist = r.number(*m["distance_m"], f"{key}.distance_m", lo=0.0) if "distance_m" in m else 0.5
+            target = r.point(*m["target"], f"{key}.target", ranges=True) if "target" in m else None
+            if behaviour is Behaviour.KICK_TO and target is None:
+                r.fail(f"{key}.target", "behaviour 'kick_to' needs a target [x, y]", item)
+            kick = r.number(*m["kick_speed_mps"], f"{key}.kick_speed_mps", lo=0.0) if "kick_speed_mps" in m else 4.0
+            wait = r.number(*m["wait_s"], f"{key}.wait_s", lo=0.0) if "wait_s" in m else 0.0
             setup = RobotSetup(
-                rid, x, y, heading, behaviour=behaviour, path=tuple(path), speed_mps=speed or 0.0, distance_m=dist or 0.0
+                rid,
+                x,
+                y,
+                heading,
+                behaviour=behaviour,
+                path=tuple(path),
+                speed_mps=speed or 0.0,
+                distance_m=dist or 0.0,
+                target=target,
+                kick_speed_mps=kick or 0.0,
+                wait_s=wait or 0.0,
             )
         out.append(setup)
     return tuple(out)

@@ -75,6 +75,7 @@ class _Setup:
     ball: tuple[float, float, float, float]
     ours: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
     theirs: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
+    targets: dict[int, tuple[float, float]] = field(default_factory=dict)  # their kick_to targets
 
 
 def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
@@ -93,6 +94,8 @@ def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
             x, y = r.x.draw(rng), r.y.draw(rng)
             h = math.radians(r.heading_deg.draw(rng)) if r.heading_deg is not None else math.atan2(by - y, bx - x)
             out.append((r, x, y, h))
+            if r.target is not None:
+                setup.targets[r.robot_id] = (r.target[0].draw(rng), r.target[1].draw(rng))
     return setup
 
 
@@ -176,7 +179,7 @@ class Session:
         if problems:
             raise ParamsError(problems)
         self.opponents: dict[int, Opponent] = {
-            r.robot_id: Opponent(r, system.field, system.robot.radius_m) for r, *_ in setup.theirs
+            r.robot_id: Opponent(r, system, target=setup.targets.get(r.robot_id)) for r, *_ in setup.theirs
         }
         self.controllers: dict[RobotKey, MotionController] = {
             key: MotionController(system.robot)
@@ -242,8 +245,7 @@ class Session:
             ball = sim.ball()
             for robot_id, opponent in self.opponents.items():
                 key = (Team.THEIRS, robot_id)
-                me = sim.robot(key)
-                dest = opponent.decide(me, ball)
+                dest = opponent.decide(sim.robot(key), ball, holds_ball=sim.ball_in_mouth(key), time_s=self.time_s)
                 commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
         sim.step(commands)
         # For the live panel: which skills ran this frame (reset_skills clears has_been_run).
