@@ -149,7 +149,8 @@ class Session:
             frame_dt_s=system.loop.frame_dt_s,
             rng=np.random.default_rng([self.seed, 1]),
         )
-        self.vision.observe(0, 0.0, self.sim.ball(), self.sim.robots())
+        self._snapshot()
+        self.vision.observe(0, 0.0, self.ball, self.robot_list)
         self.strategy = Strategy(self._report)
         self.skill_sets: dict[int, SkillSet] = {}
         self.destinations: dict[int, Destination] = {}
@@ -210,7 +211,7 @@ class Session:
 
     def apply_pending(self) -> None:
         """Run the submitted changes now (``step`` does this first; call it while paused)."""
-        while True:
+        while not self._inbox.empty():
             try:
                 change = self._inbox.get_nowait()
             except queue.Empty:
@@ -223,7 +224,7 @@ class Session:
         if self.outcome is not None:
             return
         sim, vision = self.sim, self.vision
-        frame = vision.observe(self.frame_number, self.time_s, sim.ball(), sim.robots())
+        frame = vision.observe(self.frame_number, self.time_s, self.ball, self.robot_list)
         for skill_set in self.skill_sets.values():
             skill_set.debug.clear()
         for a in self.assignments.values():
@@ -242,12 +243,14 @@ class Session:
             key = (Team.OURS, robot_id)
             commands[key] = self.controllers[key].control(frame.ours[robot_id], dest, dt)
         if self.opponents:
-            ball = sim.ball()
+            ball = self.ball
             for robot_id, opponent in self.opponents.items():
                 key = (Team.THEIRS, robot_id)
-                dest = opponent.decide(sim.robot(key), ball, holds_ball=sim.ball_in_mouth(key), time_s=self.time_s)
+                holds = sim.ball_in_mouth(key)
+                dest = opponent.decide(self.robots[key], ball, holds_ball=holds, time_s=self.time_s)
                 commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
         sim.step(commands)
+        self._snapshot()
         # For the live panel: which skills ran this frame (reset_skills clears has_been_run).
         self.ran_last_frame = {
             rid: tuple(s.get_name() for s in ss.ran_this_frame()) for rid, ss in self.skill_sets.items()
@@ -288,10 +291,12 @@ class Session:
 
     def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.sim.set_ball(x, y, 0.0, vx, vy)
+        self._snapshot()
 
     def move_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         self.sim.place_robot(key, x, y, heading)
         self.controllers[key].reset()
+        self._snapshot()
 
     # ----- reading -------------------------------------------------------------------------
 
@@ -309,6 +314,12 @@ class Session:
         return out
 
     # ----- internals -----------------------------------------------------------------------
+
+    def _snapshot(self) -> None:
+        """Read the true world once a frame: ``ball``, ``robot_list`` and ``robots`` by key."""
+        self.ball = self.sim.ball()
+        self.robot_list = self.sim.robots()
+        self.robots = {(r.team, r.robot_id): r for r in self.robot_list}
 
     def _report(self, event: Event) -> None:
         self.events.append(event)

@@ -40,7 +40,7 @@ class ValidationKind:
 
 
 def _robot(s: Session, a: dict[str, Any]):
-    return s.sim.robot((Team.OURS, a["robot"]))
+    return s.robots[(Team.OURS, a["robot"])]
 
 
 def _has_ball(s: Session, a: dict[str, Any]) -> bool:
@@ -53,17 +53,17 @@ def _near_point(s: Session, a: dict[str, Any]) -> bool:
 
 
 def _near_ball(s: Session, a: dict[str, Any]) -> bool:
-    r, b = _robot(s, a), s.sim.ball()
+    r, b = _robot(s, a), s.ball
     return math.hypot(r.x - b.x, r.y - b.y) <= a["distance_m"]
 
 
 def _ball_near_point(s: Session, a: dict[str, Any]) -> bool:
-    b = s.sim.ball()
+    b = s.ball
     return math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
 
 
 def _ball_speed_below(s: Session, a: dict[str, Any]) -> bool:
-    b = s.sim.ball()
+    b = s.ball
     return math.hypot(b.vx, b.vy) < a["speed_mps"]
 
 
