@@ -1,0 +1,122 @@
+"""Headless simulation speed: simulated seconds per wall second (real-time factor), one core.
+
+    python bench/bench_sim.py [--seconds 20] [--json]
+
+Measures, at 60 Hz frames with perfect vision:
+- a one-skill play: one robot running intercept_ball, the ball, one opponent (target >= 200x);
+- 6 v 6 on Division B, all 12 robots running a skill (target >= 50x);
+- 11 v 11 on Division A, all 22 robots running a skill (target >= 25x);
+- the real-time factor against the number of robots (1, 2, 4, 8, 12, 22).
+
+Every robot that "runs a skill" is one of ours (the runtime runs skills for our team only),
+cycling through move_to_ball, intercept_ball, simple_kick and dribble_point, so robots crowd the
+ball as in a game; the play never ends (a validation that cannot hold), and the world is reset
+every 20 simulated seconds. Prints one JSON line per case and a table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+from workbench.play import load_play
+from workbench.runner import Session
+from workbench.workspace import Workspace
+
+REPO = Path(__file__).resolve().parents[1]
+SKILLS = ["move_to_ball", "intercept_ball", "simple_kick", "dribble_point"]
+
+
+def play_text(ours: int, theirs: int, division: str) -> str:
+    half_x, half_y = (6.0, 4.5) if division == "A" else (4.5, 3.0)
+    lines = [
+        "skill: move_to_ball",
+        f"division: {division}",
+        "timeout_s: 100000",
+        "ball: {position: [0.5, 0.3], speed_mps: 1.5, direction_deg: 160}",
+        "ours:",
+    ]
+    for i in range(ours):
+        x = -half_x + 0.5 + (i % 6) * (half_x - 1.0) / 6
+        y = -half_y + 0.5 + (i // 6) * (2 * half_y - 1.0) / 4
+        skill = SKILLS[i % len(SKILLS)]
+        args = " args: {target: [1.5, 0.0]}," if skill == "dribble_point" else ""
+        lines.append(f"  - {{id: {i}, position: [{x:.2f}, {y:.2f}], heading_deg: 0,{args} skill: {skill}}}")
+    if theirs:
+        lines.append("theirs:")
+        for i in range(theirs):
+            x = half_x - 0.5 - (i % 6) * (half_x - 1.0) / 6
+            y = half_y - 0.5 - (i // 6) * (2 * half_y - 1.0) / 4
+            behaviour = "goalie" if i == 0 else "chase_ball"
+            lines.append(f"  - {{id: {i}, position: [{x:.2f}, {y:.2f}], heading_deg: 180, behaviour: {behaviour}}}")
+    lines += ["validations:", "  - {eventually: ball_speed_below, speed_mps: -1.0}"]
+    return "\n".join(lines) + "\n"
+
+
+def measure(ws: Workspace, ours: int, theirs: int, division: str, seconds: float) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / f"bench_{ours}_{theirs}.yaml"
+        path.write_text(play_text(ours, theirs, division))
+        play = load_play(path, skill_names=set(ws.skills().classes))
+    session = Session(ws, play, seed=1)
+    frames_per_reset = int(20 * 60)
+    for _ in range(60):  # warm up
+        session.step()
+    frames = 0
+    started = time.perf_counter()
+    while time.perf_counter() - started < seconds:
+        session.reset(1 + frames // frames_per_reset)
+        for _ in range(frames_per_reset):
+            session.step()
+        frames += frames_per_reset
+    elapsed = time.perf_counter() - started
+    sim_s = frames * session.frame_dt_s
+    return {
+        "robots": ours + theirs,
+        "skill_robots": ours,
+        "division": division,
+        "frames_per_s": round(frames / elapsed),
+        "real_time_factor": round(sim_s / elapsed, 1),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=10.0, help="wall time per case")
+    parser.add_argument("--json", action="store_true", help="JSON lines only")
+    args = parser.parse_args()
+    ws = Workspace(REPO)
+    cases = [
+        ("one-skill play (1 robot + 1 opponent)", 1, 1, "B", 200),
+        ("6 v 6 Division B, 12 running skills", 12, 0, "B", 50),
+        ("11 v 11 Division A, 22 running skills", 22, 0, "A", 25),
+    ]
+    rows = []
+    for label, ours, theirs, division, target in cases:
+        result = measure(ws, ours, theirs, division, args.seconds) | {"case": label, "target_rtf": target}
+        rows.append(result)
+        print(json.dumps(result), flush=True)
+    scaling = []
+    for n in (1, 2, 4, 8, 12, 22):
+        result = measure(ws, n, 0, "A" if n > 12 else "B", args.seconds / 2) | {"case": f"scaling {n} robots"}
+        scaling.append(result)
+        print(json.dumps(result), flush=True)
+    if args.json:
+        return
+    print(f"\nmachine: {platform.machine()}, Python {platform.python_version()}, one process")
+    print("| case | robots | real-time factor | target |")
+    print("|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['case']} | {r['robots']} | {r['real_time_factor']}x | {r['target_rtf']}x |")
+    print("\n| robots | division | real-time factor | RTF x robots |")
+    print("|---|---|---|---|")
+    for r in scaling:
+        print(f"| {r['robots']} | {r['division']} | {r['real_time_factor']}x | {r['real_time_factor'] * r['robots']:.0f} |")
+
+
+if __name__ == "__main__":
+    main()
