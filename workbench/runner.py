@@ -177,8 +177,14 @@ class Session:
                 except (TypeError, ValueError) as exc:
                     problems.append(Problem(str(self.play.file), str(exc), key=f"ours[{i}].args"))
                 self.assignments[r.robot_id] = Assignment(r.robot_id, skill)
+        # Only the assigned skills must load; a bad file of another skill is reported, and that
+        # skill raises (and is stopped) if something runs it.
+        assigned = {str(self.params.path(a.skill.get_name())) for a in self.assignments.values()}
+        blocking = [p for p in problems if p.file in assigned or p.file == str(self.play.file)]
+        if blocking:
+            raise ParamsError(blocking)
         if problems:
-            raise ParamsError(problems)
+            self._report(Event(EventKind.PARAMS_ERROR, "\n".join(map(str, problems)), 0.0))
         self.opponents: dict[int, Opponent] = {
             r.robot_id: Opponent(r, system, target=setup.targets.get(r.robot_id)) for r, *_ in setup.theirs
         }
@@ -192,7 +198,6 @@ class Session:
         self.reason = ""
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
         self._commands: dict[RobotKey, RobotCommand] = {}
-        self.ran_last_frame: dict[int, tuple[str, ...]] = {}
 
     # ----- driving -------------------------------------------------------------------------
 
@@ -251,10 +256,6 @@ class Session:
                 commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
         sim.step(commands)
         self._snapshot()
-        # For the live panel: which skills ran this frame (reset_skills clears has_been_run).
-        self.ran_last_frame = {
-            rid: tuple(s.get_name() for s in ss.ran_this_frame()) for rid, ss in self.skill_sets.items()
-        }
         for skill_set in self.skill_sets.values():
             skill_set.reset_skills()
         self.frame_number += 1
@@ -299,6 +300,11 @@ class Session:
         self._snapshot()
 
     # ----- reading -------------------------------------------------------------------------
+
+    @property
+    def ran_last_frame(self) -> dict[int, tuple[str, ...]]:
+        """Which skills each robot ran in the last frame (reset_skills clears has_been_run)."""
+        return {rid: ss.last_ran for rid, ss in self.skill_sets.items()}
 
     def assigned_skill(self, robot_id: int) -> Skill | None:
         a = self.assignments.get(robot_id)

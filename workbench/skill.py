@@ -193,6 +193,9 @@ class Skill:
             )
             return False
         self.has_been_run = True
+        self.skill_set.ran.append(self)
+        if self.params is None and self.Params is not None:
+            raise RuntimeError(f"{self.get_name()} has no valid params: fix params/{self.get_name()}.yaml")
         if not self.initialized:
             self.timer.reset()
             self.last_evaluation = None

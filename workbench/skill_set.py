@@ -71,6 +71,8 @@ class SkillSet:
         self.debug = DebugDraw()
         self.strategy = strategy
         self.skills: dict[str, Skill] = {}
+        self.ran: list[Skill] = []  # run() appends; reset_skills() moves it to last_ran
+        self.last_ran: tuple[str, ...] = ()
         for name, cls in skill_classes.items():
             self.skills[name] = cls(
                 robot_id=robot_id,
@@ -89,7 +91,8 @@ class SkillSet:
             raise KeyError(f"no skill {name!r}; skills: {', '.join(self.skills)}") from None
 
     def ran_this_frame(self) -> list[Skill]:
-        return [s for s in self.skills.values() if s.has_been_run]
+        """The skills run this frame so far, in the order they ran."""
+        return self.ran
 
     def evaluate_skills(self) -> list[Skill]:
         """Call ``evaluate`` on every skill that ran this frame; keep result and frustration.
@@ -131,8 +134,10 @@ class SkillSet:
 
     def reset_skills(self) -> None:
         """Let every skill run again next frame."""
-        for skill in self.skills.values():
+        for skill in self.ran:
             skill.has_been_run = False
+        self.last_ran = tuple(s.get_name() for s in self.ran)
+        self.ran = []
 
     def _failed(self, skill: Skill, hook: str) -> Skill:
         skill.last_error = traceback.format_exc()
