@@ -124,6 +124,7 @@ class Session:
         self.params = ParamSource(workspace.params_dir, merged)
         self.events: deque[Event] = deque(maxlen=500)
         self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
+        self._frame_listeners: list[Callable[[Session], None]] = []
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
         self.seed = seed
         self.reset(seed)
@@ -260,6 +261,8 @@ class Session:
             skill_set.reset_skills()
         self.frame_number += 1
         self._judge()
+        for listener in self._frame_listeners:
+            listener(self)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
         """Step until the play has an outcome (the headless runner)."""
@@ -333,7 +336,13 @@ class Session:
             listener(event)
 
     def add_listener(self, listener: Callable[[Event], None]) -> None:
+        """Call ``listener`` with every Event the session reports."""
         self._listeners.append(listener)
+
+    def add_frame_listener(self, listener: Callable[[Session], None]) -> None:
+        """Call ``listener(session)`` at the end of every frame (after validations): a recorder's
+        hook. It runs on the stepping thread and must be quick."""
+        self._frame_listeners.append(listener)
 
     def _stop(self, robot_id: int, skill: Skill, hook: str | None) -> None:
         """Stop a robot whose skill raised: it holds still; the rest of the loop goes on."""
