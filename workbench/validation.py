@@ -141,6 +141,96 @@ KINDS: dict[str, ValidationKind] = {
 }
 
 
+
+# ----- defense kinds (shot_block, dive, cut_goal, simple_screen, mark) ------------------------
+
+
+def _opponent_kicked(s: Session, a: dict[str, Any]) -> bool:
+    return any(o.kicked for o in s.opponents.values())
+
+
+def _ball_cleared(s: Session, a: dict[str, Any]) -> bool:
+    b, f = s.sim.ball(), s.system.field
+    gx = -f.half_length_m if a["goal"] == "ours" else f.half_length_m
+    away = (b.x - gx) * b.vx + b.y * b.vy > 0.0
+    return math.hypot(b.vx, b.vy) < a["speed_mps"] or away
+
+
+def _ball_away_from_opponent(s: Session, a: dict[str, Any]) -> bool:
+    key = (Team.THEIRS, int(a["opponent"]))
+    if key not in s.sim.robot_keys():
+        return True
+    r, b = s.sim.robot(key), s.sim.ball()
+    return math.hypot(r.x - b.x, r.y - b.y) > a["distance_m"]
+
+
+def _robot_in_our_defense_area(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    return s.system.field.in_defense_area(r.x, r.y, ours=True, margin_m=a["margin_m"])
+
+
+KINDS["opponent_kicked"] = ValidationKind("an opponent has kicked the ball (a shot or a pass)", _opponent_kicked, {})
+KINDS["ball_cleared"] = ValidationKind(
+    "the ball slower than speed_mps, or moving away from a goal", _ball_cleared, {"goal": "goal"}, {"speed_mps": 0.3}
+)
+KINDS["ball_away_from_opponent"] = ValidationKind(
+    "the ball farther than distance_m from their robot with id opponent",
+    _ball_away_from_opponent,
+    {"opponent": "float", "distance_m": "float"},
+)
+KINDS["robot_in_our_defense_area"] = ValidationKind(
+    "our robot's centre inside our defense area, grown by margin_m",
+    _robot_in_our_defense_area,
+    {"robot": "robot"},
+    {"margin_m": 0.0},
+)
+
+# ----- ball handling kinds (rotate_around_ball) ------------------------------------------------
+
+
+def _robot_away_from_ball(s: Session, a: dict[str, Any]) -> bool:
+    r, b = _robot(s, a), s.sim.ball()
+    return math.hypot(r.x - b.x, r.y - b.y) >= a["distance_m"]
+
+
+KINDS["robot_away_from_ball"] = ValidationKind(
+    "our robot's centre at least distance_m from the ball (it never touches it)",
+    _robot_away_from_ball,
+    {"robot": "robot", "distance_m": "float"},
+)
+
+# ----- chip kicks (chip_kick) -------------------------------------------------------------------
+
+
+def _ball_clear_of_opponents(s: Session, a: dict[str, Any]) -> bool:
+    b, rc = s.sim.ball(), s.system.robot
+    if b.z > rc.height_m:
+        return True  # above every robot
+    reach = rc.radius_m + s.system.ball.radius_m + a["margin_m"]
+    return all(
+        math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is Team.THEIRS
+    )
+
+
+def _ball_low_near_point(s: Session, a: dict[str, Any]) -> bool:
+    b = s.sim.ball()
+    return b.z <= a["height_m"] and math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
+
+
+KINDS["ball_clear_of_opponents"] = ValidationKind(
+    "the ball touches no opponent: farther than a robot radius (+ margin_m) from each, or above robot height",
+    _ball_clear_of_opponents,
+    {},
+    {"margin_m": 0.005},
+)
+KINDS["ball_low_near_point"] = ValidationKind(
+    "the ball within distance_m of point and no higher than height_m (come down there, not flying over)",
+    _ball_low_near_point,
+    {"point": "point", "distance_m": "float"},
+    {"height_m": 0.05},
+)
+
+
 @dataclass(frozen=True, slots=True)
 class Validation:
     """One line of a play's ``validations:``."""

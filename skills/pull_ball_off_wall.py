@@ -1,0 +1,356 @@
+"""Pull ball off wall: recover a ball lying against a field wall and bring it back into play.
+
+After the 2002 system's PullBallOffWall. The robot cannot get between the ball and the wall, so
+it comes at the ball slantwise, along the wall: from our side on a touch-line wall (so that it
+ends up facing upfield), from the corner side on an end wall (so that it ends up facing the
+middle). It lines up at a stand-off spot, creeps in with the dribbler on, and once it has held
+the ball a moment it backs off the wall with it, turning to face the way it came along the wall
+and into the field. A ball in a corner is the corner skill's: this one hands over to
+``pull_ball_off_corner``, as the 2002 skill did.
+
+If the robot bumps the ball away instead of catching it, it comes in squarer to the wall and
+slower next time; if it loses the ball while pulling, it pulls slower. If an opponent stands on
+the preferred side, it comes from the other one.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+from workbench.api import Skill, param
+
+
+@dataclass(frozen=True)
+class PullBallOffWallParams:
+    wall_threshold_m: float = param(doc="the ball centre this close to a wall is on it", min=0.05, max=0.6, step=0.01)
+    ball_speed_threshold_mps: float = param(
+        doc="the skill is for a ball slower than this", min=0.05, max=2.0, step=0.05
+    )
+    approach_angle_deg: float = param(
+        doc="approach heading, from square on to the wall toward along it", min=0.0, max=42.0, step=1.0
+    )
+    min_approach_angle_deg: float = param(
+        doc="adaptation never squares the approach below this", min=0.0, max=42.0, step=1.0
+    )
+    angle_step_deg: float = param(
+        doc="approach angle taken off after bumping the ball away", min=0.0, max=20.0, step=1.0
+    )
+    stand_off_m: float = param(
+        doc="lines up this far from the ball (robot centre) before creeping in", min=0.15, max=0.8, step=0.01
+    )
+    line_up_tolerance_m: float = param(doc="at the stand-off spot within this", min=0.01, max=0.2, step=0.005)
+    line_up_tolerance_deg: float = param(
+        doc="facing the ball within this before creeping in", min=1.0, max=30.0, step=1.0
+    )
+    creep_speed_mps: float = param(
+        doc="speed of the last part of the approach, dribbler on", min=0.05, max=1.5, step=0.05
+    )
+    min_creep_speed_mps: float = param(doc="adaptation never slows the creep below this", min=0.05, max=1.5, step=0.05)
+    hold_before_pull_s: float = param(doc="holds the ball this long before pulling", min=0.0, max=1.0, step=0.02)
+    pull_distance_m: float = param(
+        doc="pulls until the ball centre is this far from the wall", min=0.1, max=1.0, step=0.01
+    )
+    pull_overshoot_m: float = param(
+        doc="aims the pull this much further out, to finish cleanly", min=0.0, max=0.5, step=0.01
+    )
+    pull_speed_mps: float = param(doc="top speed while pulling the ball off", min=0.1, max=2.0, step=0.05)
+    min_pull_speed_mps: float = param(doc="adaptation never slows the pull below this", min=0.05, max=2.0, step=0.05)
+    pull_turn_deg: float = param(
+        doc="ends the pull facing this far from along the wall into the field", min=0.0, max=90.0, step=1.0
+    )
+    slow_down_frac: float = param(
+        doc="creep or pull speed is multiplied by this after a bump or a loss", min=0.3, max=1.0, step=0.05
+    )
+    bump_distance_m: float = param(
+        doc="the ball pushed this far from where it lay is a bump", min=0.02, max=0.5, step=0.01
+    )
+    lost_ball_s: float = param(
+        doc="the ball out of the mouth this long while pulling is lost", min=0.02, max=1.0, step=0.01
+    )
+    patience_s: float = param(
+        doc="frustrated after this long without getting 5 cm closer to done", min=0.5, max=20.0, step=0.1
+    )
+
+
+class State(enum.Enum):
+    GO_BEHIND = "go to stand-off"
+    CREEP = "creep in"
+    HOLD = "hold"
+    PULL = "pull"
+    DONE = "done"
+    CORNER = "corner"  # handed over to pull_ball_off_corner
+
+
+@dataclass(frozen=True, slots=True)
+class Wall:
+    """The wall nearest the ball: inward normal (nx, ny), tangent (tx, ty), and the ball's gap to it."""
+
+    nx: float
+    ny: float
+    tx: float
+    ty: float
+    gap_m: float  # ball centre to the wall plane
+    side: bool  # a touch-line (side) wall rather than an end wall
+
+
+def nearest_wall(x: float, y: float, wall_x: float, wall_y: float) -> Wall:
+    """The wall nearest (x, y); the tangent points toward +x on side walls, toward y = 0 on end walls."""
+    gaps = [
+        (wall_y - y, 0.0, -1.0, True),
+        (y + wall_y, 0.0, 1.0, True),
+        (wall_x - x, -1.0, 0.0, False),
+        (x + wall_x, 1.0, 0.0, False),
+    ]
+    gap, nx, ny, side = min(gaps)
+    if side:
+        tx, ty = 1.0, 0.0
+    else:
+        tx, ty = 0.0, -1.0 if y > 0 else 1.0
+    return Wall(nx, ny, tx, ty, gap, side)
+
+
+class PullBallOffWall(Skill):
+    """Come at a ball on the wall slantwise, take it on the dribbler, back it off the wall."""
+
+    Params = PullBallOffWallParams
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.state = State.GO_BEHIND
+        # Adapted values; None = the param's.
+        self.approach_angle_deg: float | None = None
+        self.creep_speed_mps: float | None = None
+        self.pull_speed_mps: float | None = None
+        self.bumps = 0
+        self.losses = 0
+        self.from_side = 1.0  # +1: along the wall tangent's way; -1: the other way
+        self.gap_m = 0.0
+
+    def angle_deg(self) -> float:
+        return self.params.approach_angle_deg if self.approach_angle_deg is None else self.approach_angle_deg
+
+    def creep_speed(self) -> float:
+        return self.params.creep_speed_mps if self.creep_speed_mps is None else self.creep_speed_mps
+
+    def pull_speed(self) -> float:
+        return self.params.pull_speed_mps if self.pull_speed_mps is None else self.pull_speed_mps
+
+    def wall(self) -> Wall:
+        f, ball = self.system.field, self.frame.ball
+        return nearest_wall(ball.x, ball.y, f.wall_x_m, f.wall_y_m)
+
+    def is_valid(self) -> bool:
+        """A slow ball on a wall, outside our defense area (never pull the ball about there)."""
+        ball, f = self.frame.ball, self.system.field
+        if f.in_defense_area(ball.x, ball.y, ours=True, margin_m=0.1):
+            return False
+        if self.skill_set.get_skill("pull_ball_off_corner").is_valid():
+            return True
+        if ball.speed > self.params.ball_speed_threshold_mps and not self.has_ball(0.03):
+            return False
+        return self.wall().gap_m < self.params.wall_threshold_m or self.state in (State.PULL, State.DONE)
+
+    def initialize(self) -> None:
+        self.state = State.GO_BEHIND
+        self.held_since_s: float | None = None
+        self.out_of_mouth_since_s: float | None = None
+        self.ball_at_start: tuple[float, float, float, float, float] | None = None
+        self.pull_wall: Wall | None = None
+        self.pull_from: tuple[float, float] = (0.0, 0.0)
+        self.bumped = self.lost = False
+        self.best_m, self.best_at_s = math.inf, 0.0
+        self.side_chosen = False
+
+    def _approach_heading(self, wall: Wall, side: float) -> float:
+        """Heading into the wall, turned approach_angle_deg toward along it (from ``side``)."""
+        a = math.radians(self.angle_deg())
+        hx = -wall.nx * math.cos(a) + side * wall.tx * math.sin(a)
+        hy = -wall.ny * math.cos(a) + side * wall.ty * math.sin(a)
+        return math.atan2(hy, hx)
+
+    def _side_blocked(self, wall: Wall, side: float) -> bool:
+        """Would the stand-off spot on this side be outside the walls or next to another robot?"""
+        ball, f, rob = self.frame.ball, self.system.field, self.system.robot
+        h = self._approach_heading(wall, side)
+        sx, sy = ball.x - math.cos(h) * self.params.stand_off_m, ball.y - math.sin(h) * self.params.stand_off_m
+        if abs(sx) > f.wall_x_m - rob.radius_m or abs(sy) > f.wall_y_m - rob.radius_m:
+            return True
+        others = [*self.frame.theirs.values(), *(r for r in self.frame.ours.values() if r.robot_id != self.robot_id)]
+        return any(math.hypot(r.x - sx, r.y - sy) < 2 * rob.radius_m + 0.1 for r in others)
+
+    def execute(self) -> None:
+        p, me, ball = self.params, self.me, self.frame.ball
+        now = self.frame.time_s
+        corner = self.skill_set.get_skill("pull_ball_off_corner")
+        if self.state is not State.PULL and self.state is not State.DONE and corner.is_valid():
+            self.state = State.CORNER
+            corner.run()
+            return
+        if self.state is State.CORNER:
+            corner.uninitialize()
+            self.state = State.GO_BEHIND
+        wall = self.wall()
+        self.gap_m = wall.gap_m
+        cmd = self.command
+        rob = self.system.robot
+        contact = rob.front_distance_m + self.system.ball.radius_m
+        in_mouth = self.has_ball(0.03)
+        self.bumped = self.lost = False
+        if in_mouth:
+            self.out_of_mouth_since_s = None
+        elif self.out_of_mouth_since_s is None:
+            self.out_of_mouth_since_s = now
+
+        if self.state in (State.GO_BEHIND, State.CREEP, State.HOLD):
+            if not self.side_chosen:
+                # Our side on a touch-line wall (ending up facing upfield); the corner side on an
+                # end wall (ending up facing the middle); the other side if that one is taken.
+                self.from_side = 1.0
+                if self._side_blocked(wall, 1.0) and not self._side_blocked(wall, -1.0):
+                    self.from_side = -1.0
+                self.side_chosen = True
+            h = self._approach_heading(wall, self.from_side)
+            ux, uy = math.cos(h), math.sin(h)
+            if self.state is State.GO_BEHIND:
+                self.ball_at_start = None
+                sx, sy = ball.x - ux * p.stand_off_m, ball.y - uy * p.stand_off_m
+                heading_err = abs(math.remainder(h - me.heading, math.tau))
+                if math.hypot(me.x - sx, me.y - sy) < p.line_up_tolerance_m and heading_err < math.radians(
+                    p.line_up_tolerance_deg
+                ):
+                    self.state = State.CREEP
+                    self.ball_at_start = (ball.x, ball.y, ball.vx, ball.vy, now)
+                else:
+                    gx, gy = self._around_ball(sx, sy, wall)
+                    cmd.set_pose(gx, gy, h)
+                    cmd.dribble = False
+                    cmd.max_speed_mps = 0.0 if math.hypot(me.x - ball.x, me.y - ball.y) > 0.6 else 1.0
+                    self.debug.point(sx, sy, "orange")
+            if self.state is State.CREEP:
+                # Where the ball would be had we not touched it (it may be rolling along the wall).
+                bx0, by0, vx0, vy0, t0 = self.ball_at_start or (ball.x, ball.y, 0.0, 0.0, now)
+                ex, ey = self._rolled(bx0, by0, vx0, vy0, now - t0)
+                if math.hypot(ball.x - ex, ball.y - ey) > p.bump_distance_m and not in_mouth:
+                    # Knocked it away instead of catching it.
+                    self.bumped = True
+                    self.state = State.GO_BEHIND
+                    self.side_chosen = False
+                    return
+                cmd.set_pose(ball.x - ux * contact, ball.y - uy * contact, h)
+                cmd.dribble = True
+                cmd.max_speed_mps = self.creep_speed()
+                if in_mouth:
+                    self.state = State.HOLD
+                    self.held_since_s = now
+            if self.state is State.HOLD:
+                cmd.dribble = True
+                cmd.set_pose(ball.x - ux * contact, ball.y - uy * contact, h)
+                cmd.max_speed_mps = self.creep_speed()
+                if not in_mouth and now - self.out_of_mouth_since_s >= p.lost_ball_s:
+                    self.state = State.CREEP
+                elif self.held_since_s is not None and now - self.held_since_s >= p.hold_before_pull_s:
+                    self.state = State.PULL
+                    self.pull_wall = wall
+                    self.pull_from = (ball.x, ball.y)
+
+        if self.state in (State.PULL, State.DONE):
+            if not in_mouth and now - self.out_of_mouth_since_s >= p.lost_ball_s:
+                self.lost = True
+                self.state = State.GO_BEHIND
+                self.side_chosen = False
+                return
+            w = self.pull_wall or wall
+            # Where the ball goes: straight out from where it lay, to pull_distance_m (and a bit) from the wall.
+            side = self.from_side
+            bx0, by0 = self.pull_from
+            out_m = p.pull_distance_m + p.pull_overshoot_m - w.gap_m
+            px, py = bx0 + w.nx * out_m, by0 + w.ny * out_m
+            turn = math.radians(p.pull_turn_deg)
+            fx = side * w.tx * math.cos(turn) + w.nx * math.sin(turn)
+            fy = side * w.ty * math.cos(turn) + w.ny * math.sin(turn)
+            final_h = math.atan2(fy, fx)
+            if self.is_finished():
+                self.state = State.DONE
+                cmd.set_pose(me.x, me.y, me.heading)
+                cmd.max_speed_mps = 0.0
+            else:
+                self.state = State.PULL
+                # Turn no faster than the ball can follow: aim at most 20 degrees past the heading.
+                err = math.remainder(final_h - me.heading, math.tau)
+                h = me.heading + max(-math.radians(20), min(math.radians(20), err))
+                cmd.set_pose(px - math.cos(h) * contact, py - math.sin(h) * contact, h)
+                cmd.max_speed_mps = self.pull_speed()
+            cmd.dribble = True
+            self.debug.point(px, py, "green")
+
+    def _rolled(self, x: float, y: float, vx: float, vy: float, t: float) -> tuple[float, float]:
+        """Where a ball at (x, y) rolling at (vx, vy) is t seconds later, slowing on the carpet."""
+        speed, decel = math.hypot(vx, vy), self.system.ball.rolling_deceleration_mps2
+        if speed < 1e-6:
+            return x, y
+        t = min(t, speed / decel) if decel > 0 else t
+        d = speed * t - 0.5 * decel * t * t
+        return x + vx / speed * d, y + vy / speed * d
+
+    def _around_ball(self, sx: float, sy: float, wall: Wall) -> tuple[float, float]:
+        """Go to (sx, sy), but round the field side of the ball if the straight way would hit it."""
+        me, ball, rob = self.me, self.frame.ball, self.system.robot
+        dx, dy = sx - me.x, sy - me.y
+        n2 = dx * dx + dy * dy
+        t = 0.0 if n2 == 0 else max(0.0, min(1.0, ((ball.x - me.x) * dx + (ball.y - me.y) * dy) / n2))
+        miss = math.hypot(me.x + dx * t - ball.x, me.y + dy * t - ball.y)
+        if miss < rob.radius_m + self.system.ball.radius_m + 0.08 and 0.0 < t < 1.0:
+            out = self.params.stand_off_m + 0.1
+            return ball.x + wall.nx * out, ball.y + wall.ny * out
+        return sx, sy
+
+    def evaluate(self) -> bool:
+        """Frustrated when the ball was bumped away or lost, or no progress for patience_s."""
+        if self.bumped or self.lost:
+            return False
+        if self.state in (State.DONE, State.CORNER):
+            return True
+        me, ball = self.me, self.frame.ball
+        # Progress: closer to the ball until we have it, then further from the wall.
+        remaining = math.hypot(me.x - ball.x, me.y - ball.y) + max(self.params.pull_distance_m - self.gap_m, 0.0)
+        t = self.timer.elapsed_s()
+        if remaining < self.best_m - 0.05:
+            self.best_m, self.best_at_s = remaining, t
+        return t - self.best_at_s < self.params.patience_s
+
+    def update(self) -> None:
+        if self.last_evaluation is not False:
+            return
+        p = self.params
+        if self.bumped:
+            # Glanced off it: come in squarer to the wall, and slower.
+            self.bumps += 1
+            self.approach_angle_deg = max(self.angle_deg() - p.angle_step_deg, p.min_approach_angle_deg)
+            self.creep_speed_mps = max(self.creep_speed() * p.slow_down_frac, p.min_creep_speed_mps)
+        elif self.lost:
+            # Lost it pulling: pull slower.
+            self.losses += 1
+            self.pull_speed_mps = max(self.pull_speed() * p.slow_down_frac, p.min_pull_speed_mps)
+        elif self.frustrated_for_s == 0.0:
+            # Stuck (blocked stand-off spot, a robot in the way): try the other side.
+            self.from_side = -self.from_side
+            self.side_chosen = True
+            self.state = State.GO_BEHIND
+            self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()
+
+    def is_finished(self, tolerance: float = 0.0) -> bool:
+        """The ball held in the mouth, its centre at least pull_distance_m - ``tolerance`` from the wall."""
+        return self.has_ball(0.03) and self.wall().gap_m >= self.params.pull_distance_m - tolerance
+
+    def exposed_values(self) -> dict[str, float | str | bool]:
+        return {
+            "wall_gap_m": self.gap_m,
+            "approach_angle_deg": self.angle_deg(),
+            "creep_speed_mps": self.creep_speed(),
+            "pull_speed_mps": self.pull_speed(),
+            "from_side": self.from_side,
+            "bumps": self.bumps,
+            "losses": self.losses,
+        }

@@ -1,0 +1,82 @@
+"""pull_ball_off_corner: losing the ball while pulling it out frustrates it; it switches technique."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from workbench.play import load_play
+from workbench.runner import Session
+from workbench.world import Team
+
+REPO = Path(__file__).resolve().parents[1]
+SKILLS = ("pull_ball_off_corner",)
+
+PLAY = """
+skill: pull_ball_off_corner
+timeout_s: 12
+ball:
+  position: [4.77, 3.27]
+ours:
+  - id: 0
+    position: [3.5, 2.0]
+    heading_deg: 45
+    skill: pull_ball_off_corner
+validations:
+  - eventually: skill_finished
+    robot: 0
+"""
+
+
+def session(workspace_factory) -> Session:
+    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
+    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files["plays/corner.yaml"] = PLAY
+    ws = workspace_factory(files)
+    return Session(ws, load_play(ws.play_file("corner")), seed=1)
+
+
+def step_until(s: Session, done, seconds: float) -> None:
+    for _ in range(int(seconds / s.frame_dt_s)):
+        s.step()
+        if done():
+            return
+    raise AssertionError("condition not reached in time")
+
+
+def test_a_lost_pull_switches_to_the_spin_technique_which_then_gets_it_out(workspace_factory) -> None:
+    s = session(workspace_factory)
+    skill = s.assigned_skill(0)
+    step_until(s, lambda: skill.state.value == "pull", 5.0)
+    assert skill.technique.value == "straight"
+    pull = skill.pull_speed()
+    step_until(s, lambda: min(skill.gap_x_m, skill.gap_y_m) > 0.15, 2.0)
+    # Halfway out, the ball is knocked off the dribbler, back into the corner.
+    s.move_ball(4.77, 3.27)
+    step_until(s, lambda: skill.last_evaluation is False, 0.5)
+    assert skill.losses == 1
+    assert skill.technique.value == "spin"
+    assert skill.pull_speed() < pull
+    # The spin technique is what runs now: it turns with the ball before backing out.
+    step_until(s, lambda: skill.state.value == "pull", 5.0)
+    h0 = skill.me.heading
+    for _ in range(20):
+        s.step()
+    assert abs(skill.me.heading - h0) > 0.4  # the straight pull keeps facing the corner until clear
+    step_until(s, lambda: skill.is_finished(), 6.0)
+    assert s.sim.possession() == (Team.OURS, 0)
+
+
+def test_no_progress_switches_technique(workspace_factory) -> None:
+    s = session(workspace_factory)
+    skill = s.assigned_skill(0)
+    step_until(s, lambda: skill.state.value == "pull", 5.0)
+    # Something holds the robot in the corner: no progress for patience_s.
+    r = s.sim.robot((Team.OURS, 0))
+    pinned = (r.x, r.y, r.heading)
+    for _ in range(int((skill.params.patience_s + 1.0) / s.frame_dt_s)):
+        s.move_robot((Team.OURS, 0), *pinned)
+        s.step()
+        if skill.last_evaluation is False:
+            break
+    assert skill.last_evaluation is False
+    assert skill.technique.value == "spin"
