@@ -78,28 +78,43 @@ class _Realism:
 
 
 class _Track:
-    """Alpha-beta tracker for one object's (x, y[, heading])."""
+    """Alpha-beta tracker for one object's (x, y[, heading]).
 
-    __slots__ = ("x", "y", "h", "vx", "vy", "w", "started")
+    A measurement far from the prediction (a kick, a collision, a robot moved by hand) is a
+    new motion, not noise: the tracker restarts from it, with the velocity of the last two
+    measurements, instead of taking seconds to catch up.
+    """
+
+    __slots__ = ("x", "y", "h", "vx", "vy", "w", "started", "last_x", "last_y", "since_s")
+
+    JUMP_M = 0.02  # 10 sigma of the position noise
 
     def __init__(self) -> None:
         self.x = self.y = self.h = self.vx = self.vy = self.w = 0.0
+        self.last_x = self.last_y = self.since_s = 0.0
         self.started = False
 
     def update(self, x: float | None, y: float, h: float, dt: float, a: float, b: float) -> None:
         if not self.started:
             if x is not None:
                 self.x, self.y, self.h, self.started = x, y, h, True
+                self.last_x, self.last_y, self.since_s = x, y, 0.0
             return
+        self.since_s += dt
         px, py, ph = self.x + self.vx * dt, self.y + self.vy * dt, self.h + self.w * dt
         if x is None:  # dropped: coast on the prediction
             self.x, self.y, self.h = px, py, ph
             return
         rx, ry, rh = x - px, y - py, wrap_angle(h - ph)
-        self.x, self.y, self.h = px + a * rx, py + a * ry, wrap_angle(ph + a * rh)
-        self.vx += b * rx / dt
-        self.vy += b * ry / dt
+        if rx * rx + ry * ry > self.JUMP_M * self.JUMP_M:
+            self.vx, self.vy = (x - self.last_x) / self.since_s, (y - self.last_y) / self.since_s
+            self.x, self.y, self.h = x, y, wrap_angle(ph + a * rh)
+        else:
+            self.x, self.y, self.h = px + a * rx, py + a * ry, wrap_angle(ph + a * rh)
+            self.vx += b * rx / dt
+            self.vy += b * ry / dt
         self.w += b * rh / dt
+        self.last_x, self.last_y, self.since_s = x, y, 0.0
 
 
 class VisionModule:
@@ -115,6 +130,13 @@ class VisionModule:
         self._tracks: dict[tuple[Team, int], _Track] = {}
         self._ball_track = _Track()
         self.current: VisionFrame = VisionFrame(0, 0.0, BallObservation(0, 0, 0, 0, 0, seen=False))
+
+    def forget(self) -> None:
+        """Drop the delayed frames and the trackers' estimates: the world jumped (a restored
+        recording), so the next frame is seen afresh instead of blending into the old one."""
+        self._pending.clear()
+        self._tracks.clear()
+        self._ball_track = _Track()
 
     def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
         """Build (and keep as ``current``) the frame for this instant of the true world."""
