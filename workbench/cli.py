@@ -14,9 +14,18 @@ from typing import Any, NoReturn
 
 import yaml
 
+from workbench.batch import (
+    Batch,
+    BatchError,
+    BatchSummary,
+    Progress,
+    TrialPool,
+    check_batch,
+    default_workers,
+)
 from workbench.params import ParamsError, param_specs
 from workbench.play import Play, load_play
-from workbench.runner import RunSummary, Session, TrialResult, run_trials
+from workbench.runner import Outcome, RunSummary, Session
 from workbench.vision import VisionPreset
 from workbench.workspace import Workspace, WorkspaceError
 
@@ -78,32 +87,55 @@ def parse_sets(ws: Workspace, items: list[str]) -> dict[str, dict[str, Any]]:
     return out
 
 
+def check_pool_args(args: argparse.Namespace) -> None:
+    """``--workers``/``--cluster``: fail before any work on a bad value."""
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, got {args.workers}")
+    if args.cluster is not None:
+        if args.workers is not None:
+            raise UsageError("give --workers or --cluster (not both): a cluster's workers are its own")
+        if not re.fullmatch(r"(tcp|tls)://[^\s/:]+:\d+", args.cluster):
+            raise UsageError(f"bad --cluster {args.cluster!r}: expected tcp://HOST:PORT (a Dask scheduler)")
+
+
+def open_pool(ws: Workspace, args: argparse.Namespace, *, trials: int) -> TrialPool:
+    """A pool for ``trials`` trials (no more processes than trials); UsageError if unusable."""
+    workers = None if args.cluster else min(args.workers or default_workers(), trials)
+    try:
+        return TrialPool(ws, workers=workers, cluster=args.cluster)
+    except BatchError as exc:
+        raise UsageError(str(exc)) from None
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     ws = open_workspace(args.workspace)
     if args.all == bool(args.play):
         raise UsageError("give a PLAY or --all (not both)")
     if args.trials < 1:
         raise UsageError(f"--trials must be at least 1, got {args.trials}")
+    check_pool_args(args)
     names = ws.play_names() if args.all else [args.play]
     plays = [load_named_play(ws, n) for n in names]
     overrides = parse_sets(ws, args.set or [])
     vision = VisionPreset(args.vision)
-    summaries: list[RunSummary] = []
     for play in plays:
-        def progress(r: TrialResult, play: Play = play) -> None:
-            if not args.json and sys.stderr.isatty():
-                print(f"\r{play.name}: trial seed {r.seed}: {r.outcome.value:8s}", end="", file=sys.stderr)
-
         try:
-            summary = run_trials(
-                ws, play, trials=args.trials, seed=args.seed, vision=vision, overrides=overrides, on_trial=progress
-            )
+            check_batch(ws, play, vision=vision, overrides=overrides)
         except ParamsError as exc:
             raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
-        if not args.json and sys.stderr.isatty():
-            print("\r\033[K", end="", file=sys.stderr)
-        summaries.append(summary)
-        if not args.json:
+    batches = [Batch.of(p.name, trials=args.trials, seed=args.seed, vision=vision, overrides=overrides) for p in plays]
+    label = "all plays" if args.all else plays[0].name
+    progress = Progress(args.trials * len(plays), label, enabled=False if args.json else None)
+    with open_pool(ws, args, trials=args.trials * len(plays)) as pool:
+        try:  # every play's trials at once: with --all the workers run different plays side by side
+            results = pool.run(
+                batches, on_record=lambda _i, r: progress.advance(succeeded=r.result.outcome is Outcome.SUCCESS)
+            )
+        finally:
+            progress.close()
+    summaries = [BatchSummary.of(p.name, args.seed, vision, r) for p, r in zip(plays, results, strict=True)]
+    if not args.json:
+        for summary in summaries:
             print(format_summary(summary))
     if args.json:
         data = [s.to_json() for s in summaries]
@@ -111,12 +143,170 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from workbench.sweep import (
+        SweepError,
+        check_ranges,
+        format_sweep,
+        parse_param_range,
+        run_sweep,
+        write_sweep_report,
+    )
+
+    ws = open_workspace(args.workspace)
+    if args.trials < 1:
+        raise UsageError(f"--trials must be at least 1, got {args.trials}")
+    check_pool_args(args)
+    play = load_named_play(ws, args.play)
+    base = parse_sets(ws, args.set or [])
+    vision = VisionPreset(args.vision)
+    try:
+        ranges = [parse_param_range(ws, item) for item in args.param or []]
+        cells = check_ranges(ranges, base)
+        check_batch(ws, play, vision=vision, overrides=base)
+    except SweepError as exc:
+        raise UsageError(str(exc)) from None
+    except ParamsError as exc:
+        raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
+    with open_pool(ws, args, trials=(cells + 1) * args.trials) as pool:
+        progress = Progress((cells + 1) * args.trials, f"sweep {play.name}", enabled=False if args.json else None)
+        try:
+            result = run_sweep(
+                ws,
+                play,
+                ranges,
+                trials=args.trials,
+                seed=args.seed,
+                vision=vision,
+                base=base,
+                pool=pool,
+                on_record=lambda _r: progress.advance(),
+            )
+        except SweepError as exc:
+            raise UsageError(str(exc)) from None
+        finally:
+            progress.close()
+    if args.report:
+        write_sweep_report(result, Path(args.report))
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+    else:
+        print(format_sweep(result))
+        if args.report:
+            print(f"report: {args.report}")
+    return 0
+
+
+def cmd_tune(args: argparse.Namespace) -> int:
+    from workbench.tune import (
+        Candidate,
+        Sampler,
+        TuneError,
+        Tuner,
+        TuneResult,
+        apply_values,
+        format_candidate,
+        parse_tuned_params,
+        play_overrides,
+        write_tune_report,
+    )
+
+    ws = open_workspace(args.workspace)
+    check_pool_args(args)
+    play = load_named_play(ws, args.play)
+    base = parse_sets(ws, args.set or [])
+    vision = VisionPreset(args.vision)
+    try:
+        params = parse_tuned_params(ws, args.params or [])
+        tuner = Tuner(
+            ws,
+            play,
+            params,
+            budget=args.budget,
+            trials=args.trials,
+            seed=args.seed,
+            vision=vision,
+            sampler=Sampler(args.sampler),
+            storage=args.storage,
+            study_name=args.study,
+            base=base,
+        )
+    except TuneError as exc:
+        raise UsageError(str(exc)) from None
+    except ParamsError as exc:
+        raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
+    names = {p.key: p.spec.name for p in params}
+    report = Path(args.report or f"tune-{play.name}.html")
+    talk = not args.json
+    progress = Progress((args.budget + 1) * args.trials, f"tune {play.name}", enabled=False if args.json else None)
+
+    def on_candidate(c: Candidate, result: TuneResult) -> None:
+        if talk:
+            progress.clear()
+            label = "current values" if c.current else f"[{len(result.candidates)}/{args.budget}]"
+            tail = "" if c.current else f"   (best so far {100 * result.best.stats['success_rate']:.0f}%)"
+            print(format_candidate(c, names, label=label) + tail, flush=True)
+
+    with open_pool(ws, args, trials=args.trials) as pool:
+        if talk:
+            print(
+                f"tune {play.name}: {', '.join(p.key for p in params)}; budget {args.budget} candidates x "
+                f"{args.trials} trials, {args.sampler} sampler, {pool.description}; study {tuner.study_name!r}",
+                flush=True,
+            )
+        try:
+            result = tuner.run(pool, on_candidate=on_candidate, on_record=lambda _r: progress.advance())
+        finally:
+            progress.close()
+    best, current = result.best, result.current
+    for note in result.notes:
+        print(f"note: {note}", file=sys.stderr)
+    if not current.stats:  # interrupted before even the current values were scored
+        print("workbench: interrupted before any candidate finished", file=sys.stderr)
+        return 130
+    write_tune_report(result, report)
+    applied: list[Path] = []
+    if args.apply and result.improved and not result.interrupted:
+        try:
+            applied = apply_values(ws, best.values)
+        except TuneError as exc:
+            raise UsageError(str(exc)) from None
+    if args.json:
+        print(json.dumps({**result.to_json(), "report": str(report), "applied": [str(p) for p in applied]}, indent=2))
+    else:
+        print(format_candidate(best, names, label="best (the current values)" if best.current else "best"))
+        print(format_candidate(current, names, label="current values"))
+        print(f"reproduce: {result.reproduce(best)}")
+        print(f"report: {report}")
+        if args.apply and applied:
+            print(f"applied to {', '.join(str(p) for p in applied)}")
+            overridden = play_overrides(play, params)
+            if overridden:
+                sets = ", ".join(overridden)
+                print(f"note: plays/{play.name}.yaml sets {sets} itself, so this play keeps its own values")
+        elif args.apply and not result.interrupted:
+            print("nothing applied: no candidate beat the current values")
+        elif result.improved and not result.interrupted:
+            print("--apply writes the best values into the params files")
+    if result.interrupted:
+        kept = (
+            f"the {len(result.candidates)} finished candidates are kept in {args.storage}: "
+            "run the same command to resume"
+            if args.storage
+            else "nothing was kept (no --storage)"
+        )
+        print(f"workbench: interrupted; {kept}", file=sys.stderr)
+        return 130
+    return 0
+
+
 def format_summary(s: RunSummary) -> str:
     d = s.to_json()
     median = f"{d['median_time_s']:.2f} s" if d["median_time_s"] is not None else "-"
     outcomes = ", ".join(f"{k} {v}" for k, v in d["outcomes"].items() if v)
+    ci = f" [95% CI {100 * d['success_ci'][0]:.0f}-{100 * d['success_ci'][1]:.0f}%]" if "success_ci" in d else ""
     lines = [
-        f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%), "
+        f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%){ci}, "
         f"median time {median}, {s.vision} vision, seed {s.seed} ({outcomes})"
     ]
     for r in s.results:
@@ -222,6 +412,10 @@ def build_parser() -> argparse.ArgumentParser:
     def common(p: argparse.ArgumentParser) -> None:
         p.add_argument("--workspace", metavar="DIR", help="folder with skills/, params/, plays/ (default: here)")
 
+    def pool_options(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--workers", type=int, metavar="W", help="local worker processes (default: all cores)")
+        p.add_argument("--cluster", metavar="tcp://HOST:PORT", help="run the trials on this Dask scheduler's workers")
+
     p = sub.add_parser("serve", help="start the browser workbench (the default command)")
     common(p)
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: the page writes files)")
@@ -240,7 +434,39 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="override a param (repeatable)")
     p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
+    pool_options(p)
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("sweep", help="run a play over a grid of param values; name the best cell")
+    common(p)
+    p.add_argument("play", help="the play to run")
+    p.add_argument("--param", action="append", metavar="SKILL.PARAM=LO:HI:STEPS", help="a swept param (repeatable)")
+    p.add_argument("--trials", type=int, default=10, help="trials per cell, on the same seeds in every cell")
+    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i")
+    p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="fix a param in every cell")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--report", metavar="FILE.html", help="write an HTML report with plots and the table")
+    pool_options(p)
+    p.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser("tune", help="search params' declared bounds for the best success rate (Optuna)")
+    common(p)
+    p.add_argument("play", help="the play to run")
+    p.add_argument("--params", action="append", metavar="SKILL.PARAM[,SKILL.PARAM...]", help="the params to tune")
+    p.add_argument("--budget", type=int, default=20, help="candidates to score (the study's total, when resumed)")
+    p.add_argument("--trials", type=int, default=10, help="trials per candidate, on the same seeds for every one")
+    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i; also seeds the sampler")
+    p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="fix a param for every candidate")
+    p.add_argument("--sampler", choices=["tpe", "cmaes"], default="tpe", help="Optuna sampler (default: tpe)")
+    p.add_argument("--storage", metavar="URL", help="keep the study in a database, e.g. sqlite:///tune.db (resumes)")
+    p.add_argument("--study", metavar="NAME", help="study name in --storage (default: from the play and settings)")
+    p.add_argument("--apply", action="store_true", help="write the best values into the params files")
+    p.add_argument("--report", metavar="FILE.html", help="HTML report (default: tune-PLAY.html here)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    pool_options(p)
+    p.set_defaults(func=cmd_tune)
 
     p = sub.add_parser("check", help="load every skill, params file and play; report every problem")
     common(p)
