@@ -1,0 +1,29 @@
+# Skill play: dive. An opponent shoots hard (6 m/s) from 3-4.5 m at a random point of our
+# goal; the goalie waits near the middle of the goal mouth and must dive into the shot.
+description: dive into a hard shot at a random point of our goal
+skill: dive
+timeout_s: 5
+ball:
+  position: [[-1.5, 0.0], [-1.5, 1.5]]
+ours:
+  - id: 0
+    position: [[-4.3, -4.2], [-0.15, 0.15]]
+    heading_deg: 0
+    skill: dive
+theirs:
+  - id: 0
+    position: [[0.3, 0.8], [-0.5, 0.5]]
+    behaviour: kick_to
+    target: [-4.5, [-0.4, 0.4]]
+    kick_speed_mps: 6.0
+    speed_mps: 2.0
+    wait_s: 0.3
+validations:
+  - always: ball_not_in_goal
+    goal: ours
+  - always: robot_in_our_defense_area
+    robot: 0
+  - eventually: opponent_kicked
+  - eventually: ball_cleared
+    goal: ours
+    hold_s: 0.1
