@@ -168,6 +168,8 @@ class VisionModule:
         noise = rng.normal(size=3 * n + 2)
         drops = rng.random(n + 1) < cfg.drop_probability
         bt = self._ball_track
+        if not bt.started:  # an object is always detected in the first frame it is seen
+            drops[n] = False
         if drops[n]:
             bt.update(None, 0.0, 0.0, dt, cfg.alpha, cfg.beta)
         else:
@@ -188,6 +190,8 @@ class VisionModule:
             track = self._tracks.get((r.team, r.robot_id))
             if track is None:
                 track = self._tracks[(r.team, r.robot_id)] = _Track()
+            if not track.started:
+                drops[i] = False
             if drops[i]:
                 track.update(None, 0.0, 0.0, dt, cfg.alpha, cfg.beta)
             else:
