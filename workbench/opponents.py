@@ -26,6 +26,7 @@ class Opponent:
         self.destination = Destination()
         self._waypoint = 0
         self.kicked = False
+        self._guard_x: float | None = None  # guard: the x it holds (where it started)
 
     def decide(self, me: RobotState, ball: BallState, *, holds_ball: bool, time_s: float) -> Destination:
         d, s, f = self.destination, self.setup, self.field
@@ -56,6 +57,8 @@ class Opponent:
                 d.set_pose(ball.x + dx / n * t, ball.y + dy / n * t, face_ball)
             case Behaviour.KICK_TO:
                 self._kick_to(me, ball, holds_ball, time_s)
+            case Behaviour.GUARD:
+                self._guard(me, ball, face_ball)
             case Behaviour.HOLD_BALL:
                 d.dribble = True
                 if holds_ball:
@@ -67,6 +70,18 @@ class Opponent:
                 else:
                     d.set_pose(ball.x - math.cos(face_ball) * self.contact_m, ball.y - math.sin(face_ball) * self.contact_m, face_ball)
         return d
+
+    def _guard(self, me: RobotState, ball: BallState, face_ball: float) -> None:
+        """Hold the starting x; slide across to where the ball-to-goal line crosses it (level
+        with the ball once the ball is past that x)."""
+        if self._guard_x is None:
+            self._guard_x = me.x
+        gx, goal_x = self._guard_x, self.field.half_length_m
+        y = ball.y
+        if ball.x < gx and goal_x - ball.x > 1e-6:
+            y = ball.y * (goal_x - gx) / (goal_x - ball.x)  # on the line from the ball to (goal_x, 0)
+        half = self.field.half_width_m - self.radius_m
+        self.destination.set_pose(gx, max(-half, min(half, y)), face_ball)
 
     def _next_waypoint(self, me: RobotState) -> tuple[float, float]:
         path = self.setup.path

@@ -32,6 +32,7 @@ class Behaviour(enum.Enum):
     BLOCK = "block"  # between the ball and its goal, distance_m from the ball
     KICK_TO = "kick_to"  # after wait_s, gets behind the ball and kicks it at target (a shot, a pass)
     HOLD_BALL = "hold_ball"  # takes the ball on its dribbler and keeps it, driving its path if it has one
+    GUARD = "guard"  # holds the x it starts at, sliding across to stay between the ball and its goal
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,0 +1,82 @@
+"""strip_ball: an attack the holder survives frustrates it; it comes in from the other side, wider."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from workbench.play import load_play
+from workbench.runner import Outcome, Session
+from workbench.world import Team
+
+REPO = Path(__file__).resolve().parents[1]
+SKILLS = ("strip_ball", "move_to_ball", "intercept_ball")
+
+# An opponent standing still with the ball on its dribbler, facing +x; our robot behind it.
+PLAY = """
+skill: strip_ball
+timeout_s: 8
+ball:
+  position: [0.2, 0.0]
+ours:
+  - id: 0
+    position: [-1.5, 0.8]
+    heading_deg: 0
+    skill: strip_ball
+theirs:
+  - id: 0
+    position: [0.0, 0.0]
+    heading_deg: 0
+    behaviour: hold_ball
+params:
+  strip_ball: {PARAMS}
+validations:
+  - eventually: robot_has_ball
+    robot: 0
+    hold_s: {HOLD}
+"""
+
+
+def session(workspace_factory, params: str = "{}", hold_s: float = 0.5) -> Session:
+    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
+    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files["plays/strip.yaml"] = PLAY.replace("{PARAMS}", params).replace("{HOLD}", str(hold_s))
+    ws = workspace_factory(files)
+    return Session(ws, load_play(ws.play_file("strip")), seed=1)
+
+
+def step_until(s: Session, done, seconds: float) -> None:
+    for _ in range(int(seconds / s.frame_dt_s)):
+        s.step()
+        if done():
+            return
+    raise AssertionError("condition not reached in time")
+
+
+def test_it_takes_the_ball_off_a_standing_holder(workspace_factory) -> None:
+    s = session(workspace_factory, hold_s=3.0)
+    skill = s.assigned_skill(0)
+    step_until(s, lambda: s.sim.possession() == (Team.THEIRS, 0), 1.0)
+    assert skill.is_valid()
+    # It gets the ball into its own mouth and carries it clear of the holder's: done.
+    step_until(s, skill.is_finished, 5.0)
+    assert s.sim.possession() == (Team.OURS, 0)
+    assert skill.failed_attacks == 0
+
+
+def test_an_attack_the_holder_survives_frustrates_it_and_it_comes_in_wider_from_the_other_side(
+    workspace_factory,
+) -> None:
+    # Nearly head-on (15 degrees) the ball stays wedged in the holder's mouth: that attack fails.
+    s = session(workspace_factory, "{approach_angle_deg: 15.0, mouth_offset_m: 0.0}")
+    skill = s.assigned_skill(0)
+    step_until(s, lambda: skill.state.value == "attack", 3.0)
+    side, angle = skill.side, skill.angle_deg()
+    step_until(s, lambda: skill.last_evaluation is False, 2.0)
+    assert s.sim.possession() != (Team.OURS, 0)  # the holder kept it
+    assert skill.failed_attacks == 1
+    assert skill.side is not side
+    assert skill.angle_deg() == angle + skill.params.approach_angle_step_deg
+    assert skill.state.value == "approach"  # lining up again, for the new way in
+    # From there, the wider attack from the other side takes the ball.
+    assert s.run_to_end().outcome is Outcome.SUCCESS
+    assert skill.failed_attacks == 1
