@@ -6,6 +6,7 @@ The framework reaches content only through here. Skills are found by globbing
 
 from __future__ import annotations
 
+import hashlib
 import importlib.util
 import sys
 import traceback
@@ -73,18 +74,24 @@ class Workspace:
             if name in RESERVED_NAMES:
                 catalog.problems.append(Problem(str(path), f"{name!r} is a reserved name; rename the file"))
                 continue
-            module_name = f"workbench_content_{abs(hash(str(self.root)))}.skills.{name}"
-            try:
-                spec = importlib.util.spec_from_file_location(module_name, path)
-                assert spec is not None and spec.loader is not None
-                module = importlib.util.module_from_spec(spec)
-                sys.modules[module_name] = module
-                spec.loader.exec_module(module)
-            except Exception:
-                sys.modules.pop(module_name, None)
-                tb = traceback.format_exc(limit=-3)
-                catalog.problems.append(Problem(str(path), f"failed to import:\n{tb}"))
-                continue
+            module_name = f"workbench_content_{hashlib.sha1(str(self.root).encode()).hexdigest()[:12]}.skills.{name}"
+            stamp = path.stat().st_mtime_ns
+            module = sys.modules.get(module_name)
+            # One module per file version: a second Workspace on the same folder must see the same
+            # classes (enums in params are resolved in the module, and must be the module's own).
+            if module is None or getattr(module, "__workbench_stamp__", None) != stamp:
+                try:
+                    spec = importlib.util.spec_from_file_location(module_name, path)
+                    assert spec is not None and spec.loader is not None
+                    module = importlib.util.module_from_spec(spec)
+                    module.__workbench_stamp__ = stamp  # type: ignore[attr-defined]
+                    sys.modules[module_name] = module
+                    spec.loader.exec_module(module)
+                except Exception:
+                    sys.modules.pop(module_name, None)
+                    tb = traceback.format_exc(limit=-3)
+                    catalog.problems.append(Problem(str(path), f"failed to import:\n{tb}"))
+                    continue
             found = [
                 obj
                 for obj in vars(module).values()
