@@ -9,6 +9,7 @@ skills ask most (the seed's intercept does): how long until this robot can be th
 from __future__ import annotations
 
 import math
+from collections import deque
 
 from workbench.destination import Destination
 from workbench.geometry import wrap_angle
@@ -25,24 +26,36 @@ _ARRIVED_M = 0.002
 
 
 class MotionController:
-    """One robot's motion control; keeps the last command to limit acceleration."""
+    """One robot's motion control; keeps the last command to limit acceleration.
 
-    __slots__ = ("limits", "vx", "vy", "w", "command")
+    Vision shows where the robot was ``latency_frames`` ago. Like a real team's controller,
+    it predicts the robot's pose across that delay from the commands it sent since, so it
+    brakes on where the robot is, not where it was.
+    """
 
-    def __init__(self, limits: RobotConstants) -> None:
+    __slots__ = ("limits", "vx", "vy", "w", "command", "_sent", "_latency_frames")
+
+    def __init__(self, limits: RobotConstants, *, latency_frames: int = 0) -> None:
         self.limits = limits
         self.vx = self.vy = self.w = 0.0
         self.command = RobotCommand()
+        self._latency_frames = latency_frames
+        self._sent: deque[tuple[float, float, float]] = deque(maxlen=max(latency_frames, 1))
 
     def reset(self) -> None:
         self.vx = self.vy = self.w = 0.0
+        self._sent.clear()
 
     def control(self, robot: RobotObservation, dest: Destination, dt: float) -> RobotCommand:
         """The command for this frame; consumes the Destination's one-shot kick."""
+        x, y, heading = robot.x, robot.y, robot.heading
+        if self._latency_frames:
+            for vx, vy, w in self._sent:
+                x, y, heading = x + vx * dt, y + vy * dt, heading + w * dt
         lim = self.limits
         v_max = lim.max_speed_mps if dest.max_speed_mps <= 0 else min(dest.max_speed_mps, lim.max_speed_mps)
         a_max = lim.max_acceleration_mps2
-        ex, ey = dest.x - robot.x, dest.y - robot.y
+        ex, ey = dest.x - x, dest.y - y
         dist = math.hypot(ex, ey)
         if dist < _ARRIVED_M:
             want_x = want_y = 0.0
@@ -58,14 +71,17 @@ class MotionController:
         self.vy += dvy
 
         w_max, alpha = lim.max_angular_speed_radps, lim.max_angular_acceleration_radps2
-        err = wrap_angle(dest.rotation - robot.heading)
+        err = wrap_angle(dest.rotation - heading)
         want_w = math.copysign(
             min(w_max, math.sqrt(2 * alpha * abs(err)), _ANGLE_GAIN_PER_S * abs(err)), err
         )
         dw = want_w - self.w
         self.w += max(-alpha * dt, min(alpha * dt, dw))
 
-        c, s = math.cos(robot.heading), math.sin(robot.heading)
+        if self._latency_frames:
+            self._sent.append((self.vx, self.vy, self.w))
+        # The robot turns its command with its true heading: convert with the best guess of it.
+        c, s = math.cos(heading), math.sin(heading)
         cmd = self.command
         cmd.forward_mps = c * self.vx + s * self.vy
         cmd.left_mps = -s * self.vx + c * self.vy

@@ -32,7 +32,7 @@ from workbench.skill_set import ParamSource, SkillSet
 from workbench.validation import Mode
 from workbench.vision import VisionModule, VisionPreset
 from workbench.workspace import SkillCatalog, Workspace
-from workbench.world import RobotCommand, RobotKey, Team
+from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
 __all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
 
@@ -190,7 +190,7 @@ class Session:
             r.robot_id: Opponent(r, system, target=setup.targets.get(r.robot_id)) for r, *_ in setup.theirs
         }
         self.controllers: dict[RobotKey, MotionController] = {
-            key: MotionController(system.robot)
+            key: MotionController(system.robot, latency_frames=self.vision.latency_frames)
             for key in [(Team.OURS, r.robot_id) for r, *_ in setup.ours]
             + [(Team.THEIRS, r.robot_id) for r, *_ in setup.theirs]
         }
@@ -301,6 +301,46 @@ class Session:
         self.sim.place_robot(key, x, y, heading)
         self.controllers[key].reset()
         self._snapshot()
+
+    def restore_world(
+        self,
+        ball: BallState,
+        robots: Iterable[RobotState],
+        *,
+        destinations: Mapping[int, Destination] | None = None,
+    ) -> None:
+        """Put the world as recorded: the ball and robots with their velocities ("Run from here").
+
+        Call it on a freshly reset session, between frames. Motion control continues from each
+        robot's velocity (it does not brake to a stop first); our robots' Destinations are set
+        to ``destinations`` (else to where each robot is), so a robot whose skill does not write
+        its Destination holds where it was. Vision starts afresh from this world. Skills keep
+        their fresh state: they initialize on their first run, as at the start of a play.
+        KeyError, naming the robot, for a robot this play does not have.
+        """
+        robots = list(robots)
+        unknown = [(r.team, r.robot_id) for r in robots if (r.team, r.robot_id) not in self.controllers]
+        if unknown:
+            raise KeyError(f"this play has no robot {', '.join(f'{t.value} {i}' for t, i in unknown)}")
+        for r in robots:
+            key = (r.team, r.robot_id)
+            self.sim.place_robot(key, r.x, r.y, r.heading)
+            self.sim.set_robot_velocity(key, r.vx, r.vy, r.omega)
+            controller = self.controllers[key]
+            controller.vx, controller.vy, controller.w = r.vx, r.vy, r.omega
+            if r.team is Team.OURS and r.robot_id in self.destinations:
+                d = (destinations or {}).get(r.robot_id)
+                dest = self.destinations[r.robot_id]
+                if d is None:
+                    dest.hold(r.x, r.y, r.heading)
+                else:
+                    dest.set_pose(d.x, d.y, d.rotation)
+                    dest.dribble, dest.max_speed_mps = d.dribble, d.max_speed_mps
+                    dest.kick_speed_mps, dest.chip = 0.0, False  # a kick is a one-shot: not replayed
+        self.sim.set_ball(ball.x, ball.y, ball.z, ball.vx, ball.vy, ball.vz)
+        self._snapshot()
+        self.vision.forget()
+        self.vision.observe(self.frame_number, self.time_s, self.ball, self.robot_list)
 
     # ----- reading -------------------------------------------------------------------------
 

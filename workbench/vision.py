@@ -126,6 +126,8 @@ class VisionModule:
         self._rng = rng
         self._realism = _Realism()
         self._delay_frames = round(self._realism.delay_s / frame_dt_s)
+        # Frames between the world and what a frame shows of it (motion control predicts across it).
+        self.latency_frames = 0 if preset is VisionPreset.PERFECT else self._delay_frames
         self._pending: deque[tuple[BallState, list[RobotState]]] = deque()
         self._tracks: dict[tuple[Team, int], _Track] = {}
         self._ball_track = _Track()
