@@ -18,6 +18,11 @@ class Team(enum.Enum):
     OURS = "ours"
     THEIRS = "theirs"
 
+    # Robot keys (team, id) are hashed several times a robot a frame; Enum's own __hash__ is
+    # Python code. Members are singletons, so identity hashing is equivalent (and dicts keep
+    # insertion order, so nothing depends on the hash values).
+    __hash__ = object.__hash__
+
 
 RobotKey = tuple[Team, int]
 
