@@ -123,6 +123,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             check_batch(ws, play, vision=vision, overrides=overrides)
         except ParamsError as exc:
             raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
+    if args.record or args.record_failures:
+        return run_recorded(args, plays, vision, overrides)
     batches = [Batch.of(p.name, trials=args.trials, seed=args.seed, vision=vision, overrides=overrides) for p in plays]
     label = "all plays" if args.all else plays[0].name
     progress = Progress(args.trials * len(plays), label, enabled=False if args.json else None)
@@ -140,6 +142,79 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.json:
         data = [s.to_json() for s in summaries]
         print(json.dumps(data if args.all else data[0], indent=2))
+    return 0
+
+
+def run_recorded(
+    args: argparse.Namespace, plays: list[Play], vision: VisionPreset, overrides: dict[str, dict[str, Any]]
+) -> int:
+    """``run --record DIR`` / ``--record-failures DIR``: the trials run here, one after another,
+    each recorded; every trial (or each that did not succeed) is written to DIR as MCAP."""
+    from workbench.recording import RecordingError, record_trials
+
+    if args.record and args.record_failures:
+        raise UsageError("give --record or --record-failures (not both)")
+    if args.workers is not None or args.cluster is not None:
+        raise UsageError("recorded trials run in this process, one after another: drop --workers/--cluster")
+    directory = Path(args.record or args.record_failures)
+    if directory.exists() and not directory.is_dir():
+        raise UsageError(f"{directory} is not a folder")
+    ws = open_workspace(args.workspace)
+    summaries: list[BatchSummary] = []
+    written: list[list[str]] = []
+    progress = Progress(args.trials * len(plays), "recording", enabled=False if args.json else None)
+    try:
+        for play in plays:
+            got = record_trials(
+                ws,
+                play,
+                trials=args.trials,
+                seed=args.seed,
+                vision=vision,
+                overrides=overrides,
+                directory=directory,
+                only_failures=bool(args.record_failures),
+                on_trial=lambda rec, _path: progress.advance(succeeded=rec.result.outcome is Outcome.SUCCESS),
+            )
+            summaries.append(BatchSummary.of(play.name, args.seed, vision, [rec for rec, _ in got]))
+            written.append([str(path) for _, path in got if path is not None])
+    except (RecordingError, OSError) as exc:
+        raise UsageError(f"cannot write recordings to {directory}: {exc}") from None
+    finally:
+        progress.close()
+    if args.json:
+        data = [{**s.to_json(), "recordings": w} for s, w in zip(summaries, written, strict=True)]
+        print(json.dumps(data if args.all else data[0], indent=2))
+        return 0
+    for summary, files in zip(summaries, written, strict=True):
+        print(format_summary(summary))
+        print(f"  recorded {len(files)} trial(s) in {directory}" + (f": {', '.join(files)}" if len(files) <= 5 else ""))
+    return 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    """``replay FILE``: check a recording; show it in the browser if the UI offers a replay view,
+    else (or with --summary) print what it holds."""
+    from workbench.recording import RecordingError, accepts_keyword, format_recording_summary, load_recording
+
+    try:
+        recording = load_recording(Path(args.file))
+    except RecordingError as exc:
+        raise UsageError(str(exc)) from None
+    ws = open_workspace(args.workspace)
+    play = recording.meta.play if recording.meta is not None else "?"
+    if play not in ws.play_names():
+        raise UsageError(f"{args.file}: the recorded play {play!r} is not in {ws.plays_dir}")
+    if not args.summary:
+        try:
+            from workbench.ui import server
+        except ImportError:
+            server = None
+        serve_replay = getattr(server, "serve_replay", None)
+        if serve_replay is not None:
+            extra = {"workspace": ws} if accepts_keyword(serve_replay, "workspace") else {}
+            return serve_replay(recording, host=args.host, port=args.port, **extra)
+    print(format_recording_summary(recording))
     return 0
 
 
@@ -434,8 +509,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="override a param (repeatable)")
     p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
+    p.add_argument("--record", metavar="DIR", help="record every trial to DIR/PLAY-seedS-OUTCOME.mcap (runs here)")
+    p.add_argument("--record-failures", metavar="DIR", help="record only the trials that did not succeed")
     pool_options(p)
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("replay", help="check a recording (.mcap) and show it (a summary until the browser view)")
+    common(p)
+    p.add_argument("file", help="a recording written by run --record or the browser")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind for the browser view")
+    p.add_argument("--port", type=int, default=8080)
+    p.add_argument("--summary", action="store_true", help="print the summary, never open the browser view")
+    p.set_defaults(func=cmd_replay)
 
     p = sub.add_parser("sweep", help="run a play over a grid of param values; name the best cell")
     common(p)

@@ -383,6 +383,16 @@ class Simulator:
         robot.idle = True
         self._space.reindex_shapes_for_body(robot.body)
 
+    def set_robot_velocity(self, key: RobotKey, vx: float, vy: float, omega: float) -> None:
+        """Set a robot's velocity (global frame) and its drive's, so it keeps moving until the
+        next command says otherwise (restoring a recorded world: "Run from here")."""
+        robot = self._robots[key]
+        robot.body.velocity = (vx, vy)
+        robot.body.angular_velocity = omega
+        robot.control.velocity = (vx, vy)
+        robot.control.angular_velocity = omega
+        robot.idle = vx == 0.0 and vy == 0.0 and omega == 0.0
+
     def robot_keys(self) -> list[RobotKey]:
         """Keys of all robots, in the order added."""
         return list(self._robots)
