@@ -1,0 +1,252 @@
+"""The browser workbench's server side, headless: a real viser server and live loop, no browser.
+
+Params edits, disk edits, bad files, conflicts and run commands, checked on the Session the
+loop runs. Waits are on conditions, with a bound.
+"""
+
+from __future__ import annotations
+
+import re
+import socket
+import time
+from collections.abc import Callable, Iterator
+
+import pytest
+
+from workbench.ui.panels import skill_state_markdown
+from workbench.ui.server import Workbench, port_is_free, serve
+from workbench.workspace import Workspace
+
+BOUND_S = 5.0
+
+SKILL = '''
+import enum
+from dataclasses import dataclass
+from workbench.api import Skill, param
+
+@dataclass(frozen=True)
+class GoParams:
+    speed_mps: float = param(doc="drive speed", min=0.1, max=3.0, step=0.1)
+    laps_count: int = param(doc="laps before it is finished", min=1, max=10)
+
+class State(enum.Enum):
+    DRIVING = "driving"
+
+class Go(Skill):
+    """Drives toward +x."""
+    Params = GoParams
+
+    def initialize(self):
+        self.state = State.DRIVING
+
+    def execute(self):
+        me = self.me
+        self.command.set_pose(me.x + 1.0, me.y, 0.0)
+        self.command.max_speed_mps = self.params.speed_mps
+        self.debug.circle(me.x, me.y, 0.2, "green")
+
+    def exposed_values(self):
+        return {"speed_in_use_mps": self.params.speed_mps}
+'''
+PARAMS = """\
+# go: drive. Comments stay.
+speed_mps: 1.0   # how fast
+laps_count: 2    # how many
+"""
+PLAY = """\
+skill: go
+timeout_s: {timeout}
+ball:
+  position: [1.0, 1.0]
+ours:
+  - id: 0
+    position: [-2.0, 0.0]
+    heading_deg: 0
+    skill: go
+validations:
+  - eventually: robot_near_point
+    robot: 0
+    point: [-1.5, 0.0]
+    distance_m: 0.1
+"""
+
+
+def wait_for(pred: Callable[[], object], what: str, bound_s: float = BOUND_S) -> object:
+    deadline = time.monotonic() + bound_s
+    while not (value := pred()):
+        if time.monotonic() > deadline:
+            raise AssertionError(f"not within {bound_s} s: {what}")
+        time.sleep(0.005)  # polling interval of a bounded wait
+    return value
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def ws(workspace_factory) -> Workspace:
+    return workspace_factory(
+        {
+            "skills/go.py": SKILL,
+            "params/go.yaml": PARAMS,
+            "plays/go.yaml": PLAY.format(timeout=30),
+            "plays/go_short.yaml": PLAY.format(timeout=0.5),
+        }
+    )
+
+
+@pytest.fixture
+def app(ws: Workspace) -> Iterator[Workbench]:
+    wb = Workbench(ws, port=free_port(), play="go").start()
+    notes: list[tuple[str, str]] = []
+    wb.notify = lambda title, body, **_: notes.append((title, body))  # type: ignore[method-assign]
+    wb.notes = notes  # type: ignore[attr-defined]
+    yield wb
+    wb.stop()
+
+
+def speed_in_use(app: Workbench) -> float:
+    return app.session.params_in_use()["go"]["speed_mps"]
+
+
+def test_port_taken_is_a_clear_error(ws: Workspace, capsys: pytest.CaptureFixture[str]) -> None:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        assert not port_is_free("127.0.0.1", port)
+        assert serve(ws, port=port, play="go") == 2
+    err = capsys.readouterr().err
+    assert f"127.0.0.1:{port}" in err and "in use" in err and len(err.strip().splitlines()) == 1
+
+
+def test_browser_edit_saves_with_comments_and_applies(app: Workbench, ws: Workspace) -> None:
+    path = ws.params_dir / "go.yaml"
+    app.params._edit("go", {"speed_mps": 2.5}, None)
+    assert path.read_text() == PARAMS.replace("speed_mps: 1.0 ", "speed_mps: 2.5 ")
+    wait_for(lambda: speed_in_use(app) == 2.5, "the edit in use")
+    app.params._edit("go", {"laps_count": 3.0}, None)  # a slider sends floats: saved as an int
+    assert "laps_count: 3 " in path.read_text()
+    app.params._undo_last(None)
+    assert "laps_count: 2 " in path.read_text()
+    app.params._reset_to_file("go", None)
+    assert path.read_text() == PARAMS
+    wait_for(lambda: speed_in_use(app) == 1.0, "back to the file's values")
+
+
+def test_disk_edit_reloads_within_a_frame_of_the_event(app: Workbench, ws: Workspace) -> None:
+    path = ws.params_dir / "go.yaml"
+    app.command("start")
+    wait_for(lambda: app.session.frame_number > 2, "running")
+    t0 = time.perf_counter()
+    path.write_text(PARAMS.replace("speed_mps: 1.0", "speed_mps: 1.7"))
+    wait_for(lambda: speed_in_use(app) == 1.7, "the disk value in use")
+    latency_s = time.perf_counter() - t0
+    # Watcher debounce (8 ms) + at most one frame (17 ms) + slack for a busy machine.
+    assert latency_s < 0.5, latency_s
+    wait_for(lambda: app.params.skills["go"].widgets["speed_mps"].value == 1.7, "the panel shows it")
+    assert any("speed_mps = 1.700" in body for _, body in app.notes)
+
+
+def test_bad_file_keeps_old_values_and_the_loop_running(app: Workbench, ws: Workspace) -> None:
+    path = ws.params_dir / "go.yaml"
+    app.command("start")
+    wait_for(lambda: app.session.frame_number > 2, "running")
+    path.write_text(PARAMS.replace("speed_mps: 1.0", "speed_mps: 9.0"))
+    st = app.params.skills["go"]
+    wait_for(lambda: st.errors, "the error noticed")
+    assert st.errors[0].key == "speed_mps"
+    assert any("go.yaml has errors" in t and "speed_mps" in b for t, b in app.notes)
+    frame = app.session.frame_number
+    wait_for(lambda: app.session.frame_number > frame + 5, "frames advance")
+    assert speed_in_use(app) == 1.0
+    path.unlink()  # deleted: an error too, old values kept
+    wait_for(lambda: any("file not found" in p.message for p in st.errors), "the deletion noticed", 3.0)
+    assert speed_in_use(app) == 1.0
+    path.write_text(PARAMS)
+    wait_for(lambda: not st.errors, "fixed")
+
+
+def test_browser_edit_never_silently_overwrites_a_disk_change(app: Workbench, ws: Workspace) -> None:
+    path = ws.params_dir / "go.yaml"
+    st = app.params.skills["go"]
+    broken = PARAMS.replace("laps_count: 2", "laps_count: [2")  # an editor's half-done change
+    path.write_text(broken)
+    wait_for(lambda: st.errors, "the error noticed")
+    app.params._edit("go", {"speed_mps": 2.0}, None)  # no browser tab to ask: nothing written
+    assert path.read_text() == broken
+    app.params._edit("go", {"speed_mps": 2.0}, None, force=True)  # the dialog's "Overwrite"
+    assert path.read_text() == PARAMS.replace("speed_mps: 1.0 ", "speed_mps: 2.0 ")
+    wait_for(lambda: not st.errors and speed_in_use(app) == 2.0, "the overwrite in use")
+
+
+def test_run_commands_outcome_and_tally(app: Workbench) -> None:
+    app.command("play", name="go_short")
+    wait_for(lambda: app.session.play.name == "go_short", "the play switched")
+    app.command("speed", factor=float("inf"))
+    app.command("start")
+    wait_for(lambda: "TIMEOUT at" in app.controls.outcome.content, "the run ended, its outcome shown")
+    assert app.controls.tallies["go_short"].runs == 1 and not app.running
+    app.command("start")  # after an end: a new run with the same seed
+    wait_for(lambda: app.controls.tallies["go_short"].runs == 2, "the second run ended")
+    app.command("new_seed")
+    wait_for(lambda: app.session.seed == 1 and app.session.frame_number == 0, "a new seed")
+    app.command("step")
+    wait_for(lambda: app.session.frame_number == 1, "one step")
+    app.command("vision", preset="realistic")
+    wait_for(lambda: app.session.vision_preset.value == "realistic" and app.session.frame_number == 0, "realistic")
+
+
+def test_state_table(app: Workbench) -> None:
+    app.command("step")
+    wait_for(lambda: app.session.frame_number == 1, "one step")
+    md = skill_state_markdown(app.session)
+    assert "**Robot 0**" in md and "| | go |" in md
+    for row in ("initialized", "has_been_run", "timer s", "is_valid", "evaluate", "frustrated for s",
+                "is_finished", "state", "speed_in_use_mps"):
+        assert f"| {row} |" in md
+    assert "| has_been_run | ✓ |" in md and "| state | DRIVING |" in md
+
+
+def test_bad_file_at_start_then_fixed(ws: Workspace) -> None:
+    path = ws.params_dir / "go.yaml"
+    path.write_text(PARAMS.replace("laps_count: 2", "laps_count: many"))
+    wb = Workbench(ws, port=free_port(), play="go").start()
+    try:
+        assert wb.session is None
+        assert wb.params.skills["go"].errors[0].key == "laps_count"
+        path.write_text(PARAMS)  # fixed in the editor: the play can start now
+        wait_for(lambda: wb.session is not None, "the session built once the file is good")
+        wait_for(lambda: not wb.params.skills["go"].errors, "the panel shows it fixed")
+    finally:
+        wb.stop()
+
+
+def test_unassigned_skill_with_a_bad_file(workspace_factory) -> None:
+    other = SKILL.replace("GoParams", "OtherParams").replace("class Go(", "class Other(")
+    ws = workspace_factory(
+        {
+            "skills/go.py": SKILL,
+            "skills/other.py": other,
+            "params/go.yaml": PARAMS,
+            "params/other.yaml": PARAMS.replace("speed_mps: 1.0", "speed_mps: 99"),
+            "plays/go.yaml": PLAY.format(timeout=30),
+        }
+    )
+    wb = Workbench(ws, port=free_port(), play="go").start()
+    try:
+        assert wb.session is not None  # only the assigned skill's file must load
+        st = wb.params.skills["other"]
+        assert st.errors and st.errors[0].key == "speed_mps"
+        wb.params._edit("other", {"speed_mps": 2.0}, None, force=True)  # "Overwrite" in the dialog
+        text = (ws.params_dir / "other.yaml").read_text()
+        # The disk text with the edit: its comments and other lines kept.
+        assert text.splitlines()[0] == "# go: drive. Comments stay."
+        assert re.fullmatch(r"speed_mps: 2\.0 +# how fast", text.splitlines()[1])
+        assert text.splitlines()[2:] == PARAMS.splitlines()[2:]
+        wait_for(lambda: not st.errors, "the fixed file loaded")
+    finally:
+        wb.stop()

@@ -1,0 +1,870 @@
+"""The browser's control panel: run controls, live skill state, a plot, and the params panel.
+
+Threads (see ``workbench.ui.server``): viser runs GUI callbacks on its own threads; they never
+touch the Session. They send commands to the live loop (:meth:`Hooks.command`) or submit a
+change that runs at the next frame boundary (:meth:`Hooks.submit`). Every ``update_*`` /
+``attach`` method here is called by the live loop thread, between frames, and only reads.
+
+The params panel is generated from each skill's ``Params`` dataclass. Its file operations run
+on one worker thread, in the order the edits were made, so a slider drag always ends with
+its last value on disk.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import queue
+import statistics
+import threading
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Protocol
+
+import numpy as np
+import viser
+import viser.uplot
+
+from workbench.params import ParamsError, ParamSpec, Problem, atomic_write_text, load_params_file, param_specs
+from workbench.skill import Event, Skill
+from workbench.world import Team
+from workbench.yaml_edit import YamlEditError, apply_values
+
+if TYPE_CHECKING:
+    from workbench.runner import Session
+    from workbench.workspace import SkillCatalog
+
+__all__ = [
+    "ControlsPanel",
+    "Hooks",
+    "ParamsPanel",
+    "PlotPanel",
+    "SPEEDS",
+    "StatePanel",
+    "Tally",
+    "problem_line",
+    "skill_state_markdown",
+]
+
+SPEEDS: dict[str, float] = {
+    "0.1x": 0.1,
+    "0.25x": 0.25,
+    "0.5x": 0.5,
+    "1x": 1.0,
+    "2x": 2.0,
+    "5x": 5.0,
+    "10x": 10.0,
+    "as fast as possible": math.inf,
+}
+
+
+class Hooks(Protocol):
+    """What the panels ask of the server (callable from any thread)."""
+
+    def command(self, name: str, /, **args: Any) -> None:
+        """Queue a run command for the live loop: start, pause, step, reset, new_seed, play, vision, speed."""
+
+    def submit(self, change: Callable[[Session], None]) -> None:
+        """Run ``change(session)`` on the live loop thread at the next frame boundary."""
+
+    def notify(self, title: str, body: str, *, kind: str = "info", client: Any = None) -> None:
+        """Show a notification (to ``client``, or to every open tab)."""
+
+
+def _fmt(value: Any) -> str:
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "✓" if value else "✗"
+    if isinstance(value, enum.Enum):
+        return str(value.name)
+    if isinstance(value, float):
+        if math.isinf(value):
+            return "∞" if value > 0 else "-∞"
+        return f"{value:.3f}"
+    return str(value).replace("|", "\\|").replace("\n", " ")
+
+
+def _call(fn: Callable[[], Any]) -> Any:
+    """A skill's query for display; a raising one shows as its exception's name."""
+    try:
+        return fn()
+    except Exception as exc:
+        return f"raised {type(exc).__name__}"
+
+
+# ----- run controls, outcome and tally ---------------------------------------------------
+
+
+@dataclass(slots=True)
+class Tally:
+    """Runs of one play in this session."""
+
+    runs: int = 0
+    successes: int = 0
+    success_times_s: list[float] = field(default_factory=list)
+
+    def add(self, success: bool, time_s: float) -> None:
+        self.runs += 1
+        if success:
+            self.successes += 1
+            self.success_times_s.append(time_s)
+
+    def median_time_s(self) -> float | None:
+        return statistics.median(self.success_times_s) if self.success_times_s else None
+
+
+class ControlsPanel:
+    """Play, Start/Pause/Step, Reset/New seed, speed, vision; status, outcome, tally, validations."""
+
+    def __init__(self, server: viser.ViserServer, hooks: Hooks, plays: list[str], play: str, seed: int, vision: str):
+        gui = server.gui
+        self.hooks = hooks
+        self.play = gui.add_dropdown("Play", options=plays or ["(no plays)"], initial_value=play,
+                                     hint="the skill play to run (plays/<name>.yaml)")
+        self.run_buttons = gui.add_button_group("Run", ["Start", "Pause", "Step"])
+        self.reset_buttons = gui.add_button_group("Reset", ["Reset", "New seed"])
+        self.seed = gui.add_number("Seed", initial_value=seed, step=1, hint="Reset draws the play's ranges from it")
+        self.speed = gui.add_dropdown("Speed", options=list(SPEEDS), initial_value="1x",
+                                      hint="real-time factor (60 vision frames a second at 1x)")
+        self.vision = gui.add_dropdown("Vision", options=["perfect", "realistic"], initial_value=vision,
+                                       hint="realistic: noise, 35 ms delay, dropped frames; changing it resets")
+        self.status = gui.add_markdown("starting…")
+        self.outcome = gui.add_markdown("")
+        self.validations = gui.add_markdown("")
+        self.tally = gui.add_markdown("")
+        self.tallies: dict[str, Tally] = {}
+
+        @self.play.on_update
+        def _(event: viser.GuiEvent) -> None:
+            if event.client is not None:
+                hooks.command("play", name=self.play.value)
+
+        @self.run_buttons.on_click
+        def _(event: viser.GuiEvent) -> None:
+            hooks.command(str(event.target.value).lower())
+
+        @self.reset_buttons.on_click
+        def _(event: viser.GuiEvent) -> None:
+            hooks.command("reset" if event.target.value == "Reset" else "new_seed")
+
+        @self.speed.on_update
+        def _(event: viser.GuiEvent) -> None:
+            if event.client is not None:
+                hooks.command("speed", factor=SPEEDS.get(self.speed.value, 1.0))
+
+        @self.vision.on_update
+        def _(event: viser.GuiEvent) -> None:
+            if event.client is not None:
+                hooks.command("vision", preset=self.vision.value)
+
+    def set_plays(self, names: list[str], current: str) -> None:
+        options = tuple(names) if names else ("(no plays)",)
+        if current not in options:
+            options = (*options, current)
+        if tuple(self.play.options) != options:
+            self.play.options = options
+        if self.play.value != current:
+            self.play.value = current
+
+    def update_status(self, text: str) -> None:
+        self.status.content = text
+
+    def show_outcome(self, session: Session | None) -> None:
+        if session is None or session.outcome is None:
+            self.outcome.content = ""
+            return
+        icon = {"success": "✓", "failure": "✗", "timeout": "⌛"}.get(session.outcome.value, "")
+        self.outcome.content = (
+            f"### {icon} {session.outcome.value.upper()} at {session.time_s:.2f} s\n{_fmt(session.reason)}"
+        )
+
+    def record(self, session: Session) -> None:
+        """Add an ended run to this play's tally."""
+        assert session.outcome is not None
+        t = self.tallies.setdefault(session.play.name, Tally())
+        t.add(session.outcome.value == "success", session.time_s)
+        self.show_tally(session.play.name)
+
+    def show_tally(self, play: str) -> None:
+        t = self.tallies.get(play, Tally())
+        median = t.median_time_s()
+        self.tally.content = (
+            f"| {play} | runs | successes | median time |\n|---|---|---|---|\n"
+            f"| this session | {t.runs} | {t.successes} | {f'{median:.2f} s' if median is not None else '–'} |"
+        )
+
+    def update_validations(self, session: Session | None) -> None:
+        if session is None:
+            self.validations.content = ""
+            return
+        rows = ["| | validation |", "|---|---|"]
+        for v, s in zip(session.play.validations, session.validation_status, strict=False):
+            if session.frame_number == 0:
+                mark = "–"  # not judged before the first frame
+            else:
+                mark = "**done**" if s.satisfied else ("holds" if s.holds else "**fails**")
+            rows.append(f"| {mark} | {_fmt(v.label)} |")
+        self.validations.content = "\n".join(rows)
+
+
+# ----- live skill state ------------------------------------------------------------------
+
+
+def _shown_skills(session: Session, robot_id: int) -> list[Skill]:
+    """The robot's assigned skill first, then every other skill that ran or is active."""
+    skill_set = session.skill_sets[robot_id]
+    assigned = session.assigned_skill(robot_id)
+    ran = set(getattr(session, "ran_last_frame", {}).get(robot_id, ()))
+    out = [assigned] if assigned is not None else []
+    for name, skill in skill_set.skills.items():
+        if skill is not assigned and (name in ran or skill.initialized or skill.last_error):
+            out.append(skill)
+    return out
+
+
+def skill_state_markdown(session: Session) -> str:
+    """The live state of every robot's skills, one table per robot (skills as columns)."""
+    parts: list[str] = []
+    ran_all = getattr(session, "ran_last_frame", {})
+    for robot_id in sorted(session.skill_sets):
+        skills = _shown_skills(session, robot_id)
+        if not skills:
+            continue
+        a = session.assignments.get(robot_id)
+        stopped = " · **stopped by an error**" if a is not None and a.stopped else ""
+        parts.append(f"**Robot {robot_id}**{stopped}")
+        ran = set(ran_all.get(robot_id, ()))
+        exposed = [_call(s.exposed_values) for s in skills]
+        keys: list[str] = []
+        for ex in exposed:
+            if isinstance(ex, dict):
+                keys += [k for k in ex if k not in keys]
+        head = "| | " + " | ".join(s.get_name() for s in skills) + " |"
+        rows = [head, "|---|" + "---|" * len(skills)]
+
+        def row(label: str, values: list[Any], rows: list[str] = rows) -> None:
+            rows.append(f"| {label} | " + " | ".join(_fmt(v) for v in values) + " |")
+
+        row("initialized", [s.initialized for s in skills])
+        row("has_been_run", [s.get_name() in ran for s in skills])
+        row("timer s", [s.timer.elapsed_s() if s.initialized else None for s in skills])
+        row("is_valid", [_call(s.is_valid) for s in skills])
+        row("evaluate", [s.last_evaluation for s in skills])
+        row("frustrated for s", [s.frustrated_for_s if s.initialized else None for s in skills])
+        row("is_finished", [_call(s.is_finished) if s.params is not None else None for s in skills])
+        row("state", [s.state for s in skills])
+        for k in keys:
+            row(k, [ex.get(k) if isinstance(ex, dict) else ex for ex in exposed])
+        parts.append("\n".join(rows))
+        for s in skills:
+            if s.last_error:
+                parts.append(f"**{s.get_name()} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
+    return "\n\n".join(parts) if parts else "_no robot runs a skill in this play_"
+
+
+class StatePanel:
+    """The Skills tab: live skill state (refreshed by the loop at 10-20 Hz) and recent events."""
+
+    def __init__(self, server: viser.ViserServer) -> None:
+        self.table = server.gui.add_markdown("_waiting for the first frame_")
+        self.events_md = server.gui.add_markdown("")
+        self._events: deque[str] = deque(maxlen=8)
+        self._last = ""
+
+    def update(self, session: Session | None) -> None:
+        text = skill_state_markdown(session) if session is not None else "_no session: see the Run tab_"
+        if text != self._last:
+            self._last = text
+            self.table.content = text
+
+    def add_event(self, event: Event) -> None:
+        line = f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
+        self._events.appendleft(line)
+        self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events)
+
+
+# ----- the plot --------------------------------------------------------------------------
+
+
+class PlotPanel:
+    """Values the user picks, over the last seconds, with a marker where a param changed."""
+
+    NONE = "(none)"
+    SLOTS = 3
+    COLORS = ("#1f77b4", "#d62728", "#2ca02c")
+
+    def __init__(self, server: viser.ViserServer, *, window_s: float = 10.0, rate_hz: float = 60.0) -> None:
+        self.server = server
+        self.window_s = window_s
+        n = max(int(window_s * rate_hz), 10)
+        self._t: deque[float] = deque(maxlen=n)
+        self._rows: deque[dict[str, float]] = deque(maxlen=n)
+        self._marks: deque[bool] = deque(maxlen=n)
+        self._mark_pending = False
+        self._lock = threading.Lock()
+        self.known: list[str] = []
+        gui = server.gui
+        self.pickers = [
+            gui.add_dropdown(f"Plot {i + 1}", options=[self.NONE], initial_value=self.NONE) for i in range(self.SLOTS)
+        ]
+        self.folder = gui.add_folder("Plot", expand_by_default=True)
+        self._selection: tuple[str, ...] = ()
+        self.plot: Any = None
+        self._rebuild(())
+
+    def clear(self) -> None:
+        with self._lock:
+            self._t.clear()
+            self._rows.clear()
+            self._marks.clear()
+
+    def mark_param_change(self) -> None:
+        """A parameter changed: the next sample carries a marker."""
+        self._mark_pending = True
+
+    def attach(self, session: Session) -> None:
+        """A new session: forget the old samples; offer its series before the first frame."""
+        self.clear()
+        self.known = sorted(self._row(session))
+
+    def sample(self, session: Session) -> None:
+        """Record this frame's values (every frame, on the loop thread)."""
+        row = self._row(session)
+        with self._lock:
+            self._t.append(session.time_s)
+            self._rows.append(row)
+            self._marks.append(self._mark_pending)
+            self._mark_pending = False
+        if len(row) != len(self.known) or any(k not in self.known for k in row):
+            self.known = sorted(set(self.known) | set(row))
+
+    def _row(self, session: Session) -> dict[str, float]:
+        row: dict[str, float] = {}
+        ball = session.ball  # the true world, read once a frame by the Session
+        row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
+        row["ball height m"] = ball.z
+        for robot_id, a in session.assignments.items():
+            s = a.skill
+            prefix = f"r{robot_id} {s.get_name()}"
+            row[f"{prefix} evaluate"] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
+            row[f"{prefix} timer s"] = s.timer.elapsed_s() if s.initialized else math.nan
+            row[f"{prefix} frustrated s"] = s.frustrated_for_s if s.initialized else 0.0
+            me = session.robots.get((Team.OURS, robot_id))
+            if me is not None:
+                row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
+                row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
+            for skill in _shown_skills(session, robot_id):
+                values = _call(skill.exposed_values)
+                if isinstance(values, dict):
+                    for k, v in values.items():
+                        if isinstance(v, int | float):  # bools too: plotted as 0/1
+                            row[f"r{robot_id} {skill.get_name()}.{k}"] = float(v)
+        return row
+
+    def update(self) -> None:
+        """Push the picked series to the browser (called at the panel refresh rate)."""
+        options = (self.NONE, *self.known)
+        for p in self.pickers:
+            if tuple(p.options) != options:
+                current = p.value
+                p.options = options
+                if current in options:
+                    p.value = current
+        selection = tuple(p.value for p in self.pickers if p.value != self.NONE)
+        if selection != self._selection:
+            self._rebuild(selection)
+        with self._lock:
+            t = np.array(self._t, dtype=np.float64)
+            rows = list(self._rows)
+            marks = np.array(self._marks, dtype=np.float64)
+        if len(t) < 2:
+            return
+        ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
+        self.plot.data = (t, *ys, marks)
+
+    def _rebuild(self, selection: tuple[str, ...]) -> None:
+        self._selection = selection
+        if self.plot is not None:
+            self.plot.remove()
+        series: list[Any] = [viser.uplot.Series(label="t (s)")]
+        for i, name in enumerate(selection):
+            series.append(viser.uplot.Series(label=name, stroke=self.COLORS[i % len(self.COLORS)], width=2))
+        series.append(viser.uplot.Series(label="param change", stroke="#ff9800", width=1, scale="mark",
+                                         fill="rgba(255,152,0,0.15)"))
+        with self._lock:
+            t = np.array(self._t, dtype=np.float64) if len(self._t) >= 2 else np.array([0.0, 1.0])
+            n = len(t)
+        data = (t, *[np.full(n, math.nan) for _ in selection], np.zeros(n))
+        with self.folder:
+            self.plot = self.server.gui.add_uplot(
+                data,
+                tuple(series),
+                scales={"x": viser.uplot.Scale(time=False), "mark": viser.uplot.Scale(auto=False, range=(0.0, 1.0))},
+                aspect=1.6,
+            )
+
+
+# ----- the params panel ------------------------------------------------------------------
+
+
+def _read(path: Path) -> str | None:
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError:
+        return None
+
+
+def _plain(value: Any) -> Any:
+    return value.value if isinstance(value, enum.Enum) else value
+
+
+def _label(spec: ParamSpec) -> str:
+    return f"{spec.name} ({spec.unit})" if spec.unit else spec.name
+
+
+def _nice_step(span: float) -> float:
+    raw = span / 100
+    exp = math.floor(math.log10(raw))
+    base = raw / 10**exp
+    return (1 if base < 2 else 2 if base < 5 else 5) * 10**exp
+
+
+@dataclass
+class _SkillParams:
+    name: str
+    cls: type
+    path: Path
+    specs: dict[str, ParamSpec]
+    folder: Any = None
+    widgets: dict[str, Any] = field(default_factory=dict)
+    error_md: Any = None
+    note_md: Any = None
+    in_use: dict[str, Any] = field(default_factory=dict)
+    baseline: dict[str, Any] = field(default_factory=dict)  # the file's values when last loaded from disk
+    known_text: str | None = None  # the file's text as last loaded (or written by us)
+    errors: list[Problem] = field(default_factory=list)
+    overridden: set[str] = field(default_factory=set)
+    conflict: dict[str, Any] | None = None  # pending edit while the conflict dialog is open
+
+
+@dataclass(slots=True)
+class _UndoEntry:
+    skill: str
+    key: str
+    old: Any
+    new: Any
+    at: float
+
+
+class ParamsPanel:
+    """One folder per skill, generated from its Params dataclass; edits saved to its YAML file."""
+
+    def __init__(self, server: viser.ViserServer, hooks: Hooks, catalog: SkillCatalog, params_dir: Path,
+                 *, on_param_change: Callable[[], None] | None = None) -> None:
+        self.server = server
+        self.hooks = hooks
+        self.params_dir = params_dir
+        self.on_param_change = on_param_change or (lambda: None)
+        self._lock = threading.RLock()
+        self._ops: queue.SimpleQueue[Callable[[], None] | None] = queue.SimpleQueue()
+        self._undo: list[_UndoEntry] = []
+        self.skills: dict[str, _SkillParams] = {}
+        gui = server.gui
+        self.reload_button = gui.add_button("Reload params", hint="load_skill_params on every robot's SkillSet")
+        self.undo_button = gui.add_button("Undo last edit", disabled=True)
+        self.status = gui.add_markdown("")
+        for name, cls in sorted(catalog.classes.items()):
+            if cls.Params is None:
+                continue
+            specs = {s.name: s for s in param_specs(cls.Params)}
+            st = _SkillParams(name, cls, params_dir / f"{name}.yaml", specs)
+            st.in_use = self._file_values(st)
+            st.baseline = dict(st.in_use)
+            st.known_text = _read(st.path)
+            st.folder = gui.add_folder(name, expand_by_default=False)
+            with st.folder:
+                st.error_md = gui.add_markdown("", visible=False)
+                st.note_md = gui.add_markdown("", visible=False)
+                for spec in specs.values():
+                    st.widgets[spec.name] = self._add_widget(st, spec)
+                reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
+                                       "disk, before your browser edits")
+                reset.on_click(lambda e, n=name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
+            self.skills[name] = st
+
+        @self.reload_button.on_click
+        def _(_event: viser.GuiEvent) -> None:
+            hooks.submit(self.reload_all)
+
+        @self.undo_button.on_click
+        def _(event: viser.GuiEvent) -> None:
+            self._ops.put(lambda: self._undo_last(event.client))
+
+        self._worker = threading.Thread(target=self._run_ops, name="workbench-params", daemon=True)
+        self._worker.start()
+
+    def stop(self) -> None:
+        self._ops.put(None)
+
+    # ----- building ------------------------------------------------------------------------
+
+    def _file_values(self, st: _SkillParams) -> dict[str, Any]:
+        try:
+            params = load_params_file(st.cls.Params, st.path)
+        except ParamsError:
+            return {k: self._fallback(s) for k, s in st.specs.items()}
+        return {k: _plain(getattr(params, k)) for k in st.specs}
+
+    @staticmethod
+    def _fallback(spec: ParamSpec) -> Any:
+        if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+            return next(iter(spec.type)).value
+        if spec.type is bool:
+            return False
+        if spec.type is str:
+            return ""
+        return spec.type(spec.min if spec.min is not None else 0)
+
+    def _add_widget(self, st: _SkillParams, spec: ParamSpec) -> Any:
+        gui = self.server.gui
+        value = st.in_use.get(spec.name)
+        hint = f"{spec.doc} (expects {spec.expected()})"
+        label = _label(spec)
+        kind = spec.type
+        if isinstance(kind, type) and issubclass(kind, enum.Enum):
+            options = [str(m.value) for m in kind]
+            h = gui.add_dropdown(label, options=options, initial_value=str(value), hint=hint)
+        elif kind is bool:
+            h = gui.add_checkbox(label, initial_value=bool(value), hint=hint)
+        elif kind is str:
+            h = gui.add_text(label, initial_value=str(value), hint=hint)
+        elif kind in (int, float) and spec.min is not None and spec.max is not None:
+            step = spec.step or (1 if kind is int else _nice_step(spec.max - spec.min))
+            v = min(max(value, spec.min), spec.max)
+            h = gui.add_slider(label, min=spec.min, max=spec.max, step=step, initial_value=v, hint=hint)
+        else:
+            step = spec.step or (1 if kind is int else 0.001)
+            h = gui.add_number(label, initial_value=value, min=spec.min, max=spec.max, step=step, hint=hint)
+
+        async def on_update(event: viser.GuiEvent, skill: str = st.name, key: str = spec.name) -> None:
+            if event.client is None:  # our own assignment (a reload showing the new value)
+                return
+            self._ops.put(lambda: self._edit(skill, {key: h.value}, event.client))
+
+        h.on_update(on_update)
+        return h
+
+    # ----- called by the loop thread -----------------------------------------------------
+
+    def attach(self, session: Session | None) -> None:
+        """A new session: every skill's values in use, its file's text, the play's overrides."""
+        in_use = session.params_in_use() if session is not None else {}
+        play_skill = session.play.skill if session is not None else None
+        with self._lock:
+            for name, st in self.skills.items():
+                st.known_text = _read(st.path)
+                st.errors = []
+                if session is not None and name not in in_use:
+                    try:  # a skill the play does not assign may start with its file in error
+                        session.params.load(name, st.cls.Params)
+                    except ParamsError as exc:
+                        st.errors = exc.problems
+                        st.known_text = None  # nothing of it was loaded: a browser edit asks first
+                st.overridden = set(session.params.overrides.get(name, {})) if session is not None else set()
+                st.in_use = dict(in_use.get(name) or self._file_values(st))
+                st.baseline = {k: v for k, v in st.in_use.items() if k not in st.overridden}
+                self._show(st)
+                base = float(self.status.order)
+                st.folder.order = base + 0.5 if name == play_skill else base + 1.0 + list(self.skills).index(name)
+                st.folder.expand_by_default = name == play_skill
+            self._show_status(play_skill)
+
+    def mark_errors(self, problems: list[Problem]) -> None:
+        """Show files in error when no session could load them (a play that cannot start)."""
+        by_skill: dict[str, list[Problem]] = {}
+        for p in problems:
+            by_skill.setdefault(Path(p.file).stem, []).append(p)
+        with self._lock:
+            for name, st in self.skills.items():
+                if name in by_skill:
+                    st.errors = by_skill[name]
+                    self._show(st)
+        self._show_status(None)
+
+    def reload_all(self, session: Session) -> None:
+        """The Reload params button: ``reload_params()`` on every SkillSet."""
+        changed = False
+        with self._lock:  # no browser edit writes between reading the files and recording them
+            texts = {name: _read(st.path) for name, st in self.skills.items()}
+            problems = session.reload_params()
+            by_skill: dict[str, list[Problem]] = {}
+            for p in problems:
+                by_skill.setdefault(Path(p.file).stem, []).append(p)
+            in_use = session.params_in_use()
+            for name, st in self.skills.items():
+                if name not in by_skill:
+                    st.known_text = texts[name]
+                changed |= bool(self._after_load(st, in_use.get(name), by_skill.get(name, []), external=True))
+        if changed:
+            self.on_param_change()
+        bad = sorted(self._rel(Path(f)) for f in {p.file for p in problems})
+        if bad:
+            self._notify_problems(problems)
+            self.hooks.notify("Params reloaded", f"{len(self.skills) - len(bad)} skills' files loaded; in error "
+                              f"(previous values kept): {', '.join(bad)}", kind="error")
+        else:
+            self.hooks.notify("Params reloaded", f"all {len(self.skills)} skills' files loaded", kind="ok")
+        self._show_status(session.play.skill)
+
+    def on_disk_change(self, session: Session | None, skill: str) -> None:
+        """The watcher saw ``params/<skill>.yaml`` change (or vanish)."""
+        st = self.skills.get(skill)
+        if st is None or session is None:
+            return
+        with self._lock:  # read and compare with no browser edit writing in between
+            text = _read(st.path)
+            if text is not None and text == st.known_text and not st.errors:
+                return  # our own save, already applied (or a touch without a change)
+            self._reload(session, skill, external=True)
+
+    def _reload(self, session: Session, skill: str, *, external: bool) -> None:
+        st = self.skills[skill]
+        with self._lock:  # no browser edit writes between reading the file and recording it
+            text = _read(st.path)
+            problems = session.reload_params([skill])
+            mine = [p for p in problems if Path(p.file).stem == skill] or problems
+            values = session.params_in_use().get(skill)
+            if not mine:
+                st.known_text = text
+            diff = self._after_load(st, values, mine, external=external)
+        if mine:
+            self._notify_problems(mine)
+        elif external and diff:
+            body = ", ".join(f"{k} = {_fmt(v)}" for k, v in diff.items())
+            self.hooks.notify(f"Reloaded {self._rel(st.path)}", body + " (in use from the next frame)", kind="ok")
+        if diff:
+            self.on_param_change()
+        self._show_status(session.play.skill)
+
+    def _after_load(self, st: _SkillParams, values: dict[str, Any] | None, problems: list[Problem],
+                    *, external: bool) -> dict[str, Any]:
+        """Record a load's result in the panel; returns the values in use that changed."""
+        diff: dict[str, Any] = {}
+        if problems:
+            st.errors = problems
+        else:
+            st.errors = []
+            if values is not None:
+                diff = {k: v for k, v in values.items() if st.in_use.get(k) != v}
+                st.in_use = dict(values)
+                if external:
+                    st.baseline = {k: v for k, v in values.items() if k not in st.overridden}
+        self._show(st)
+        return diff
+
+    # ----- showing -------------------------------------------------------------------------
+
+    def _show(self, st: _SkillParams) -> None:
+        for key, h in st.widgets.items():
+            v = st.in_use.get(key)
+            if v is None:
+                continue
+            spec = st.specs[key]
+            if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+                v = str(v)
+            elif spec.min is not None and spec.max is not None and spec.type in (int, float):
+                v = min(max(v, spec.min), spec.max)
+            if h.value != v:
+                h.value = v
+        if st.errors:
+            lines = "\n".join(f"- {problem_line(p)}" for p in st.errors)
+            st.error_md.content = (
+                f"⚠ **{self._rel(st.path)} is in error**; the skill keeps its previous values:\n{lines}"
+            )
+            st.error_md.visible = True
+            st.folder.label = f"⚠ {st.name} (file in error)"
+        else:
+            st.error_md.visible = False
+            st.folder.label = st.name
+        if st.overridden:
+            st.note_md.content = "This play overrides " + ", ".join(f"`{k}`" for k in sorted(st.overridden)) + \
+                " (edits to those apply to this session only, not saved)."
+            st.note_md.visible = True
+        else:
+            st.note_md.visible = False
+
+    def _show_status(self, play_skill: str | None) -> None:
+        bad = [st for st in self.skills.values() if st.errors]
+        lines = []
+        if play_skill:
+            lines.append(f"This play tunes **{play_skill}** (its folder is first).")
+        if bad:
+            lines.append("⚠ Files in error: " + ", ".join(f"**{self._rel(st.path)}**" for st in bad))
+        else:
+            lines.append("All params files load.")
+        if self._undo:
+            u = self._undo[-1]
+            lines.append(f"Last edit: `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}")
+        self.status.content = "\n\n".join(lines)
+        self.undo_button.disabled = not self._undo
+
+    def _rel(self, path: Path) -> str:
+        return f"params/{path.name}"
+
+    def _notify_problems(self, problems: list[Problem]) -> None:
+        by_file: dict[str, list[Problem]] = {}
+        for p in problems:
+            by_file.setdefault(p.file, []).append(p)
+        for file, ps in by_file.items():
+            body = "\n".join(problem_line(p) for p in ps) + "\nThe skill keeps running on its previous values."
+            self.hooks.notify(f"{self._rel(Path(file))} has errors", body, kind="error")
+
+    # ----- file operations (the worker thread, in order) ---------------------------------
+
+    def _run_ops(self) -> None:
+        while True:
+            op = self._ops.get()
+            if op is None:
+                return
+            try:
+                op()
+            except Exception as exc:  # keep the worker alive; say what went wrong
+                self.hooks.notify("Params edit failed", f"{type(exc).__name__}: {exc}", kind="error")
+
+    def _coerce(self, st: _SkillParams, key: str, raw: Any) -> Any:
+        spec = st.specs[key]
+        if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum) and isinstance(raw, str):
+            # The dropdown shows str(value): map it back (an enum's values need not be strings).
+            raw = next((m.value for m in spec.type if str(m.value) == raw), raw)
+        if spec.type is int and isinstance(raw, float):
+            raw = int(round(raw))
+        if spec.type is float and isinstance(raw, int) and not isinstance(raw, bool):
+            raw = float(raw)
+        if spec.type is float and isinstance(raw, float):
+            raw = float(f"{raw:.12g}")
+        return _plain(spec.coerce(raw))
+
+    def _edit(self, skill: str, raw: dict[str, Any], client: Any, *, undoable: bool = True,
+              force: bool = False) -> None:
+        st = self.skills[skill]
+        try:
+            values = {k: self._coerce(st, k, v) for k, v in raw.items()}
+        except ValueError as exc:
+            self.hooks.notify(f"{skill}: value refused", str(exc), kind="error", client=client)
+            with self._lock:
+                self._show(st)
+            return
+        with self._lock:
+            values = {k: v for k, v in values.items() if st.in_use.get(k) != v or force}
+            if not values:
+                return
+            session_only = {k: v for k, v in values.items() if k in st.overridden}
+            to_file = {k: v for k, v in values.items() if k not in st.overridden}
+            old = {k: st.in_use.get(k) for k in values}
+            if session_only:
+                self.hooks.submit(lambda s: self._apply_overrides(s, skill, session_only))
+            if to_file:
+                disk = _read(st.path)
+                if not force and disk != st.known_text:
+                    self._open_conflict(st, to_file, client, disk)
+                    return
+                base = st.known_text if force else disk
+                if base is None and disk is not None:  # never loaded (in error from the start): edit the disk's text
+                    base = disk
+                if base is None:  # no file to edit: write every value the skill runs on
+                    base, to_write = "", {**{k: v for k, v in st.in_use.items() if k not in st.overridden}, **to_file}
+                else:
+                    to_write = to_file
+                try:
+                    text = apply_values(base, to_write, file=self._rel(st.path))
+                except YamlEditError as exc:
+                    self.hooks.notify("Cannot save", str(exc), kind="error", client=client)
+                    return
+                atomic_write_text(st.path, text)
+                st.known_text = text
+                st.in_use.update(to_file)  # shown at once; the reload confirms it next frame
+            if undoable:
+                now = time.monotonic()
+                for k, v in values.items():
+                    last = self._undo[-1] if self._undo else None
+                    if last is not None and (last.skill, last.key) == (skill, k) and now - last.at < 1.5:
+                        last.new, last.at = v, now  # one slider drag = one undo step
+                    else:
+                        self._undo.append(_UndoEntry(skill, k, old[k], v, now))
+                del self._undo[:-200]
+        if to_file:
+            self.hooks.submit(lambda s: self._reload(s, skill, external=False))
+
+    def _apply_overrides(self, session: Session, skill: str, values: dict[str, Any]) -> None:
+        session.params.overrides.setdefault(skill, {}).update(values)
+        self._reload(session, skill, external=False)
+
+    def _undo_last(self, client: Any) -> None:
+        with self._lock:
+            if not self._undo:
+                return
+            entry = self._undo.pop()
+        self._edit(entry.skill, {entry.key: entry.old}, client, undoable=False)
+        self.hooks.notify("Undone", f"{entry.skill}.{entry.key} back to {_fmt(entry.old)}", kind="info", client=client)
+
+    def _reset_to_file(self, skill: str, client: Any) -> None:
+        st = self.skills[skill]
+        with self._lock:
+            values = {k: v for k, v in st.baseline.items() if st.in_use.get(k) != v}
+        if not values:
+            self.hooks.notify(f"{skill}", "already at the file's values", kind="info", client=client)
+            return
+        self._edit(skill, values, client)
+
+    def _open_conflict(self, st: _SkillParams, values: dict[str, Any], client: Any, disk: str | None) -> None:
+        """The file changed on disk since we loaded it: never overwrite silently; ask."""
+        if st.conflict is not None:
+            st.conflict.update(values)
+            self._show(st)  # the widget shows the values in use until the user chooses
+            return
+        st.conflict = dict(values)
+        self._show(st)
+        if st.known_text is None:
+            what = "is missing" if disk is None else "did not load"
+        else:
+            what = "was deleted" if disk is None else "changed on disk"
+        if st.errors and disk is not None:
+            what += " and is in error"
+        target = client if client is not None else next(iter(self.server.get_clients().values()), None)
+        if target is None:
+            st.conflict = None
+            return
+        edit = ", ".join(f"`{k}` = {_fmt(v)}" for k, v in values.items())
+        modal = target.gui.add_modal(f"{self._rel(st.path)} {what}")
+        with modal:
+            target.gui.add_markdown(
+                f"{self._rel(st.path)} {what} since the workbench loaded it. Your edit: {edit}.\n\n"
+                "**Overwrite** saves the workbench's version with your edit (the disk change is lost; a file "
+                "that never loaded gets your edit on its disk text). "
+                "**Take the disk version** drops your edit and loads the file as it is now."
+            )
+            overwrite = target.gui.add_button("Overwrite with my edit", color="red")
+            take = target.gui.add_button("Take the disk version")
+
+        def choose(keep_mine: bool) -> None:
+            modal.close()
+            with self._lock:
+                pending, st.conflict = st.conflict or {}, None
+            if keep_mine:
+                self._ops.put(lambda: self._edit(st.name, pending, target, force=True))
+            else:
+                self.hooks.submit(lambda s: self._reload(s, st.name, external=True))
+
+        overwrite.on_click(lambda _e: choose(True))
+        take.on_click(lambda _e: choose(False))
+
+
+def problem_line(p: Problem) -> str:
+    """One problem for a notification: file, line, key and what was expected."""
+    where = p.file.split("/")[-1] + (f" line {p.line}" if p.line else "")
+    key = f", key '{p.key}'" if p.key else ""
+    return f"{where}{key}: {p.message}"

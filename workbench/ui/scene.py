@@ -1,0 +1,712 @@
+"""The 3D field in the browser: the SSL field, robots, ball, destinations, debug drawing, validations.
+
+Cheap by construction (FACTS.md): each team's robots are one batched mesh, every kind of
+debug drawing is one node, and the live loop calls :meth:`FieldScene.update` once per shown
+frame inside ``server.atomic()``. viser skips a write whose value did not change.
+
+Interaction: drag the ball to move it, shift-drag it to shoot (direction and length of the
+drag give the velocity); drag a robot to move it, shift-drag it to turn it. Every change
+goes through the :class:`Interaction` the server hands in (which submits it to the Session).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Protocol
+
+import numpy as np
+import viser
+
+from workbench.system import SystemParams
+from workbench.world import Team
+
+if TYPE_CHECKING:
+    from workbench.runner import Session
+
+__all__ = ["DrawOptions", "FieldScene", "Interaction", "parse_color"]
+
+OURS_RGB = (40, 110, 235)
+THEIRS_RGB = (245, 205, 30)
+BALL_RGB = (255, 120, 0)
+LINE_RGB = (245, 245, 245)
+CARPET_RGB = (34, 110, 52)
+RUNOFF_RGB = (28, 92, 44)
+WALL_RGB = (70, 70, 78)
+PASS_RGB = (30, 220, 80)
+FAIL_RGB = (235, 40, 40)
+DONE_RGB = (120, 255, 160)
+UNJUDGED_RGB = (200, 200, 200)
+
+_NAMED = {
+    "magenta": (255, 0, 255),
+    "yellow": (255, 235, 0),
+    "cyan": (0, 230, 255),
+    "orange": (255, 150, 0),
+    "green": (0, 210, 60),
+    "red": (240, 30, 30),
+    "blue": (40, 90, 255),
+    "white": (255, 255, 255),
+    "black": (0, 0, 0),
+    "gray": (150, 150, 150),
+    "grey": (150, 150, 150),
+    "purple": (160, 60, 220),
+    "pink": (255, 120, 190),
+    "lime": (160, 255, 0),
+    "brown": (140, 80, 30),
+}
+
+_LINE_Z = 0.002
+_VALIDATION_Z = 0.004
+_DEBUG_Z = 0.008
+_CIRCLE_SEGMENTS = 48
+_SHOOT_GAIN_PER_S = 2.0  # a 1 m shift-drag shoots at 2 m/s
+_UNSET = object()
+_FOLLOWS_BALL = {"robot_near_ball", "ball_speed_below"}
+_FOLLOWS_ROBOT = {"robot_faces_point", "robot_has_ball", "skill_finished", "not_frustrated_longer_than"}
+
+
+def parse_color(color: Any) -> tuple[int, int, int]:
+    """A debug colour (a name, '#rrggbb' or an RGB tuple) as RGB 0-255; magenta if unknown."""
+    if isinstance(color, str):
+        c = color.strip().lower()
+        if c in _NAMED:
+            return _NAMED[c]
+        if c.startswith("#") and len(c) == 7:
+            try:
+                return (int(c[1:3], 16), int(c[3:5], 16), int(c[5:7], 16))
+            except ValueError:
+                pass
+        return _NAMED["magenta"]
+    try:
+        r, g, b = color
+        if all(isinstance(v, float) for v in (r, g, b)) and max(r, g, b) <= 1.0:
+            return (int(r * 255), int(g * 255), int(b * 255))
+        return (int(r), int(g), int(b))
+    except (TypeError, ValueError):
+        return _NAMED["magenta"]
+
+
+class Interaction(Protocol):
+    """What the scene asks the server to do when the user moves things (from any thread)."""
+
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None: ...
+
+    def move_robot(self, team: Team, robot_id: int, x: float, y: float, heading: float) -> None: ...
+
+
+@dataclass(slots=True)
+class DrawOptions:
+    """Which overlays are drawn (the panel's toggles)."""
+
+    points: bool = True
+    lines: bool = True
+    circles: bool = True
+    texts: bool = True
+    destinations: bool = True
+    validations: bool = True
+    labels: bool = True
+
+
+# ----- geometry helpers ------------------------------------------------------------------
+
+
+def _yaw(heading: float) -> tuple[float, float, float, float]:
+    return (math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2))
+
+
+def _yaws(headings: np.ndarray) -> np.ndarray:
+    out = np.zeros((len(headings), 4), dtype=np.float32)
+    out[:, 0] = np.cos(headings / 2)
+    out[:, 3] = np.sin(headings / 2)
+    return out
+
+
+def _circle(x: float, y: float, r: float, z: float, n: int = _CIRCLE_SEGMENTS) -> np.ndarray:
+    a = np.linspace(0.0, 2 * np.pi, n + 1)
+    pts = np.stack([x + r * np.cos(a), y + r * np.sin(a), np.full_like(a, z)], axis=1)
+    return np.stack([pts[:-1], pts[1:]], axis=1)
+
+
+def _rect(x0: float, y0: float, x1: float, y1: float, z: float) -> np.ndarray:
+    c = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+    return np.array([[(*c[i], z), (*c[(i + 1) % 4], z)] for i in range(4)], dtype=np.float64)
+
+
+def _segment(x0: float, y0: float, x1: float, y1: float, z: float) -> np.ndarray:
+    return np.array([[[x0, y0, z], [x1, y1, z]]], dtype=np.float64)
+
+
+# Seven-segment digits for robot ids: drawn as line segments in one node. HTML labels moved
+# every frame cost a software-rendered browser most of its frame rate (measured 45 -> 4 fps).
+_SEGMENTS = {
+    "a": ((0, 1), (1, 1)),
+    "b": ((1, 1), (1, 0.5)),
+    "c": ((1, 0.5), (1, 0)),
+    "d": ((0, 0), (1, 0)),
+    "e": ((0, 0), (0, 0.5)),
+    "f": ((0, 0.5), (0, 1)),
+    "g": ((0, 0.5), (1, 0.5)),
+}
+_DIGITS = {
+    "0": "abcdef", "1": "bc", "2": "abged", "3": "abgcd", "4": "fgbc",
+    "5": "afgcd", "6": "afgedc", "7": "abc", "8": "abcdefg", "9": "abfgcd",
+}
+
+
+def digit_segments(text: str, height_m: float) -> np.ndarray:
+    """Line segments (N, 2, 2) drawing ``text`` (digits only) centred on the origin, +y up."""
+    w, gap = height_m * 0.55, height_m * 0.35
+    total = len(text) * w + (len(text) - 1) * gap
+    out = []
+    for i, ch in enumerate(text):
+        x0 = -total / 2 + i * (w + gap)
+        for seg in _DIGITS.get(ch, ""):
+            (ax, ay), (bx, by) = _SEGMENTS[seg]
+            out.append(((x0 + ax * w, (ay - 0.5) * height_m), (x0 + bx * w, (by - 0.5) * height_m)))
+    return np.array(out, dtype=np.float64).reshape(-1, 2, 2)
+
+
+def robot_mesh(radius_m: float, front_m: float, height_m: float, n: int = 28) -> tuple[np.ndarray, np.ndarray]:
+    """A robot body: a cylinder with its front (+x) cut flat at ``front_m`` from the centre."""
+    half = math.acos(min(front_m / radius_m, 1.0))
+    angles = np.linspace(half, 2 * math.pi - half, n)
+    ring = np.stack([radius_m * np.cos(angles), radius_m * np.sin(angles)], axis=1)
+    m = len(ring)  # the flat front closes the ring from the last point to the first
+    bottom = np.hstack([ring, np.zeros((m, 1))])
+    top = np.hstack([ring, np.full((m, 1), height_m)])
+    verts = np.vstack([bottom, top, [[0, 0, 0]], [[0, 0, height_m]]])
+    cb, ct = 2 * m, 2 * m + 1
+    faces = []
+    for i in range(m):
+        j = (i + 1) % m
+        faces += [[i, j, m + j], [i, m + j, m + i]]  # side (the last one is the flat front)
+        faces += [[ct, m + i, m + j], [cb, j, i]]  # top and bottom fans
+    return verts.astype(np.float32), np.array(faces, dtype=np.uint32)
+
+
+def arrow_mesh(radius_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """A flat triangle near the front edge of a robot's top, pointing along +x (its heading).
+
+    It leaves the middle of the top free for the robot's id.
+    """
+    verts = np.array(
+        [[radius_m * 0.92, 0, 0], [radius_m * 0.45, radius_m * 0.32, 0], [radius_m * 0.45, -radius_m * 0.32, 0]],
+        dtype=np.float32,
+    )
+    return verts, np.array([[0, 1, 2]], dtype=np.uint32)
+
+
+def ray_to_ground(camera_pos: np.ndarray, through: np.ndarray, z: float) -> tuple[float, float]:
+    """Where the ray from the camera through ``through`` meets the plane at height ``z``."""
+    d = through - camera_pos
+    if abs(d[2]) < 1e-9:
+        return float(through[0]), float(through[1])
+    t = (z - camera_pos[2]) / d[2]
+    if t <= 0:
+        return float(through[0]), float(through[1])
+    p = camera_pos + t * d
+    return float(p[0]), float(p[1])
+
+
+# ----- the scene -------------------------------------------------------------------------
+
+
+@dataclass(slots=True)
+class _Team:
+    keys: list[int] = field(default_factory=list)  # robot ids in instance order
+    body: Any = None
+    ids: dict[int, np.ndarray] = field(default_factory=dict)  # robot id -> its digits' segments
+
+
+@dataclass(slots=True)
+class _Drag:
+    offset_x: float = 0.0
+    offset_y: float = 0.0
+    z: float = 0.0
+    last: tuple[float, float] | None = None
+
+
+class FieldScene:
+    """Everything drawn in the 3D view, built from the system params and updated per frame."""
+
+    def __init__(self, server: viser.ViserServer, system: SystemParams, interaction: Interaction) -> None:
+        self.server = server
+        self.scene = server.scene
+        self.interaction = interaction
+        self.options = DrawOptions()
+        self.system = system
+        self._teams: dict[Team, _Team] = {Team.OURS: _Team(), Team.THEIRS: _Team()}
+        self._static: list[Any] = []
+        self._text_labels: list[Any] = []
+        self._drags: dict[tuple[int, str], _Drag] = {}
+        self._ball_xy = (0.0, 0.0)
+        self._poses: dict[tuple[Team, int], tuple[float, float, float]] = {}
+        self._session_nodes: list[Any] = []
+        self._sent: dict[tuple[int, str], Any] = {}
+        self.arrows: Any = None
+        self.ids: Any = None
+        self._n_arrows = 0
+        self.dest_ghosts: Any = None
+        self.scene.set_up_direction("+z")
+        self._build_static(system)
+        self._build_dynamic(system)
+
+    # ----- building ------------------------------------------------------------------------
+
+    def _build_static(self, system: SystemParams) -> None:
+        for node in self._static:
+            node.remove()
+        self._static = []
+        f = system.field
+        hl, hw = f.half_length_m, f.half_width_m
+        wx, wy = f.wall_x_m, f.wall_y_m
+        add = self._static.append
+        sc = self.scene
+        add(sc.add_box("/field/surface", color=RUNOFF_RGB, dimensions=(2 * wx, 2 * wy, 0.02), position=(0, 0, -0.01)))
+        add(
+            sc.add_box(
+                "/field/carpet", color=CARPET_RGB, dimensions=(2 * hl, 2 * hw, 0.002), position=(0, 0, -0.0005)
+            )
+        )
+        segs = [
+            _rect(-hl, -hw, hl, hw, _LINE_Z),
+            _segment(0, -hw, 0, hw, _LINE_Z),  # halfway line
+            _segment(-hl, 0, hl, 0, _LINE_Z),  # centre line, goal to goal
+            _circle(0, 0, f.center_circle_radius_m, _LINE_Z, 64),
+        ]
+        dw, dd = f.defense_area_width_m / 2, f.defense_area_depth_m
+        for sign in (-1, 1):
+            x_line, x_in = sign * hl, sign * (hl - dd)
+            segs += [
+                _segment(x_line, -dw, x_in, -dw, _LINE_Z),
+                _segment(x_in, -dw, x_in, dw, _LINE_Z),
+                _segment(x_in, dw, x_line, dw, _LINE_Z),
+            ]
+            px = sign * (hl - f.penalty_mark_distance_m) if f.penalty_mark_distance_m < f.field_length_m else 0
+            segs.append(_circle(-px, 0, 0.02, _LINE_Z, 12))
+        add(sc.add_line_segments("/field/lines", np.concatenate(segs), LINE_RGB, thickness=0.01))
+        # Goals: inner width x depth, walls of goal height; ours (-x) blue, theirs (+x) yellow.
+        t, gh, gw, gd = 0.02, f.goal_height_m, f.goal_width_m / 2, f.goal_depth_m
+        for sign, rgb, name in ((-1, OURS_RGB, "ours"), (1, THEIRS_RGB, "theirs")):
+            back_x = sign * (hl + gd + t / 2)
+            add(sc.add_box(f"/field/goal_{name}/back", color=rgb, dimensions=(t, 2 * gw + 2 * t, gh),
+                           position=(back_x, 0, gh / 2)))
+            for side in (-1, 1):
+                add(sc.add_box(f"/field/goal_{name}/side{side}", color=rgb, dimensions=(gd + t, t, gh),
+                               position=(sign * (hl + (gd + t) / 2), side * (gw + t / 2), gh / 2)))
+            add(sc.add_label(f"/field/goal_{name}/label", f"{name} goal", position=(sign * (hl + 0.1), 0, gh + 0.15),
+                             anchor="bottom-center", font_screen_scale=0.7))
+        # Run-off walls.
+        wh = 0.1
+        for sign in (-1, 1):
+            add(sc.add_box(f"/field/wall_x{sign}", color=WALL_RGB, dimensions=(t, 2 * wy + 2 * t, wh),
+                           position=(sign * (wx + t / 2), 0, wh / 2)))
+            add(sc.add_box(f"/field/wall_y{sign}", color=WALL_RGB, dimensions=(2 * wx, t, wh),
+                           position=(0, sign * (wy + t / 2), wh / 2)))
+        self.server.initial_camera.position = (0.0, -1.05 * wy - 2.2, 0.95 * wx + 2.5)
+        self.server.initial_camera.look_at = (0.0, -0.35, 0.0)
+
+    def _build_dynamic(self, system: SystemParams) -> None:
+        sc = self.scene
+        r = system.ball.radius_m
+        self.ball = sc.add_icosphere("/ball", radius=r, color=BALL_RGB, subdivisions=2, position=(0, 0, r))
+        self.ball_marker = sc.add_cylinder(
+            "/ball_marker", radius=r * 1.1, height=0.001, color=(20, 20, 20), position=(0, 0, 0.0015), visible=False,
+            cast_shadow=False,
+        )
+        self.shoot_preview = sc.add_line_segments(
+            "/interaction/shoot", np.zeros((1, 2, 3)), (255, 60, 60), thickness=0.02, visible=False
+        )
+        empty = np.zeros((1, 2, 3), dtype=np.float32)
+        self.validation_lines = sc.add_line_segments("/validations", empty, PASS_RGB, thickness=0.015, visible=False)
+        self.dest_lines = sc.add_line_segments("/destinations/paths", empty, (255, 255, 255), thickness=0.006,
+                                               visible=False)
+        self.debug_lines = sc.add_line_segments("/debug/lines", empty, (255, 0, 255), thickness=0.008, visible=False)
+        self.debug_circles = sc.add_line_segments("/debug/circles", empty, (255, 0, 255), thickness=0.008,
+                                                  visible=False)
+        self.debug_points = sc.add_point_cloud(
+            "/debug/points", np.zeros((1, 3), dtype=np.float32), (255, 0, 255), point_size=0.05, point_shape="circle",
+            visible=False, precision="float32",
+        )
+        self._ball_drag_bound = False
+        self._bind_ball()
+
+    def attach(self, session: Session) -> None:
+        """(Re)create the per-session nodes: robots, their labels and destinations."""
+        if session.system != self.system:
+            self.system = session.system
+            self._build_static(session.system)
+        for node in self._session_nodes:
+            node.remove()
+        self._session_nodes = []
+        self._sent.clear()
+        self.arrows, self._n_arrows, self.dest_ghosts, self.ids = None, 0, None, None
+        self._teams = {Team.OURS: _Team(), Team.THEIRS: _Team()}
+        rob = session.system.robot
+        verts, faces = robot_mesh(rob.radius_m, rob.front_distance_m, rob.height_m)
+        robots = session.robot_list
+        for team, rgb in ((Team.OURS, OURS_RGB), (Team.THEIRS, THEIRS_RGB)):
+            mine = sorted((r for r in robots if r.team is team), key=lambda r: r.robot_id)
+            t = self._teams[team]
+            t.keys = [r.robot_id for r in mine]
+            if not mine:
+                continue
+            pos = np.array([[r.x, r.y, 0.0] for r in mine], dtype=np.float32)
+            wxyz = _yaws(np.array([r.heading for r in mine]))
+            t.body = self.scene.add_batched_meshes_simple(
+                f"/robots/{team.value}", verts, faces, batched_wxyzs=wxyz, batched_positions=pos,
+                batched_colors=rgb, flat_shading=True, lod="off",
+            )
+            self._session_nodes.append(t.body)
+            self._bind_robots(team, t.body)
+            t.ids = {r.robot_id: digit_segments(str(r.robot_id), rob.radius_m * 0.6) for r in mine}
+        n_all = len(robots)
+        if n_all:
+            av, af = arrow_mesh(rob.radius_m)
+            self.arrows = self.scene.add_batched_meshes_simple(
+                "/robots/heading", av, af, batched_wxyzs=np.tile([1, 0, 0, 0], (n_all, 1)).astype(np.float32),
+                batched_positions=np.zeros((n_all, 3), dtype=np.float32), batched_colors=(255, 255, 255),
+                lod="off", cast_shadow=False, side="double",
+            )
+            self._session_nodes.append(self.arrows)
+            self._n_arrows = n_all
+            self.ids = self.scene.add_line_segments(
+                "/robots/ids", np.zeros((1, 2, 3), np.float32), (255, 255, 255), thickness=0.009,
+                visible=self.options.labels,
+            )
+            self._session_nodes.append(self.ids)
+        ours = self._teams[Team.OURS].keys
+        if ours:
+            n = len(ours)
+            self.dest_ghosts = self.scene.add_batched_meshes_simple(
+                "/destinations/targets", verts, faces, batched_wxyzs=np.tile([1, 0, 0, 0], (n, 1)).astype(np.float32),
+                batched_positions=np.zeros((n, 3), dtype=np.float32), batched_colors=np.full((n, 3), 255, np.uint8),
+                batched_scales=np.full((n, 3), (1.0, 1.0, 0.08), np.float32), opacity=0.55, lod="off",
+                cast_shadow=False,
+            )
+            self._session_nodes.append(self.dest_ghosts)
+        for label in self._text_labels:
+            label.visible = False
+        self._poses.clear()
+
+    # ----- per frame ---------------------------------------------------------------------
+
+    def _put(self, node: Any, attr: str, key: Any, value: Any) -> None:
+        """Set ``node.attr`` unless the same ``key`` was sent last time (cheaper than viser's check).
+
+        ``value`` may be a callable building the value: it is only called when needed.
+        """
+        slot = (id(node), attr)
+        if self._sent.get(slot, _UNSET) == key:
+            return
+        self._sent[slot] = key
+        setattr(node, attr, value() if callable(value) else value)
+
+    def update(self, session: Session) -> None:
+        """Draw the session's current world (call inside ``server.atomic()``)."""
+        opts = self.options
+        rob = session.system.robot
+        ball = session.ball  # the true world, read once a frame by the Session
+        r = session.system.ball.radius_m
+        self._ball_xy = (ball.x, ball.y)
+        put = self._put
+        put(self.ball, "position", (round(ball.x, 4), round(ball.y, 4), round(ball.z, 4)), (ball.x, ball.y, r + ball.z))
+        airborne = ball.z > 0.004
+        put(self.ball_marker, "visible", airborne, airborne)
+        if airborne:
+            put(self.ball_marker, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.0015))
+        robots = session.robots
+        arrow_pose: list[tuple[float, float, float]] = []
+        id_segs: list[np.ndarray] = []
+        id_colors: list[np.ndarray] = []
+        for team, t in self._teams.items():
+            if t.body is None:
+                continue
+            states = [robots.get((team, rid)) for rid in t.keys]
+            if any(s is None for s in states):
+                continue
+            poses = [(s.x, s.y, s.heading) for s in states]  # type: ignore[union-attr]
+            key = tuple(round(v, 4) for p in poses for v in p)
+            arr = np.array(poses, dtype=np.float64)
+            put(t.body, "batched_positions", key,
+                lambda arr=arr: np.stack([arr[:, 0], arr[:, 1], np.zeros(len(arr))], axis=1))
+            put(t.body, "batched_wxyzs", key, lambda arr=arr: _yaws(arr[:, 2]))
+            ink = np.array((10, 25, 80) if team is Team.OURS else (30, 30, 30), np.uint8)
+            for rid, (x, y, h) in zip(t.keys, poses, strict=True):
+                self._poses[(team, rid)] = (x, y, h)
+                arrow_pose.append((x, y, h))
+                if opts.labels and (segs := t.ids.get(rid)) is not None and len(segs):
+                    # On the robot's top, upright for the default camera (+y up on screen).
+                    placed = np.empty((len(segs), 2, 3))
+                    placed[..., 0] = segs[..., 0] + x
+                    placed[..., 1] = segs[..., 1] + y
+                    placed[..., 2] = rob.height_m + 0.004
+                    id_segs.append(placed)
+                    id_colors.append(np.broadcast_to(ink, placed.shape))
+        if self.arrows is not None and len(arrow_pose) == self._n_arrows:
+            key = tuple(round(v, 4) for p in arrow_pose for v in p)
+            arr = np.array(arrow_pose, dtype=np.float64)
+            z = rob.height_m + 0.002
+            put(self.arrows, "batched_positions", key,
+                lambda: np.stack([arr[:, 0], arr[:, 1], np.full(len(arr), z)], axis=1))
+            put(self.arrows, "batched_wxyzs", key, lambda: _yaws(arr[:, 2]))
+        if self.ids is not None:
+            show_ids = opts.labels and bool(id_segs)
+            put(self.ids, "visible", show_ids, show_ids)
+            if show_ids:
+                pts = np.concatenate(id_segs).astype(np.float32)
+                put(self.ids, "points", pts.round(4).tobytes(), pts)
+                put(self.ids, "colors", len(pts), lambda: np.concatenate(id_colors).astype(np.uint8))
+        self._update_destinations(session, robots)
+        self._update_debug(session)
+        self._update_validations(session, robots)
+
+    def _update_destinations(self, session: Session, robots: dict) -> None:
+        ours = self._teams[Team.OURS].keys
+        show = self.options.destinations and bool(ours)
+        put = self._put
+        put(self.dest_lines, "visible", show, show)
+        if not ours or self.dest_ghosts is None:
+            return
+        put(self.dest_ghosts, "visible", show, show)
+        if not show:
+            return
+        pos, wxyz, colors, segs = [], [], [], []
+        for rid in ours:
+            d = session.destinations.get(rid)
+            me = robots.get((Team.OURS, rid))
+            if d is None or me is None:
+                pos.append((0.0, 0.0, -1.0))
+                wxyz.append(_yaw(0.0))
+                colors.append((255, 255, 255))
+                continue
+            pos.append((d.x, d.y, 0.001))
+            wxyz.append(_yaw(d.rotation))
+            colors.append((255, 60, 60) if d.kick_speed_mps > 0 else (0, 230, 255) if d.dribble else (255, 255, 255))
+            segs.append(((me.x, me.y, 0.012), (d.x, d.y, 0.012)))
+        key = tuple(round(v, 4) for p in pos for v in p[:2]) + tuple(round(q[3], 4) for q in wxyz)
+        put(self.dest_ghosts, "batched_positions", key, lambda: np.array(pos, dtype=np.float32))
+        put(self.dest_ghosts, "batched_wxyzs", key, lambda: np.array(wxyz, dtype=np.float32))
+        put(self.dest_ghosts, "batched_colors", tuple(colors), lambda: np.array(colors, dtype=np.uint8))
+        if segs:
+            skey = tuple(round(v, 4) for seg in segs for p in seg for v in p[:2])
+            put(self.dest_lines, "points", skey, lambda: np.array(segs, dtype=np.float32))
+
+    def _update_debug(self, session: Session) -> None:
+        opts = self.options
+        put = self._put
+        points, lines, circles, texts = [], [], [], []
+        for ss in session.skill_sets.values():
+            d = ss.debug
+            if opts.points:
+                points += d.points
+            if opts.lines:
+                lines += d.lines
+            if opts.circles:
+                circles += d.circles
+            if opts.texts:
+                texts += d.texts
+        put(self.debug_points, "visible", bool(points), bool(points))
+        if points:
+            key = tuple(points)
+            put(self.debug_points, "points", key,
+                lambda: np.array([(x, y, _DEBUG_Z) for x, y, _ in points], dtype=np.float32))
+            put(self.debug_points, "colors", key, lambda: np.array([parse_color(c) for *_, c in points], np.uint8))
+        put(self.debug_lines, "visible", bool(lines), bool(lines))
+        if lines:
+            key = tuple(lines)
+            put(self.debug_lines, "points", key, lambda: np.array(
+                [((x0, y0, _DEBUG_Z), (x1, y1, _DEBUG_Z)) for x0, y0, x1, y1, _ in lines], dtype=np.float32))
+            put(self.debug_lines, "colors", key, lambda: np.repeat(
+                np.array([parse_color(c) for *_, c in lines], dtype=np.uint8)[:, None, :], 2, axis=1))
+        put(self.debug_circles, "visible", bool(circles), bool(circles))
+        if circles:
+            key = tuple(circles)
+            segs = [_circle(x, y, rad, _DEBUG_Z, 32) for x, y, rad, _ in circles]
+            put(self.debug_circles, "points", key, lambda: np.concatenate(segs).astype(np.float32))
+            put(self.debug_circles, "colors", key, lambda: np.concatenate(
+                [np.broadcast_to(np.array(parse_color(c), np.uint8), seg.shape)
+                 for seg, (*_, c) in zip(segs, circles, strict=True)]))
+        while len(self._text_labels) < len(texts):
+            i = len(self._text_labels)
+            self._text_labels.append(
+                self.scene.add_label(f"/debug/text_{i}", "", position=(0, 0, 0), font_screen_scale=0.7)
+            )
+        for i, label in enumerate(self._text_labels):
+            if i < len(texts):
+                x, y, text = texts[i]
+                put(label, "text", str(text), str(text))
+                put(label, "position", (round(x, 3), round(y, 3)), (x, y, _DEBUG_Z))
+                put(label, "visible", True, True)
+            else:
+                put(label, "visible", False, False)
+
+    def _update_validations(self, session: Session, robots: dict) -> None:
+        show = self.options.validations and bool(session.play.validations)
+        put = self._put
+        if not show:
+            put(self.validation_lines, "visible", False, False)
+            return
+        ball = session.ball
+        # Only the validations that follow the ball or a robot move; the others change colour only.
+        key_parts: list[Any] = []
+        for v, status in zip(session.play.validations, session.validation_status, strict=False):
+            key_parts.append((status.holds, status.satisfied, session.frame_number == 0))
+            if v.kind in _FOLLOWS_BALL:
+                key_parts.append((round(ball.x, 3), round(ball.y, 3)))
+            if v.kind in _FOLLOWS_ROBOT and (me := robots.get((Team.OURS, v.args.get("robot")))) is not None:
+                key_parts.append((round(me.x, 3), round(me.y, 3)))
+        key = tuple(key_parts)
+        if self._sent.get((id(self.validation_lines), "key")) == key:
+            return
+        self._sent[(id(self.validation_lines), "key")] = key
+        f = session.system.field
+        segs, colors = [], []
+        for v, status in zip(session.play.validations, session.validation_status, strict=False):
+            geo = _validation_geometry(v.kind, v.args, session, robots, ball, f)
+            if geo is None:
+                continue
+            if session.frame_number == 0:
+                rgb = UNJUDGED_RGB
+            else:
+                rgb = DONE_RGB if status.satisfied else PASS_RGB if status.holds else FAIL_RGB
+            segs.append(geo)
+            colors.append(np.broadcast_to(np.array(rgb, np.uint8), geo.shape))
+        put(self.validation_lines, "visible", bool(segs), bool(segs))
+        if segs:
+            self.validation_lines.points = np.concatenate(segs).astype(np.float32)
+            self.validation_lines.colors = np.concatenate(colors).astype(np.uint8)
+
+    # ----- interaction -------------------------------------------------------------------
+
+    def _bind_ball(self) -> None:
+        ball = self.ball
+
+        @ball.on_drag("left")
+        async def _move(event: viser.SceneNodeDragEvent) -> None:
+            xy = self._drag_xy(event, ("ball", "move"), self._ball_xy)
+            if xy is not None:
+                self.interaction.move_ball(*xy)
+
+        @ball.on_drag("left", modifier="shift")
+        async def _shoot(event: viser.SceneNodeDragEvent) -> None:
+            key = (event.client_id, "shoot")
+            if event.phase == "start":
+                self._drags[key] = _Drag(z=float(event.start_position[2]))
+                return
+            drag = self._drags.get(key)
+            if drag is None:
+                return
+            x, y = ray_to_ground(np.asarray(event.client.camera.position), np.asarray(event.end_position), drag.z)
+            bx, by = self._ball_xy
+            if event.phase == "update":
+                self.shoot_preview.points = np.array([[[bx, by, 0.03], [x, y, 0.03]]], dtype=np.float32)
+                self.shoot_preview.visible = True
+                return
+            self._drags.pop(key, None)
+            self.shoot_preview.visible = False
+            dx, dy = x - bx, y - by
+            length = math.hypot(dx, dy)
+            if length < 0.02:
+                return
+            speed = min(_SHOOT_GAIN_PER_S * length, self.system.robot.max_kick_speed_mps)
+            self.interaction.move_ball(bx, by, dx / length * speed, dy / length * speed)
+
+    def _bind_robots(self, team: Team, body: Any) -> None:
+        t = self._teams[team]
+
+        @body.on_drag("left")
+        async def _move(event: viser.SceneNodeDragEvent) -> None:
+            idx = event.instance_index
+            if idx is None or idx >= len(t.keys):
+                return
+            rid = t.keys[idx]
+            pose = self._poses.get((team, rid))
+            if pose is None:
+                return
+            xy = self._drag_xy(event, (team.value, rid), pose[:2])
+            if xy is not None:
+                self.interaction.move_robot(team, rid, xy[0], xy[1], pose[2])
+
+        @body.on_drag("left", modifier="shift")
+        async def _turn(event: viser.SceneNodeDragEvent) -> None:
+            idx = event.instance_index
+            if idx is None or idx >= len(t.keys) or event.phase == "start":
+                return
+            rid = t.keys[idx]
+            pose = self._poses.get((team, rid))
+            if pose is None:
+                return
+            x, y = ray_to_ground(np.asarray(event.client.camera.position), np.asarray(event.end_position), 0.1)
+            if math.hypot(x - pose[0], y - pose[1]) > 0.05:
+                self.interaction.move_robot(team, rid, pose[0], pose[1], math.atan2(y - pose[1], x - pose[0]))
+
+    def _drag_xy(self, event: Any, what: Any, obj_xy: tuple[float, float]) -> tuple[float, float] | None:
+        """The object's new (x, y) for a move-drag: it keeps the offset it was grabbed at."""
+        key = (event.client_id, str(what))
+        cam = np.asarray(event.client.camera.position, dtype=np.float64)
+        if event.phase == "start":
+            z = float(event.start_position[2])
+            gx, gy = ray_to_ground(cam, np.asarray(event.start_position, dtype=np.float64), z)
+            self._drags[key] = _Drag(gx - obj_xy[0], gy - obj_xy[1], z)
+            return None
+        drag = self._drags.get(key)
+        if drag is None:
+            return None
+        x, y = ray_to_ground(cam, np.asarray(event.end_position, dtype=np.float64), drag.z)
+        if event.phase == "end":
+            self._drags.pop(key, None)
+        return self._clamp(x - drag.offset_x, y - drag.offset_y)
+
+    def _clamp(self, x: float, y: float) -> tuple[float, float]:
+        f = self.system.field
+        m = 0.1
+        return (max(-f.wall_x_m + m, min(f.wall_x_m - m, x)), max(-f.wall_y_m + m, min(f.wall_y_m - m, y)))
+
+    def on_field_click(self, handler: Callable[[float, float], None]) -> None:
+        """Call ``handler(x, y)`` with the point of the carpet a click hits."""
+
+        @self.scene.on_click()
+        async def _click(event: viser.SceneClickEvent) -> None:
+            o, d = np.asarray(event.ray_origin), np.asarray(event.ray_direction)
+            if abs(d[2]) < 1e-9 or (t := -o[2] / d[2]) <= 0:
+                return
+            x, y = o[0] + t * d[0], o[1] + t * d[1]
+            f = self.system.field
+            if abs(x) <= f.wall_x_m and abs(y) <= f.wall_y_m:
+                handler(float(x), float(y))
+
+
+def _validation_geometry(kind: str, a: dict, session: Session, robots: dict, ball: Any, f: Any) -> np.ndarray | None:
+    """Line segments showing one validation on the field, or None if it has no place."""
+    z = _VALIDATION_Z
+    robot = robots.get((Team.OURS, a.get("robot"))) if "robot" in a else None
+    rr = session.system.robot.radius_m
+    if kind in ("robot_near_point", "ball_near_point"):
+        return _circle(a["point"][0], a["point"][1], a["distance_m"], z)
+    if kind == "robot_near_ball":
+        return _circle(ball.x, ball.y, a["distance_m"], z)
+    if kind == "robot_faces_point":
+        px, py = a["point"]
+        cross = _circle(px, py, 0.06, z, 16)
+        if robot is None:
+            return cross
+        return np.concatenate([cross, _segment(robot.x, robot.y, px, py, z)])
+    if kind in ("ball_in_goal", "ball_not_in_goal"):
+        sign = 1 if a["goal"] == "theirs" else -1
+        hl = f.half_length_m
+        x0, x1 = sign * hl, sign * (hl + f.goal_depth_m)
+        return _rect(min(x0, x1), -f.goal_width_m / 2, max(x0, x1), f.goal_width_m / 2, z)
+    if kind in ("robot_in_field", "ball_in_field"):
+        m = a.get("margin_m", 0.0)
+        return _rect(-f.half_length_m - m, -f.half_width_m - m, f.half_length_m + m, f.half_width_m + m, z)
+    if kind == "robot_outside_defense_areas":
+        hl, dw, dd = f.half_length_m, f.defense_area_width_m / 2, f.defense_area_depth_m
+        return np.concatenate([_rect(-hl, -dw, -hl + dd, dw, z), _rect(hl - dd, -dw, hl, dw, z)])
+    if kind == "ball_speed_below":
+        return _circle(ball.x, ball.y, 0.06, z, 24)
+    if robot is not None:  # robot_has_ball, skill_finished, not_frustrated_longer_than, ...
+        return _circle(robot.x, robot.y, rr + 0.04, z, 32)
+    return None

@@ -1,0 +1,474 @@
+"""``workbench serve``: one live Session in the browser, shared by every open tab.
+
+Threads:
+
+- the **live loop** (:meth:`Workbench._loop`) owns the Session: it steps it at the chosen speed,
+  runs the changes submitted to it between frames, draws the scene (at most 60 times a
+  second, inside ``server.atomic()``) and refreshes the panels (10 times a second);
+- viser's callback threads turn clicks into loop commands (:meth:`Workbench.command`) or
+  submitted changes (:meth:`Workbench.submit` -> ``Session.submit``): they never touch the
+  Session themselves;
+- the watcher thread reports changed files; a params change becomes a submitted reload, so it
+  is in use from the next frame;
+- the params panel's worker thread saves browser edits, in order.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import queue
+import signal
+import socket
+import sys
+import threading
+import time
+import traceback
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import viser
+
+from workbench.params import ParamsError
+from workbench.play import load_play
+from workbench.runner import Session
+from workbench.skill import Event, EventKind
+from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
+from workbench.ui.scene import FieldScene
+from workbench.vision import VisionPreset
+from workbench.watcher import FileChange, Watcher
+from workbench.workspace import Workspace
+from workbench.world import Team
+
+__all__ = ["Workbench", "port_is_free", "serve"]
+
+_SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still drawn
+_PANEL_PERIOD_S = 1 / 10
+_MAX_LAG_S = 0.25  # behind real time by more than this: drop the backlog instead of racing
+_FAST_SLICE_S = 0.03  # "as fast as possible": step this long between draws
+
+
+def port_is_free(host: str, port: int) -> bool:
+    """Can we listen on (host, port)? viser would silently take the next port if not."""
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+    except socket.gaierror:
+        return False
+    for family, kind, proto, _, addr in infos:
+        with socket.socket(family, kind, proto) as sock:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the server will
+            try:
+                sock.bind(addr)
+            except OSError:
+                return False
+    return True
+
+
+class Workbench:
+    """The browser workbench: the viser server, the live loop, the panels and the watcher."""
+
+    def __init__(
+        self,
+        ws: Workspace,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        play: str,
+        seed: int = 0,
+        vision: VisionPreset = VisionPreset.PERFECT,
+    ) -> None:
+        self.ws = ws
+        self.catalog = ws.skills()
+        self.play_name = play
+        self.seed = seed
+        self.vision = vision
+        self.session: Session | None = None
+        self.running = False
+        self.speed = 1.0
+        self._commands: queue.SimpleQueue[tuple[str, dict[str, Any]]] = queue.SimpleQueue()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._dirty = True
+        self._anchor_wall = time.perf_counter()
+        self._anchor_frame = 0
+        self._recent_events: dict[str, float] = {}
+        # Measured, shown in the status line.
+        self.step_ms = 0.0
+        self.draw_ms = 0.0
+        self.shown_fps = 0.0
+        self.frames_per_s = 0.0
+
+        self.server = viser.ViserServer(host=host, port=port, label="Skill Workbench", verbose=False)
+        self.host, self.port = host, self.server.get_port()
+        gui = self.server.gui
+        gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
+        self.scene = FieldScene(self.server, ws.system(), self)
+        tabs = gui.add_tab_group()
+        with tabs.add_tab("Run", viser.Icon.PLAYER_PLAY):
+            self.controls = ControlsPanel(self.server, self, ws.play_names(), play, seed, vision.value)
+            with gui.add_folder("Field", expand_by_default=False):
+                self._add_field_controls()
+        with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
+            self.state = StatePanel(self.server)
+        with tabs.add_tab("Plot", viser.Icon.CHART_LINE):
+            self.plot = PlotPanel(self.server)
+        with tabs.add_tab("Params", viser.Icon.ADJUSTMENTS):
+            self.params = ParamsPanel(self.server, self, self.catalog, ws.params_dir,
+                                      on_param_change=self.plot.mark_param_change)
+        self._rebuild(play, seed)
+        self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
+        self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
+
+    @property
+    def url(self) -> str:
+        host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
+        return f"http://{host}:{self.port}"
+
+    def start(self) -> Workbench:
+        self.watcher.start()
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout=3)
+        self.watcher.stop()
+        self.params.stop()
+        self.server.stop()
+
+    # ----- what the panels and the scene call (any thread) ---------------------------------
+
+    def command(self, name: str, /, **args: Any) -> None:
+        self._commands.put((name, args))
+        self._wake.set()
+
+    def submit(self, change: Callable[[Session], None]) -> None:
+        session = self.session
+        if session is None:
+            return
+
+        def run() -> None:
+            try:
+                change(session)
+            except Exception as exc:
+                traceback.print_exc()
+                self.notify("A change failed", f"{type(exc).__name__}: {exc}", kind="error")
+            self._dirty = True
+
+        session.submit(run)
+        self._wake.set()
+
+    def notify(self, title: str, body: str, *, kind: str = "info", client: Any = None) -> None:
+        color = {"error": "red", "ok": "green"}.get(kind, "blue")
+        auto = 15.0 if kind == "error" else 4.0
+        clients = [client] if client is not None else list(self.server.get_clients().values())
+        for c in clients:
+            with contextlib.suppress(Exception):  # a tab closing under us
+                c.add_notification(title, body, auto_close_seconds=auto, color=color)
+
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.submit(lambda s: s.move_ball(x, y, vx, vy))
+
+    def move_robot(self, team: Team, robot_id: int, x: float, y: float, heading: float) -> None:
+        self.submit(lambda s: s.move_robot((team, robot_id), x, y, heading))
+
+    # ----- building ------------------------------------------------------------------------
+
+    def _add_field_controls(self) -> None:
+        gui = self.server.gui
+        gui.add_markdown(
+            "Drag the ball to move it; **shift-drag** it to shoot (the drag's direction and length). "
+            "Drag a robot to move it; **shift-drag** it to turn it."
+        )
+        click = gui.add_dropdown("Click on field", options=["does nothing", "places the ball", "shoots the ball there"],
+                                 initial_value="does nothing")
+        shot = gui.add_slider("Shot speed (m/s)", min=0.5, max=6.5, step=0.1, initial_value=3.0)
+
+        def on_click(x: float, y: float) -> None:
+            if click.value == "places the ball":
+                self.move_ball(x, y)
+            elif click.value == "shoots the ball there":
+                bx, by = self.scene._ball_xy
+                d = math.hypot(x - bx, y - by)
+                if d > 1e-3:
+                    v = shot.value
+                    self.move_ball(bx, by, (x - bx) / d * v, (y - by) / d * v)
+
+        self.scene.on_field_click(on_click)
+        opts = self.scene.options
+        for attr, label in (
+            ("points", "Debug points"),
+            ("lines", "Debug lines"),
+            ("circles", "Debug circles"),
+            ("texts", "Debug text"),
+            ("destinations", "Destinations and paths"),
+            ("validations", "Validations"),
+            ("labels", "Robot ids"),
+        ):
+            box = gui.add_checkbox(label, initial_value=getattr(opts, attr))
+
+            def toggle(event: viser.GuiEvent, attr: str = attr) -> None:
+                setattr(opts, attr, bool(event.target.value))
+                self._dirty = True
+                self._wake.set()
+
+            box.on_update(toggle)
+
+    def _rebuild(self, play_name: str, seed: int) -> bool:
+        """A new Session for the play (read anew from its file); False (and why) if it cannot start."""
+        try:
+            play = load_play(self.ws.play_file(play_name), skill_names=set(self.catalog.classes))
+            session = Session(self.ws, play, seed=seed, vision=self.vision, catalog=self.catalog)
+        except ParamsError as exc:
+            body = "\n".join(problem_line(p) for p in exc.problems)
+            self.notify(f"Cannot start {play_name}", body, kind="error")
+            self.params.mark_errors(exc.problems)
+            self.controls.update_status(f"**cannot start {play_name}**:\n\n" + body.replace("\n", "\n\n"))
+            return False
+        except FileNotFoundError:
+            self.notify(f"Cannot start {play_name}", f"plays/{play_name}.yaml is gone", kind="error")
+            return False
+        session.add_listener(self._on_event)
+        self.session = session
+        self.play_name = play_name
+        self.seed = seed
+        self.scene.attach(session)
+        self.params.attach(session)
+        self.plot.attach(session)
+        self.controls.show_outcome(session)
+        self.controls.show_tally(play_name)
+        self.controls.update_validations(session)
+        self._anchor()
+        self._dirty = True
+        return True
+
+    def _anchor(self) -> None:
+        self._anchor_wall = time.perf_counter()
+        self._anchor_frame = self.session.frame_number if self.session is not None else 0
+
+    # ----- the live loop -------------------------------------------------------------------
+
+    def _loop(self) -> None:
+        next_scene = next_panel = 0.0
+        shown = 0
+        fps_t0 = time.perf_counter()
+        frames_t0 = 0
+        while not self._stop.is_set():
+            self._wake.clear()
+            try:
+                self._run_commands()
+            except Exception as exc:
+                traceback.print_exc()
+                self.notify("Command failed", f"{type(exc).__name__}: {exc}", kind="error")
+            s = self.session
+            now = time.perf_counter()
+            frames = 0
+            if s is not None:
+                t0 = time.perf_counter()
+                if self.running and s.outcome is None:
+                    frames = self._advance(s, now)
+                else:
+                    s.apply_pending()
+                if frames:
+                    self.step_ms = 0.9 * self.step_ms + 0.1 * (time.perf_counter() - t0) * 1000 / frames
+                if self.running and s.outcome is not None:
+                    self._ended(s)
+            now = time.perf_counter()
+            if s is not None and (frames or self._dirty) and now >= next_scene:
+                self._dirty = False
+                t0 = time.perf_counter()
+                with self.server.atomic():
+                    self.scene.update(s)
+                self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
+                next_scene = now + _SCENE_PERIOD_S
+                shown += 1
+            if now >= next_panel:
+                elapsed = now - fps_t0
+                if elapsed >= 1.0:
+                    self.shown_fps = shown / elapsed
+                    frame_now = s.frame_number if s is not None else 0
+                    self.frames_per_s = max(frame_now - frames_t0, 0) / elapsed
+                    shown, fps_t0, frames_t0 = 0, now, frame_now
+                self._refresh_panels(s)
+                next_panel = now + _PANEL_PERIOD_S
+            self._wake.wait(self._sleep_s(s, next_scene, next_panel))
+
+    def _advance(self, s: Session, now: float) -> int:
+        """Step as many frames as the speed asks for by now; returns how many."""
+        if math.isinf(self.speed):
+            end = now + _FAST_SLICE_S
+            n = 0
+            while s.outcome is None and time.perf_counter() < end:
+                s.step()
+                self.plot.sample(s)
+                n += 1
+            self._anchor()
+            return n
+        rate = 1.0 / s.frame_dt_s
+        due = self._anchor_frame + int((now - self._anchor_wall) * self.speed * rate) - s.frame_number
+        if due > max(_MAX_LAG_S * self.speed * rate, 2):
+            self._anchor()
+            due = 1
+        n = 0
+        while n < due and s.outcome is None:
+            s.step()
+            self.plot.sample(s)
+            n += 1
+        return n
+
+    def _sleep_s(self, s: Session | None, next_scene: float, next_panel: float) -> float:
+        now = time.perf_counter()
+        wake = next_panel
+        if s is not None and self.running and s.outcome is None:
+            if math.isinf(self.speed):
+                return 0.0
+            rate = 1.0 / s.frame_dt_s
+            next_frame = self._anchor_wall + (s.frame_number + 1 - self._anchor_frame) / (self.speed * rate)
+            wake = min(wake, max(next_frame, next_scene if self._dirty else next_frame))
+        elif self._dirty:
+            wake = min(wake, next_scene)
+        return min(max(wake - now, 0.0), 0.1)
+
+    def _ended(self, s: Session) -> None:
+        self.running = False
+        self.controls.record(s)
+        self.controls.show_outcome(s)
+        self.controls.update_validations(s)
+        assert s.outcome is not None
+        kind = "ok" if s.outcome.value == "success" else "error" if s.outcome.value == "failure" else "info"
+        self.notify(f"{s.play.name}: {s.outcome.value} at {s.time_s:.2f} s", s.reason, kind=kind)
+        self._dirty = True
+
+    def _run_commands(self) -> None:
+        while True:
+            try:
+                name, args = self._commands.get_nowait()
+            except queue.Empty:
+                return
+            s = self.session
+            if name == "start":
+                ended = s is None or s.outcome is not None
+                if ended and not self._rebuild(self.play_name, int(self.controls.seed.value)):
+                    continue
+                self.running = True
+                self._anchor()
+            elif name == "pause":
+                self.running = False
+            elif name == "step":
+                self.running = False
+                if s is not None and s.outcome is None:
+                    s.step()
+                    self.plot.sample(s)
+                    self._dirty = True
+                    if s.outcome is not None:
+                        self.running = True  # so the loop records the end like any other
+            elif name == "reset":
+                self.running = False
+                self._rebuild(self.play_name, int(self.controls.seed.value))
+            elif name == "new_seed":
+                self.running = False
+                seed = int(self.controls.seed.value) + 1
+                self.controls.seed.value = seed
+                self._rebuild(self.play_name, seed)
+            elif name == "play":
+                self.running = False
+                if not self._rebuild(args["name"], int(self.controls.seed.value)):
+                    self.controls.set_plays(self.ws.play_names(), self.play_name)
+            elif name == "vision":
+                self.vision = VisionPreset(args["preset"])
+                was_running = self.running
+                if self._rebuild(self.play_name, self.seed):
+                    self.running = was_running
+            elif name == "speed":
+                self.speed = float(args["factor"])
+                self._anchor()
+            elif name == "plays_changed":
+                known = set(self.controls.play.options)
+                self.controls.set_plays(self.ws.play_names(), self.play_name)
+                if args["exists"] and args["name"] not in known:
+                    self.notify(f"New play: {args['name']}", f"plays/{args['name']}.yaml is in the Play list")
+                elif args["name"] == self.play_name:
+                    what = "changed" if args["exists"] else "was deleted"
+                    self.notify(f"plays/{args['name']}.yaml {what}", "Reset or Start to run the new version"
+                                if args["exists"] else "the loaded version keeps running", kind="info")
+
+    def _refresh_panels(self, s: Session | None) -> None:
+        if s is None:
+            return
+        state = "ended" if s.outcome is not None else "running" if self.running else "paused"
+        speed = "max" if math.isinf(self.speed) else f"{self.speed:g}x"
+        self.controls.update_status(
+            f"**{state}** · {speed} · t = {s.time_s:.2f} s · frame {s.frame_number} · seed {s.seed} · "
+            f"{s.vision_preset.value} vision\n\n"
+            f"<small>step {self.step_ms:.2f} ms/frame · draw {self.draw_ms:.2f} ms · "
+            f"{self.frames_per_s:.0f} frames/s · shown {self.shown_fps:.0f}/s</small>"
+        )
+        self.controls.update_validations(s)
+        self.state.update(s)
+        self.plot.update()
+
+    # ----- events and files ----------------------------------------------------------------
+
+    def _on_event(self, event: Event) -> None:
+        """A runtime event (on the loop thread): the events list, and errors as notifications."""
+        now = time.monotonic()
+        if now - self._recent_events.get(event.message, -math.inf) < 1.0:
+            return  # the same message every frame (a refused run) is one line, not sixty
+        self._recent_events[event.message] = now
+        if len(self._recent_events) > 200:
+            self._recent_events.clear()
+        self.state.add_event(event)
+        if event.kind is EventKind.SKILL_ERROR:
+            tail = "\n".join((event.traceback or "").strip().splitlines()[-3:])
+            self.notify(event.message, tail, kind="error")
+
+    def _on_file_change(self, change: FileChange) -> None:
+        """From the watcher thread: hand everything to the loop."""
+        if change.kind == "plays":
+            self.command("plays_changed", name=change.name, exists=change.exists)
+        elif self.session is None:  # nothing runs (a file was bad at start): try again
+            self.command("reset")
+        elif change.name in self.params.skills:
+            self.submit(lambda s, name=change.name: self.params.on_disk_change(s, name))
+        elif change.name == "system":
+            self.notify("params/system.yaml changed", "the field and robot constants apply from the next Reset")
+
+
+def serve(
+    ws: Workspace,
+    *,
+    host: str = "127.0.0.1",
+    port: int = 8080,
+    play: str,
+    seed: int = 0,
+    vision: VisionPreset = VisionPreset.PERFECT,
+) -> int:
+    """Run the browser workbench until Ctrl-C; the exit status (2: the port is taken)."""
+    if not port_is_free(host, port):
+        print(f"workbench: error: cannot listen on {host}:{port}: the port is in use (choose another with --port)",
+              file=sys.stderr)
+        return 2
+    try:
+        app = Workbench(ws, host=host, port=port, play=play, seed=seed, vision=vision)
+    except OSError as exc:
+        print(f"workbench: error: cannot start the server on {host}:{port}: {exc}", file=sys.stderr)
+        return 2
+    if app.port != port:  # lost a race for the port: still never leave the user guessing
+        print(f"workbench: port {port} was taken; serving on {app.port} instead", file=sys.stderr)
+    app.start()
+    print(f"Skill Workbench: {app.url}  (workspace {Path(ws.root)}; Ctrl-C to stop)", flush=True)
+    stopped = threading.Event()
+    previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
+    try:
+        while not stopped.wait(0.5):
+            pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        app.stop()
+    print("workbench: stopped", flush=True)
+    return 0
