@@ -115,7 +115,8 @@ def main() -> None:
     print("\n| robots | division | real-time factor | RTF x robots |")
     print("|---|---|---|---|")
     for r in scaling:
-        print(f"| {r['robots']} | {r['division']} | {r['real_time_factor']}x | {r['real_time_factor'] * r['robots']:.0f} |")
+        rtf = r["real_time_factor"]
+        print(f"| {r['robots']} | {r['division']} | {rtf}x | {rtf * r['robots']:.0f} |")
 
 
 if __name__ == "__main__":

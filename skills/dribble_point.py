@@ -13,10 +13,14 @@ from workbench.api import Skill, param
 class DribblePointParams:
     carry_speed_mps: float = param(doc="top speed while carrying the ball", min=0.1, max=3.0, step=0.05)
     min_carry_speed_mps: float = param(doc="carry speed never adapts below this", min=0.05, max=3.0, step=0.05)
-    slow_down_frac: float = param(doc="carry speed is multiplied by this after losing the ball", min=0.3, max=1.0, step=0.05)
+    slow_down_frac: float = param(
+        doc="carry speed is multiplied by this after losing the ball", min=0.3, max=1.0, step=0.05
+    )
     arrive_distance_m: float = param(doc="the ball this close to the point is there", min=0.01, max=0.5, step=0.01)
     lost_ball_s: float = param(doc="the ball out of the mouth this long is lost", min=0.02, max=1.0, step=0.01)
-    patience_s: float = param(doc="frustrated after this long carrying without getting 5 cm closer", min=0.2, max=10.0, step=0.1)
+    patience_s: float = param(
+        doc="frustrated after this long carrying without getting 5 cm closer", min=0.2, max=10.0, step=0.1
+    )
 
 
 class State(enum.Enum):
@@ -63,7 +67,11 @@ class DribblePoint(Skill):
             self.out_of_mouth_since_s = None
         elif self.out_of_mouth_since_s is None:
             self.out_of_mouth_since_s = now
-        if self.state is not State.GET_BALL and not in_mouth and now - self.out_of_mouth_since_s >= self.params.lost_ball_s:
+        if (
+            self.state is not State.GET_BALL
+            and not in_mouth
+            and now - self.out_of_mouth_since_s >= self.params.lost_ball_s
+        ):
             self.lost = True
             self.state = State.GET_BALL
         if self.state is State.GET_BALL:

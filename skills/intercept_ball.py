@@ -19,14 +19,20 @@ from workbench.api import Skill, param, time_to_reach
 class InterceptBallParams:
     slow_ball_speed_mps: float = param(doc="below this ball speed, just go and get it", min=0.05, max=2.0, step=0.05)
     slow_hysteresis_mps: float = param(doc="hysteresis on the slow-ball threshold", min=0.0, max=0.5, step=0.01)
-    flee_angle_deg: float = param(doc="ball moving within this angle of robot-to-ball is fleeing: chase", min=0.0, max=90.0, step=1.0)
+    flee_angle_deg: float = param(
+        doc="ball moving within this angle of robot-to-ball is fleeing: chase", min=0.0, max=90.0, step=1.0
+    )
     lead_time_s: float = param(doc="be at the meeting point this long before the ball", min=0.0, max=1.5, step=0.02)
     lead_time_step_s: float = param(doc="lead time added after each missed intercept", min=0.0, max=0.5, step=0.01)
     max_lead_time_s: float = param(doc="lead time never grows past this", min=0.0, max=2.0, step=0.05)
     search_steps_count: int = param(doc="bisection steps along the ball's path", min=1, max=20, step=1)
-    receive_radius_frac: float = param(doc="receive once this many robot radii off the ball's line", min=0.1, max=3.0, step=0.05)
+    receive_radius_frac: float = param(
+        doc="receive once this many robot radii off the ball's line", min=0.1, max=3.0, step=0.05
+    )
     cushion_m: float = param(doc="gives back this far along the ball's path as it arrives", min=0.0, max=0.3, step=0.01)
-    chase_lookahead_s: float = param(doc="chases where a fleeing ball will be this much later", min=0.0, max=1.0, step=0.05)
+    chase_lookahead_s: float = param(
+        doc="chases where a fleeing ball will be this much later", min=0.0, max=1.0, step=0.05
+    )
     miss_distance_m: float = param(doc="the ball this far past the robot is a miss", min=0.05, max=1.0, step=0.01)
 
 
@@ -165,7 +171,9 @@ class InterceptBall(Skill):
         if self.last_evaluation is False and self.frustrated_for_s == 0.0:
             # Just missed: next time, be on the line earlier.
             self.misses += 1
-            self.lead_time_s = min(self.current_lead_time_s() + self.params.lead_time_step_s, self.params.max_lead_time_s)
+            self.lead_time_s = min(
+                self.current_lead_time_s() + self.params.lead_time_step_s, self.params.max_lead_time_s
+            )
 
     def is_finished(self, tolerance: float = 0.0) -> bool:
         """The ball is in the mouth and (nearly) at rest relative to the robot."""

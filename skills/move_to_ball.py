@@ -16,11 +16,17 @@ class MoveToBallParams:
     )
     clearance_m: float = param(doc="keeps this far from the ball while going around it", min=0.05, max=0.5, step=0.01)
     approach_speed_mps: float = param(doc="top speed of the final approach", min=0.1, max=3.0, step=0.05)
-    align_tolerance_deg: float = param(doc="heading error allowed before the final approach", min=1.0, max=45.0, step=1.0)
-    lateral_tolerance_m: float = param(doc="off-line error allowed in the final approach", min=0.01, max=0.2, step=0.005)
+    align_tolerance_deg: float = param(
+        doc="heading error allowed before the final approach", min=1.0, max=45.0, step=1.0
+    )
+    lateral_tolerance_m: float = param(
+        doc="off-line error allowed in the final approach", min=0.01, max=0.2, step=0.005
+    )
     ball_lookahead_s: float = param(doc="aims where a moving ball will be this much later", min=0.0, max=1.0, step=0.05)
     patience_s: float = param(doc="frustrated after this long without getting 2 cm closer", min=0.2, max=10.0, step=0.1)
-    widen_step_m: float = param(doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01)
+    widen_step_m: float = param(
+        doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01
+    )
 
 
 class State(enum.Enum):

@@ -13,12 +13,20 @@ from workbench.api import Skill, param
 class SimpleKickParams:
     kick_speed_mps: float = param(doc="kick speed (the rules cap it at 6.5)", min=0.5, max=6.5, step=0.1)
     post_margin_m: float = param(doc="aims at least this far inside the posts", min=0.0, max=0.3, step=0.01)
-    post_side_frac: float = param(doc="where in the gap to aim: 0.5 its middle, 1 the post side (away from a goalie)", min=0.0, max=1.0, step=0.05)
-    shadow_margin_m: float = param(doc="widens each opponent's shadow on the goal by this", min=0.0, max=0.2, step=0.005)
+    post_side_frac: float = param(
+        doc="where in the gap to aim: 0.5 its middle, 1 the post side (away from a goalie)", min=0.0, max=1.0, step=0.05
+    )
+    shadow_margin_m: float = param(
+        doc="widens each opponent's shadow on the goal by this", min=0.0, max=0.2, step=0.005
+    )
     aim_tolerance_deg: float = param(doc="kicks when the heading is this close to the aim", min=0.2, max=15.0, step=0.1)
-    aim_tolerance_step_deg: float = param(doc="tolerance added each time aiming is frustrated", min=0.0, max=5.0, step=0.1)
+    aim_tolerance_step_deg: float = param(
+        doc="tolerance added each time aiming is frustrated", min=0.0, max=5.0, step=0.1
+    )
     max_aim_tolerance_deg: float = param(doc="tolerance never grows past this", min=0.2, max=20.0, step=0.1)
-    align_timeout_s: float = param(doc="frustrated after holding the ball this long without a shot", min=0.1, max=5.0, step=0.05)
+    align_timeout_s: float = param(
+        doc="frustrated after holding the ball this long without a shot", min=0.1, max=5.0, step=0.05
+    )
 
 
 class State(enum.Enum):
@@ -141,4 +149,3 @@ class SimpleKick(Skill):
             "aim_tolerance_deg": self.tolerance_deg(),
             "kicks": getattr(self, "kicks", 0),
         }
-

@@ -12,7 +12,17 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 
-PLAY_KEYS = {"play", "trials", "seed", "successes", "success_rate", "median_time_s", "outcomes", "trials_detail", "params"}
+PLAY_KEYS = {
+    "play",
+    "trials",
+    "seed",
+    "successes",
+    "success_rate",
+    "median_time_s",
+    "outcomes",
+    "trials_detail",
+    "params",
+}
 
 
 def workbench(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:

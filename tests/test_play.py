@@ -86,7 +86,8 @@ def test_eventually_succeeds_at_the_first_frame_it_holds(workspace_factory) -> N
 
 def test_hold_s_needs_the_validation_to_keep_holding(workspace_factory) -> None:
     s = run_play(
-        workspace_factory, "  - {eventually: robot_near_point, robot: 0, point: [0, 0], distance_m: 0.05, hold_s: 0.5}\n"
+        workspace_factory,
+        "  - {eventually: robot_near_point, robot: 0, point: [0, 0], distance_m: 0.05, hold_s: 0.5}\n",
     )
     assert s.outcome is Outcome.SUCCESS and s.time_s == pytest.approx(0.5 + 1 / 60, abs=1e-6)
 
@@ -94,7 +95,8 @@ def test_hold_s_needs_the_validation_to_keep_holding(workspace_factory) -> None:
 def test_always_fails_at_the_first_frame_it_does_not_hold(workspace_factory) -> None:
     s = run_play(
         workspace_factory,
-        "  - {eventually: ball_in_goal, goal: theirs}\n  - {always: robot_near_point, robot: 0, point: [3, 0], distance_m: 0.1}\n",
+        "  - {eventually: ball_in_goal, goal: theirs}\n"
+        "  - {always: robot_near_point, robot: 0, point: [3, 0], distance_m: 0.1}\n",
     )
     assert s.outcome is Outcome.FAILURE and s.frame_number == 1
     assert "always robot_near_point" in s.reason

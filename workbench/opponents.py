@@ -64,11 +64,19 @@ class Opponent:
                 if holds_ball:
                     if s.path:
                         tx, ty = self._next_waypoint(me)
-                        d.set_pose(tx, ty, math.atan2(ty - me.y, tx - me.x) if math.hypot(tx - me.x, ty - me.y) > 0.1 else me.heading)
+                        d.set_pose(
+                            tx,
+                            ty,
+                            math.atan2(ty - me.y, tx - me.x) if math.hypot(tx - me.x, ty - me.y) > 0.1 else me.heading,
+                        )
                     else:
                         d.set_pose(me.x, me.y, me.heading)
                 else:
-                    d.set_pose(ball.x - math.cos(face_ball) * self.contact_m, ball.y - math.sin(face_ball) * self.contact_m, face_ball)
+                    d.set_pose(
+                        ball.x - math.cos(face_ball) * self.contact_m,
+                        ball.y - math.sin(face_ball) * self.contact_m,
+                        face_ball,
+                    )
         return d
 
     def _guard(self, me: RobotState, ball: BallState, face_ball: float) -> None:

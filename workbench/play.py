@@ -215,9 +215,7 @@ def _ball(r: _Reader, _: Any, node: yaml.Node) -> BallSetup | None:
     return BallSetup(x, y, speed, direction, toward)
 
 
-def _robots(
-    r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set[str] | None
-) -> tuple[RobotSetup, ...]:
+def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set[str] | None) -> tuple[RobotSetup, ...]:
     if not isinstance(value, list):
         r.fail(team, "expected a list of robots", node)
         return ()
@@ -247,7 +245,9 @@ def _robots(
         setup = RobotSetup(rid, x, y, heading)
         if ours:
             skill, skill_node = m.get("skill", (None, None))
-            if skill is not None and (not isinstance(skill, str) or (skill_names is not None and skill not in skill_names)):
+            if skill is not None and (
+                not isinstance(skill, str) or (skill_names is not None and skill not in skill_names)
+            ):
                 r.fail(f"{key}.skill", f"no skill {skill!r} in skills/", skill_node)
             args, args_node = m.get("args", ({}, None))
             if not isinstance(args, dict):

@@ -119,7 +119,9 @@ KINDS: dict[str, ValidationKind] = {
         "the ball within distance_m of point", _ball_near_point, {"point": "point", "distance_m": "float"}
     ),
     "ball_speed_below": ValidationKind("the ball slower than speed_mps", _ball_speed_below, {"speed_mps": "float"}),
-    "ball_in_goal": ValidationKind("the ball inside a goal ('theirs' = the one we attack)", _ball_in_goal, {"goal": "goal"}),
+    "ball_in_goal": ValidationKind(
+        "the ball inside a goal ('theirs' = the one we attack)", _ball_in_goal, {"goal": "goal"}
+    ),
     "ball_not_in_goal": ValidationKind(
         "the ball not inside a goal", lambda s, a: not _ball_in_goal(s, a), {"goal": "goal"}
     ),
@@ -139,7 +141,6 @@ KINDS: dict[str, ValidationKind] = {
         "our robot's centre outside both defense areas", _robot_outside_defense_area, {"robot": "robot"}
     ),
 }
-
 
 
 # ----- defense kinds (shot_block, dive, cut_goal, simple_screen, mark) ------------------------
@@ -207,9 +208,7 @@ def _ball_clear_of_opponents(s: Session, a: dict[str, Any]) -> bool:
     if b.z > rc.height_m:
         return True  # above every robot
     reach = rc.radius_m + s.system.ball.radius_m + a["margin_m"]
-    return all(
-        math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is Team.THEIRS
-    )
+    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is Team.THEIRS)
 
 
 def _ball_low_near_point(s: Session, a: dict[str, Any]) -> bool:
