@@ -57,10 +57,33 @@ def play_text(ours: int, theirs: int, division: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def measure(ws: Workspace, ours: int, theirs: int, division: str, seconds: float) -> dict:
+GAME_6V6 = """
+skill: acquire_possession
+timeout_s: 100000
+ball: {position: [0.5, 0.3], speed_mps: 1.5, direction_deg: 160}
+ours:
+  - {id: 0, position: [-4.2, 0.0], heading_deg: 0, skill: shot_block}
+  - {id: 1, position: [-3.0, 1.0], heading_deg: 0, skill: cut_goal}
+  - {id: 2, position: [-2.0, -1.5], heading_deg: 0, skill: mark, args: {opponent_id: 2}}
+  - {id: 3, position: [-1.0, 0.5], heading_deg: 0, skill: acquire_possession}
+  - {id: 4, position: [-1.5, 2.0], heading_deg: 0, skill: simple_screen, args: {opponent_id: 3}}
+  - {id: 5, position: [0.0, -2.0], heading_deg: 0, skill: intercept_ball}
+theirs:
+  - {id: 0, position: [4.2, 0.0], heading_deg: 180, behaviour: goalie}
+  - {id: 1, position: [2.5, 1.0], heading_deg: 180, behaviour: block}
+  - {id: 2, position: [1.0, -1.5], heading_deg: 180, behaviour: path, path: [[1.0, -1.5], [-1.0, -2.0], [0.5, 1.0]]}
+  - {id: 3, position: [1.5, 2.0], heading_deg: 180, behaviour: chase_ball}
+  - {id: 4, position: [2.0, -2.0], heading_deg: 180, behaviour: path, path: [[2.0, -2.0], [-2.0, 2.0]]}
+  - {id: 5, position: [3.0, 0.0], heading_deg: 180, behaviour: chase_ball, speed_mps: 1.5}
+validations:
+  - {eventually: ball_speed_below, speed_mps: -1.0}
+"""
+
+
+def measure(ws: Workspace, ours: int, theirs: int, division: str, seconds: float, text: str | None = None) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"bench_{ours}_{theirs}.yaml"
-        path.write_text(play_text(ours, theirs, division))
+        path.write_text(text or play_text(ours, theirs, division))
         play = load_play(path, skill_names=set(ws.skills().classes))
     session = Session(ws, play, seed=1)
     frames_per_reset = int(20 * 60)
@@ -100,6 +123,12 @@ def main() -> None:
         result = measure(ws, ours, theirs, division, args.seconds) | {"case": label, "target_rtf": target}
         rows.append(result)
         print(json.dumps(result), flush=True)
+    game = measure(ws, 6, 6, "B", args.seconds, GAME_6V6) | {
+        "case": "6 v 6 game: 6 ours running defense/attack skills, 6 opponent behaviours",
+        "target_rtf": 50,
+    }
+    rows.append(game)
+    print(json.dumps(game), flush=True)
     scaling = []
     for n in (1, 2, 4, 8, 12, 22):
         result = measure(ws, n, 0, "A" if n > 12 else "B", args.seconds / 2) | {"case": f"scaling {n} robots"}
