@@ -161,6 +161,14 @@ class Skill:
         self.command = command
         self.debug = debug
         self.timer = VisionTimer(vision)
+        robot = system.robot
+        # (front, ball touching the front, half mouth width, kicker reach): has_ball's constants.
+        self._mouth = (
+            robot.front_distance_m,
+            robot.front_distance_m + system.ball.radius_m,
+            robot.mouth_half_width_m,
+            robot.mouth_catch_distance_m,
+        )
         self.initialized = False
         self.has_been_run = False
         self.params: Any = None
@@ -264,11 +272,10 @@ class Skill:
         """Vision says the ball sits in this robot's mouth: its surface within ``margin_m``
         of the flat front (default: the kicker's own reach, ``mouth_catch_distance_m``)."""
         ahead, left = self.ball_in_robot_frame()
-        robot, ball_r = self.system.robot, self.system.ball.radius_m
-        margin = robot.mouth_catch_distance_m if margin_m is None else margin_m
+        front_m, touching_m, half_width_m, catch_m = self._mouth
         return (
-            robot.front_distance_m - 0.01 <= ahead <= robot.front_distance_m + ball_r + margin
-            and abs(left) <= robot.mouth_half_width_m
+            front_m - 0.01 <= ahead <= touching_m + (catch_m if margin_m is None else margin_m)
+            and abs(left) <= half_width_m
         )
 
     @property
