@@ -343,3 +343,54 @@ def test_added_play_appears_and_bad_file_keeps_running(page, workspace: Path) ->
     tab(page, "Run")
     page.get_by_role("button", name="Pause").click()
     wait_until(lambda: "paused" in status(page), CLICK_S, "paused")
+
+
+def shown_timer(page) -> float:
+    row = page.locator("tr:visible", has_text="timer s").first.inner_text()
+    m = re.search(r"timer s\s+([0-9.]+)", row)
+    assert m, row
+    return float(m.group(1))
+
+
+def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
+    tab(page, "Run")
+    choose(page, "Play", "zz_probe")
+    page.locator("table", has_text="median time").filter(has_text="zz_probe").first.wait_for()
+    page.get_by_role("button", name="Start").click()
+    wait_until(lambda: frame_number(page) > 120, CLICK_S, "the play runs two seconds")
+    page.get_by_role("button", name="Pause").click()
+    wait_until(lambda: "paused" in status(page), CLICK_S, "paused")
+    tab(page, "Skills")
+    page.locator("tr:visible", has_text="timer s").first.wait_for()
+    live = shown_timer(page)
+    assert live > 1.5
+
+    tab(page, "Timeline")
+    labels = page.locator("label:visible", has_text=re.compile(r"^Frame$"))
+    labels.first.wait_for()
+    slider = page.locator(f'[id="{labels.first.get_attribute("for")}"]').get_by_role("slider")
+    slider.focus()
+    slider.press("Home")  # the first recorded frame
+    page.get_by_text(re.compile(r"scrubbing · frame \d+")).first.wait_for()
+    page.get_by_role("button", name="frame ▶").click()
+    page.get_by_text(re.compile(r"scrubbing · frame [12] ")).first.wait_for()
+    tab(page, "Skills")
+    wait_until(lambda: shown_timer(page) < live - 1.0, CLICK_S, "the panel shows an earlier timer value")
+
+    tab(page, "Run")  # back to live: Step leaves the timeline
+    page.get_by_role("button", name="Step").click()
+    tab(page, "Skills")
+    wait_until(lambda: shown_timer(page) >= live, CLICK_S, "the live timer again")
+
+
+def test_tune_tab_reports_bad_params(page) -> None:
+    tab(page, "Tune")
+    label = page.locator("label:visible", has_text="Params to tune").first
+    label.wait_for()
+    # viser's text input does not carry the id its label points at: the input in the label's row.
+    box = label.locator("xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
+    box.fill("zz_probe.nope")
+    box.press("Enter")
+    page.get_by_role("button", name="Start tune").click()
+    notification(page, "Cannot tune")
+    tab(page, "Run")

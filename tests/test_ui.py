@@ -250,3 +250,107 @@ def test_unassigned_skill_with_a_bad_file(workspace_factory) -> None:
         wait_for(lambda: not st.errors, "the fixed file loaded")
     finally:
         wb.stop()
+
+
+def _timer(md: str) -> float:
+    m = re.search(r"\| timer s \| ([0-9.]+) \|", md)
+    assert m, md
+    return float(m.group(1))
+
+
+def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Workspace) -> None:
+    from workbench.recording import load_recording
+    from workbench.ui.server import ReplayServer
+
+    app.command("speed", factor=4.0)
+    app.command("start")
+    wait_for(lambda: app.session.frame_number > 60 or app.session.outcome is not None, "the run goes on")
+    app.command("pause")
+    wait_for(lambda: not app.running, "paused")
+    live_timer = _timer(skill_state_markdown(app.session))
+    # Scrub back: the skill panel shows the recorded frame, with an earlier timer.
+    app.timeline._go(lambda h, i: 3)
+    wait_for(lambda: app.timeline.index == 3 and "timer s" in app.state._last, "scrubbed to frame 3")
+    wait_for(lambda: _timer(app.state._last) < live_timer - 0.1, "an earlier timer value in the panel")
+    app.timeline._go(lambda h, i: i + 1)  # frame ▶
+    wait_for(lambda: app.timeline.index == 4, "one frame on")
+
+    # Save recording: a file under recordings/ that loads with the frames kept.
+    app._save_recording(app.timeline.history, None)
+    saved = sorted((ws.root / "recordings").glob("go-seed0-*.mcap"))
+    assert saved and app.notes[-1][0] == "Recording saved"
+    rec = load_recording(saved[-1])
+    assert len(rec) == len(app.timeline.history)
+
+    # Run from here: a new live session starting where frame 21 was.
+    frame = app.timeline.history.frame(4)
+    old = app.session
+    app._run_from_here(app.timeline.history, 4)
+    wait_for(lambda: app.session is not old and not app.timeline.scrubbing, "a new session from the frame")
+    me = app.session.robots[next(iter(frame.robots))]
+    was = next(iter(frame.robots.values()))
+    assert abs(me.x - was.x) < 1e-6 and abs(me.y - was.y) < 1e-6 and app.session.frame_number == 0
+    app.command("step")
+    wait_for(lambda: app.session.frame_number == 1, "the new run steps")
+    assert app.recorder.session is app.session  # and is recorded
+
+    # serve_replay's server: the saved file in the same timeline view.
+    replay = ReplayServer(rec, port=free_port(), workspace=ws).start()
+    try:
+        wait_for(lambda: "timer s" in replay.state._last, "the replay shows the first frame's skills")
+        first = _timer(replay.state._last)
+        replay.timeline._go(lambda h, i: len(h) - 1)
+        wait_for(lambda: "timer s" in replay.state._last and _timer(replay.state._last) > first, "scrubbed on")
+        replay.timeline.show(rec, 0)
+        replay.timeline.speed.value = "3x"
+        replay.timeline.toggle_play()  # Play replay
+        wait_for(lambda: replay.timeline.index >= min(10, len(rec) - 1), "the replay plays")
+        replay.timeline.toggle_play()  # Stop replay
+        assert not replay.timeline.playing
+    finally:
+        replay.stop()
+
+
+def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
+    from workbench.recording import MarkerKind
+
+    app.command("step")
+    wait_for(lambda: app.session.frame_number == 1, "one step")
+    app.params._edit("go", {"speed_mps": 2.5}, None)
+    wait_for(lambda: speed_in_use(app) == 2.5, "the edit in use")
+    app.command("step")
+    wait_for(lambda: app.session.frame_number == 2, "a second step")
+    app.command("pause")
+    wait_for(lambda: app.timeline.history is None and len(app.recorder) == 2, "recorded")
+    marks = app.recorder.take().markers(MarkerKind.PARAM_CHANGE)
+    assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5"]
+
+
+def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, ws: Workspace) -> None:
+    tune = app.tune
+    tune.params.value = "go.nope"
+    assert tune.start()
+    wait_for(lambda: not tune.running, "the bad input is refused", bound_s=30)
+    assert app.notes[-1][0] == "Cannot tune" and "nope" in app.notes[-1][1]
+    assert tune.apply_best() == [] and app.notes[-1][0] == "Nothing to apply"
+
+    app.command("play", name="go")
+    wait_for(lambda: app.session.play.name == "go", "the tuned play")
+    tune.params.value = "go.speed_mps"
+    tune.budget.value = 3
+    tune.trials.value = 1
+    assert tune.start()
+    assert not tune.start()  # one tune at a time
+    wait_for(lambda: not tune.running, "the tune ends", bound_s=120)
+    result = tune.result
+    assert result is not None and len(result.candidates) == 3
+    assert len(tune.scores) == 3 and tune.progress.value == 100.0
+    assert "3/3" in tune.status.content
+    path = ws.params_dir / "go.yaml"
+    before = path.read_text()
+    written = tune.apply_best()
+    if result.improved:
+        assert written == [path] and f"speed_mps: {result.best.values['go.speed_mps']}" in path.read_text()
+        assert "# go: drive. Comments stay." in path.read_text()
+    else:
+        assert written == [] and path.read_text() == before

@@ -276,7 +276,10 @@ class StatePanel:
         self._last = ""
 
     def update(self, session: Session | None) -> None:
-        text = skill_state_markdown(session) if session is not None else "_no session: see the Run tab_"
+        self.show_text(skill_state_markdown(session) if session is not None else "_no session: see the Run tab_")
+
+    def show_text(self, text: str) -> None:
+        """Show ``text`` (the live state, or a recorded frame's) unless it is shown already."""
         if text != self._last:
             self._last = text
             self.table.content = text
@@ -464,11 +467,13 @@ class ParamsPanel:
     """One folder per skill, generated from its Params dataclass; edits saved to its YAML file."""
 
     def __init__(self, server: viser.ViserServer, hooks: Hooks, catalog: SkillCatalog, params_dir: Path,
-                 *, on_param_change: Callable[[], None] | None = None) -> None:
+                 *, on_param_change: Callable[[], None] | None = None,
+                 on_edit: Callable[[str, str, Any, Any], None] | None = None) -> None:
         self.server = server
         self.hooks = hooks
         self.params_dir = params_dir
         self.on_param_change = on_param_change or (lambda: None)
+        self.on_edit = on_edit or (lambda file, key, old, new: None)
         self._lock = threading.RLock()
         self._ops: queue.SimpleQueue[Callable[[], None] | None] = queue.SimpleQueue()
         self._undo: list[_UndoEntry] = []
@@ -787,6 +792,8 @@ class ParamsPanel:
                 atomic_write_text(st.path, text)
                 st.known_text = text
                 st.in_use.update(to_file)  # shown at once; the reload confirms it next frame
+            for k, v in values.items():
+                self.on_edit(str(st.path), k, old[k], v)  # the recording's param-change marker
             if undoable:
                 now = time.monotonic()
                 for k, v in values.items():

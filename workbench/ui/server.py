@@ -32,16 +32,19 @@ import viser
 
 from workbench.params import ParamsError
 from workbench.play import load_play
+from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
 from workbench.runner import Session
 from workbench.skill import Event, EventKind
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
 from workbench.ui.scene import FieldScene
+from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
+from workbench.ui.tune_panel import TunePanel
 from workbench.vision import VisionPreset
 from workbench.watcher import FileChange, Watcher
 from workbench.workspace import Workspace
 from workbench.world import Team
 
-__all__ = ["Workbench", "port_is_free", "serve"]
+__all__ = ["ReplayServer", "Workbench", "port_is_free", "serve", "serve_replay"]
 
 _SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still drawn
 _PANEL_PERIOD_S = 1 / 10
@@ -98,6 +101,7 @@ class Workbench:
         self.draw_ms = 0.0
         self.shown_fps = 0.0
         self.frames_per_s = 0.0
+        self.recorder = Recorder(max_duration_s=120)  # the live run is always recorded
 
         self.server = viser.ViserServer(host=host, port=port, label="Skill Workbench", verbose=False)
         self.host, self.port = host, self.server.get_port()
@@ -115,7 +119,14 @@ class Workbench:
             self.plot = PlotPanel(self.server)
         with tabs.add_tab("Params", viser.Icon.ADJUSTMENTS):
             self.params = ParamsPanel(self.server, self, self.catalog, ws.params_dir,
-                                      on_param_change=self.plot.mark_param_change)
+                                      on_param_change=self.plot.mark_param_change,
+                                      on_edit=self.recorder.note_param_change)
+        with tabs.add_tab("Tune", viser.Icon.ADJUSTMENTS_ALT):
+            self.tune = TunePanel(self.server, ws, play=lambda: self.play_name, vision=lambda: self.vision,
+                                  notify=self._notify_any)
+        with tabs.add_tab("Timeline", viser.Icon.CLOCK):
+            self.timeline = TimelinePanel(self.server, take=self._take, notify=self._notify_any, wake=self._wake.set,
+                                          on_run_from_here=self._run_from_here, on_save=self._save_recording)
         self._rebuild(play, seed)
         self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
         self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
@@ -136,6 +147,7 @@ class Workbench:
         if self._thread.is_alive():
             self._thread.join(timeout=3)
         self.watcher.stop()
+        self.tune.stop()
         self.params.stop()
         self.server.stop()
 
@@ -168,6 +180,9 @@ class Workbench:
         for c in clients:
             with contextlib.suppress(Exception):  # a tab closing under us
                 c.add_notification(title, body, auto_close_seconds=auto, color=color)
+
+    def _notify_any(self, *args: Any, **kwargs: Any) -> None:
+        self.notify(*args, **kwargs)  # late-bound: whatever ``notify`` is now (tests replace it)
 
     def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.submit(lambda s: s.move_ball(x, y, vx, vy))
@@ -231,19 +246,49 @@ class Workbench:
         except FileNotFoundError:
             self.notify(f"Cannot start {play_name}", f"plays/{play_name}.yaml is gone", kind="error")
             return False
+        self._install(session)
+        return True
+
+    def _install(self, session: Session) -> None:
+        """Show and record ``session`` from now on."""
         session.add_listener(self._on_event)
+        self.recorder.attach(session)
+        self.timeline.leave()
         self.session = session
-        self.play_name = play_name
-        self.seed = seed
+        self.play_name = session.play.name
+        self.seed = session.seed
         self.scene.attach(session)
         self.params.attach(session)
         self.plot.attach(session)
         self.controls.show_outcome(session)
-        self.controls.show_tally(play_name)
+        self.controls.show_tally(session.play.name)
         self.controls.update_validations(session)
         self._anchor()
         self._dirty = True
-        return True
+
+    # ----- the timeline (viser threads) -----------------------------------------------------
+
+    def _take(self) -> History | None:
+        try:
+            return self.recorder.take()
+        except IndexError:
+            return None
+
+    def _run_from_here(self, history: History, index: int) -> None:
+        self.command("run_from_here", history=history, index=index)
+
+    def _save_recording(self, history: History, client: Any) -> None:
+        meta = history.meta
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        name = f"{meta.play}-seed{meta.seed}-{stamp}.mcap" if meta is not None else f"recording-{stamp}.mcap"
+        path = Path(self.ws.root) / "recordings" / name
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            saved = history.save(path)
+        except (OSError, RecordingError) as exc:
+            self.notify("Cannot save the recording", str(exc), kind="error", client=client)
+            return
+        self.notify("Recording saved", str(saved), kind="ok", client=client)
 
     def _anchor(self) -> None:
         self._anchor_wall = time.perf_counter()
@@ -264,6 +309,9 @@ class Workbench:
                 traceback.print_exc()
                 self.notify("Command failed", f"{type(exc).__name__}: {exc}", kind="error")
             s = self.session
+            if s is not None and self._show_timeline(s):
+                self._wake.wait(_SCENE_PERIOD_S if self.timeline.playing else _PANEL_PERIOD_S)
+                continue
             now = time.perf_counter()
             frames = 0
             if s is not None:
@@ -295,6 +343,27 @@ class Workbench:
                 self._refresh_panels(s)
                 next_panel = now + _PANEL_PERIOD_S
             self._wake.wait(self._sleep_s(s, next_scene, next_panel))
+
+    def _show_timeline(self, s: Session) -> bool:
+        """Scrubbing: draw the frame under the cursor instead of the live world (True)."""
+        if not self.timeline.scrubbing:
+            return False
+        self.running = False  # scrubbing pauses the run
+        s.apply_pending()
+        frame, changed = self.timeline.tick()
+        if frame is None:  # left the timeline in the meantime
+            self._dirty = True
+            return False
+        if changed:
+            view = FrameView(frame, s.system, s.play.validations)
+            with self.server.atomic():
+                self.scene.update(view)  # type: ignore[arg-type]
+            self.state.show_text(frame_skill_markdown(frame))
+            self.controls.update_status(
+                f"**timeline** · recorded t = {frame.time_s:.2f} s · frame {frame.frame_number} · live run paused at "
+                f"t = {s.time_s:.2f} s (Start, Step or Reset goes back to it)")
+            self._dirty = True  # the live world is drawn again on leaving
+        return True
 
     def _advance(self, s: Session, now: float) -> int:
         """Step as many frames as the speed asks for by now; returns how many."""
@@ -349,7 +418,18 @@ class Workbench:
             except queue.Empty:
                 return
             s = self.session
-            if name == "start":
+            if name in ("start", "step", "reset", "new_seed", "play", "vision"):
+                self.timeline.leave()
+            if name == "run_from_here":
+                self.running = False
+                try:
+                    new = run_from_here(args["history"], args["index"], self.ws, catalog=self.catalog)
+                except (RecordingError, ParamsError) as exc:
+                    self.notify("Cannot run from here", str(exc), kind="error")
+                    continue
+                self._install(new)
+                self.notify("Run from here", f"a new run of {new.play.name} from the chosen frame: press Start")
+            elif name == "start":
                 ended = s is None or s.outcome is not None
                 if ended and not self._rebuild(self.play_name, int(self.controls.seed.value)):
                     continue
@@ -409,6 +489,8 @@ class Workbench:
         self.controls.update_validations(s)
         self.state.update(s)
         self.plot.update()
+        if self.recorder.session is s:
+            self.timeline.follow(len(self.recorder), s.time_s)
 
     # ----- events and files ----------------------------------------------------------------
 
@@ -460,6 +542,121 @@ def serve(
         print(f"workbench: port {port} was taken; serving on {app.port} instead", file=sys.stderr)
     app.start()
     print(f"Skill Workbench: {app.url}  (workspace {Path(ws.root)}; Ctrl-C to stop)", flush=True)
+    stopped = threading.Event()
+    previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
+    try:
+        while not stopped.wait(0.5):
+            pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        app.stop()
+    print("workbench: stopped", flush=True)
+    return 0
+
+
+class _NoInteraction:
+    """A replay's field does not move: drags are ignored."""
+
+    def move_ball(self, *args: Any) -> None:
+        pass
+
+    def move_robot(self, *args: Any) -> None:
+        pass
+
+
+class ReplayServer:
+    """A saved recording in the browser: the field, the skill state and the Timeline tab."""
+
+    def __init__(self, recording: Recording, *, host: str = "127.0.0.1", port: int = 8080,
+                 workspace: Workspace | None = None) -> None:
+        from workbench.system import load_system
+
+        if recording.meta is None or not len(recording):
+            raise RecordingError(getattr(recording, "path", "recording"), "it holds no frames")
+        self.recording = recording
+        meta = recording.meta
+        if workspace is not None:
+            system = workspace.system(meta.division)
+        else:
+            system = load_system(Path(__file__).resolve().parents[2] / "params" / "system.yaml", division=meta.division)
+        self.system = system
+        self.validations = meta.validations
+        self._stop = threading.Event()
+        self._wake = threading.Event()
+        self.server = viser.ViserServer(host=host, port=port, label="Skill Workbench replay", verbose=False)
+        self.host, self.port = host, self.server.get_port()
+        gui = self.server.gui
+        gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
+        self.scene = FieldScene(self.server, system, _NoInteraction())  # type: ignore[arg-type]
+        tabs = gui.add_tab_group()
+        with tabs.add_tab("Timeline", viser.Icon.CLOCK):
+            gui.add_markdown(f"**Replay** of `{meta.play}` · seed {meta.seed} · {meta.vision} vision\n\n"
+                             f"<small>{meta.reproduce}</small>")
+            self.timeline = TimelinePanel(self.server, take=lambda: recording, notify=self.notify,
+                                          wake=self._wake.set)
+        with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
+            self.state = StatePanel(self.server)
+        self.scene.attach(self._view(recording.frame(0)))  # type: ignore[arg-type]
+        self.timeline.show(recording, 0)
+        self._thread = threading.Thread(target=self._loop, name="workbench-replay-loop", daemon=True)
+
+    @property
+    def url(self) -> str:
+        host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
+        return f"http://{host}:{self.port}"
+
+    def _view(self, frame: Any) -> FrameView:
+        return FrameView(frame, self.system, self.validations)
+
+    def notify(self, title: str, body: str, *, kind: str = "info", client: Any = None) -> None:
+        clients = [client] if client is not None else list(self.server.get_clients().values())
+        for c in clients:
+            with contextlib.suppress(Exception):
+                c.add_notification(title, body, auto_close_seconds=4.0, color="red" if kind == "error" else "blue")
+
+    def start(self) -> ReplayServer:
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout=3)
+        self.server.stop()
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            self._wake.clear()
+            try:
+                frame, changed = self.timeline.tick()
+                if frame is None:  # never leaves the timeline: back to the start
+                    self.timeline.show(self.recording, 0)
+                elif changed:
+                    with self.server.atomic():
+                        self.scene.update(self._view(frame))  # type: ignore[arg-type]
+                    self.state.show_text(frame_skill_markdown(frame))
+            except Exception:
+                traceback.print_exc()
+            self._wake.wait(_SCENE_PERIOD_S if self.timeline.playing else _PANEL_PERIOD_S)
+
+
+def serve_replay(recording: Recording, host: str = "127.0.0.1", port: int = 8080,
+                 workspace: Workspace | None = None) -> int:
+    """Show a saved recording in the browser (the Timeline view) until Ctrl-C; the exit status."""
+    if not port_is_free(host, port):
+        print(f"workbench: error: cannot listen on {host}:{port}: the port is in use (choose another with --port)",
+              file=sys.stderr)
+        return 2
+    try:
+        app = ReplayServer(recording, host=host, port=port, workspace=workspace)
+    except (OSError, RecordingError, ParamsError) as exc:
+        print(f"workbench: error: cannot show the recording: {exc}", file=sys.stderr)
+        return 2
+    app.start()
+    print(f"Skill Workbench replay: {app.url}  ({len(recording)} frames; Ctrl-C to stop)", flush=True)
     stopped = threading.Event()
     previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
     try:
