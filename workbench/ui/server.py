@@ -542,18 +542,7 @@ def serve(
         print(f"workbench: port {port} was taken; serving on {app.port} instead", file=sys.stderr)
     app.start()
     print(f"Skill Workbench: {app.url}  (workspace {Path(ws.root)}; Ctrl-C to stop)", flush=True)
-    stopped = threading.Event()
-    previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
-    try:
-        while not stopped.wait(0.5):
-            pass
-    except KeyboardInterrupt:
-        pass
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-        app.stop()
-    print("workbench: stopped", flush=True)
-    return 0
+    return _run_until_stopped(app)
 
 
 class _NoInteraction:
@@ -657,6 +646,11 @@ def serve_replay(recording: Recording, host: str = "127.0.0.1", port: int = 8080
         return 2
     app.start()
     print(f"Skill Workbench replay: {app.url}  ({len(recording)} frames; Ctrl-C to stop)", flush=True)
+    return _run_until_stopped(app)
+
+
+def _run_until_stopped(app: Workbench | ReplayServer) -> int:
+    """Wait for Ctrl-C or SIGTERM, then stop ``app``; the exit status (0)."""
     stopped = threading.Event()
     previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
     try:
