@@ -1,4 +1,4 @@
-"""The ``workbench`` command: serve, run, check, list, new-skill.
+"""The `workbench` command: serve, run, sweep, tune, replay, check, list, new-skill.
 
 Exit status: 0 fine, 1 ``check`` found problems, 2 bad usage or bad input (one clear line).
 """
@@ -514,7 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
     pool_options(p)
     p.set_defaults(func=cmd_run)
 
-    p = sub.add_parser("replay", help="check a recording (.mcap) and show it (a summary until the browser view)")
+    p = sub.add_parser("replay", help="check a recording (.mcap) and show it in the browser (--summary: print it)")
     common(p)
     p.add_argument("file", help="a recording written by run --record or the browser")
     p.add_argument("--host", default="127.0.0.1", help="address to bind for the browser view")
