@@ -25,7 +25,6 @@ from workbench.destination import Destination
 from workbench.params import ParamsError, Problem
 from workbench.system import SystemParams
 from workbench.vision import RobotObservation, VisionFrame, VisionModule
-from workbench.world import Team
 
 if TYPE_CHECKING:
     from workbench.skill_set import ParamSource, SkillSet
@@ -256,10 +255,6 @@ class Skill:
     def me(self) -> RobotObservation:
         """This robot as vision sees it this frame."""
         return self.vision.current.ours[self.robot_id]
-
-    @property
-    def our_team(self) -> Team:
-        return Team.OURS
 
     def ball_in_robot_frame(self) -> tuple[float, float]:
         """The ball seen from this robot: (ahead, left) in metres from its centre."""
