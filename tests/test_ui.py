@@ -294,6 +294,17 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
     wait_for(lambda: app.session.frame_number == 1, "the new run steps")
     assert app.recorder.session is app.session  # and is recorded
 
+    # Open recording (the upload button): a bad file is a notification only; a good one is scrubbed.
+    session = app.session
+    assert app.timeline.open_upload("bad.mcap", b"junk", app._open_recording) is None
+    assert app.notes[-1][0] == "Cannot open the recording" and "bad.mcap" in app.notes[-1][1]
+    assert app.session is session and not app.timeline.scrubbing
+    opened = app.timeline.open_upload("saved.mcap", saved[-1].read_bytes(), app._open_recording)
+    assert opened is not None and app.notes[-1][0] == "Recording opened"
+    wait_for(lambda: app.timeline.history is opened and app.timeline.index == 0 and "timer s" in app.state._last,
+             "the opened file in the timeline")
+    app.timeline.leave()
+
     # serve_replay's server: the saved file in the same timeline view.
     replay = ReplayServer(rec, port=free_port(), workspace=ws).start()
     try:
@@ -307,12 +318,40 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
         wait_for(lambda: replay.timeline.index >= min(10, len(rec) - 1), "the replay plays")
         replay.timeline.toggle_play()  # Stop replay
         assert not replay.timeline.playing
+        # Open recording (the upload button): a bad file is a notification and nothing else.
+        notes: list[tuple] = []
+        replay.timeline._notify = lambda *a, **k: notes.append(a)
+        replay.timeline.open_upload("bad.mcap", b"not a recording", replay._open)
+        assert notes and notes[-1][0] == "Cannot open the recording" and "bad.mcap" in notes[-1][1]
+        assert replay.recording is rec and replay.timeline.history is rec
+        opened = replay.timeline.open_upload("again.mcap", saved[-1].read_bytes(), replay._open)
+        assert opened is not None and replay.recording is opened and len(opened) == len(rec)
+        wait_for(lambda: replay.timeline.history is opened and replay.timeline.index == 0, "the opened file shown")
     finally:
         replay.stop()
 
 
+def test_plot_shows_the_recorded_values_before_the_scrubbed_frame(app: Workbench) -> None:
+    app.command("speed", factor=4.0)
+    app.command("start")
+    wait_for(lambda: app.session.frame_number > 60 or app.session.outcome is not None, "the run goes on")
+    app.command("pause")
+    wait_for(lambda: not app.running, "paused")
+    timer = next(k for k in app.plot.known if k.endswith(" timer s"))
+    app.plot.pickers[0].value = timer
+    app.timeline._go(lambda h, i: 30)
+    wait_for(lambda: app.plot._shown is not None and app.plot._shown[1] == 30, "the plot follows the timeline")
+    h = app.timeline.history
+    t, ys = app.plot.plot.data[0], app.plot.plot.data[1]
+    assert t[-1] == pytest.approx(h.time_s(30)) and len(t) == 31  # the window before frame 30, from the history
+    assert ys[-1] == pytest.approx(h.frame(30).skills[next(iter(h.frame(30).skills))][0].timer_s)
+    app.timeline.leave()  # live again: the live samples
+    wait_for(lambda: app.plot._shown is None, "back to live samples")
+
+
 def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
     from workbench.recording import MarkerKind
+    from workbench.ui.timeline import marker_strip
 
     app.command("step")
     wait_for(lambda: app.session.frame_number == 1, "one step")
@@ -322,8 +361,14 @@ def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
     wait_for(lambda: app.session.frame_number == 2, "a second step")
     app.command("pause")
     wait_for(lambda: app.timeline.history is None and len(app.recorder) == 2, "recorded")
-    marks = app.recorder.take().markers(MarkerKind.PARAM_CHANGE)
+    h = app.recorder.take()
+    marks = h.markers(MarkerKind.PARAM_CHANGE)
     assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5"]
+    # The strip under the timeline's slider places it along the recording.
+    strip = marker_strip(h, marks).split("`")[1]
+    assert strip.count("P") == 1 and len(strip) == 48
+    app.timeline._go(lambda h, i: 0)
+    wait_for(lambda: "P" in app.timeline.strip.content, "the strip under the slider")
 
 
 def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, ws: Workspace) -> None:

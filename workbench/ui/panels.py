@@ -29,6 +29,7 @@ import viser
 import viser.uplot
 
 from workbench.params import ParamsError, ParamSpec, Problem, atomic_write_text, load_params_file, param_specs
+from workbench.recording import MarkerKind
 from workbench.skill import Event, Skill
 from workbench.world import Team
 from workbench.yaml_edit import YamlEditError, apply_values
@@ -316,6 +317,9 @@ class PlotPanel:
         ]
         self.folder = gui.add_folder("Plot", expand_by_default=True)
         self._selection: tuple[str, ...] = ()
+        self._hist: Any = None  # the history the timeline shows, and its rows by frame index
+        self._hist_rows: dict[int, dict[str, float]] = {}
+        self._shown: Any = None  # (history id, index, selection) last drawn from a history
         self.plot: Any = None
         self._rebuild(())
 
@@ -368,8 +372,8 @@ class PlotPanel:
                             row[f"r{robot_id} {skill.get_name()}.{k}"] = float(v)
         return row
 
-    def update(self) -> None:
-        """Push the picked series to the browser (called at the panel refresh rate)."""
+    def _pick(self) -> tuple[str, ...]:
+        """Offer the known series in the pickers; (re)build the plot for the picked ones."""
         options = (self.NONE, *self.known)
         for p in self.pickers:
             if tuple(p.options) != options:
@@ -380,6 +384,13 @@ class PlotPanel:
         selection = tuple(p.value for p in self.pickers if p.value != self.NONE)
         if selection != self._selection:
             self._rebuild(selection)
+        return selection
+
+    def update(self) -> None:
+        """Push the picked live series to the browser (called at the panel refresh rate)."""
+        self._shown = None  # live again: the live samples
+        self._hist, self._hist_rows = None, {}
+        selection = self._pick()
         with self._lock:
             t = np.array(self._t, dtype=np.float64)
             rows = list(self._rows)
@@ -389,7 +400,43 @@ class PlotPanel:
         ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
         self.plot.data = (t, *ys, marks)
 
+    def show_history(self, history: Any, index: int) -> None:
+        """The timeline shows a frame: the picked series recorded over the window before it.
+
+        Built from ``history`` (rows cached per frame), with its param-change markers; cheap to
+        call every tick (nothing is sent unless the frame or the picks changed).
+        """
+        if history is not self._hist:
+            self._hist, self._hist_rows = history, {}
+        rows = self._hist_rows
+        if index not in rows:
+            rows[index] = frame_row(history.frame(index))
+        if any(k not in self.known for k in rows[index]):
+            self.known = sorted(set(self.known) | set(rows[index]))
+        selection = self._pick()
+        key = (id(history), index, selection)
+        if key == self._shown:
+            return
+        self._shown = key
+        t_end = history.time_s(index)
+        first = history.index_of_time(t_end - self.window_s)
+        idx = range(max(0, min(first, index)), index + 1)
+        for i in idx:
+            if i not in rows:
+                rows[i] = frame_row(history.frame(i))
+        param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE)}
+        t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
+        if len(t) < 2:
+            t = np.array([t_end - 1e-3, t_end])
+            ys = [np.full(2, rows[index].get(k, math.nan)) for k in selection]
+            self.plot.data = (t, *ys, np.array([0.0, float(index in param)]))
+            return
+        ys = [np.array([rows[i].get(k, math.nan) for i in idx], dtype=np.float64) for k in selection]
+        marks = np.array([float(i in param) for i in idx], dtype=np.float64)
+        self.plot.data = (t, *ys, marks)
+
     def _rebuild(self, selection: tuple[str, ...]) -> None:
+        self._shown = None
         self._selection = selection
         if self.plot is not None:
             self.plot.remove()
@@ -409,6 +456,33 @@ class PlotPanel:
                 scales={"x": viser.uplot.Scale(time=False), "mark": viser.uplot.Scale(auto=False, range=(0.0, 1.0))},
                 aspect=1.6,
             )
+
+
+def frame_row(frame: Any) -> dict[str, float]:
+    """A recorded frame's plot values, named like :meth:`PlotPanel._row` names the live ones."""
+    row: dict[str, float] = {}
+    ball = frame.ball
+    row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
+    row["ball height m"] = ball.z
+    robots = frame.robots
+    for robot_id, skills in frame.skills.items():
+        if not skills:
+            continue
+        s = skills[0]  # the assigned one first
+        prefix = f"r{robot_id} {s.name}"
+        row[f"{prefix} evaluate"] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
+        row[f"{prefix} timer s"] = s.timer_s if isinstance(s.timer_s, int | float) else math.nan
+        row[f"{prefix} frustrated s"] = s.frustrated_for_s if isinstance(s.frustrated_for_s, int | float) else 0.0
+        me = robots.get((Team.OURS, robot_id))
+        if me is not None:
+            row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
+            row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
+        for sk in skills:
+            if isinstance(sk.exposed, dict):
+                for k, v in sk.exposed.items():
+                    if isinstance(v, int | float):
+                        row[f"r{robot_id} {sk.name}.{k}"] = float(v)
+    return row
 
 
 # ----- the params panel ------------------------------------------------------------------

@@ -126,7 +126,9 @@ class Workbench:
                                   notify=self._notify_any)
         with tabs.add_tab("Timeline", viser.Icon.CLOCK):
             self.timeline = TimelinePanel(self.server, take=self._take, notify=self._notify_any, wake=self._wake.set,
-                                          on_run_from_here=self._run_from_here, on_save=self._save_recording)
+                                          on_run_from_here=self._run_from_here, on_save=self._save_recording,
+                                          on_open=self._open_recording)
+        self._opened: Recording | None = None  # a file opened in the Timeline tab
         self._rebuild(play, seed)
         self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
         self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
@@ -274,6 +276,23 @@ class Workbench:
         except IndexError:
             return None
 
+    def _open_recording(self, recording: Recording, client: Any = None) -> None:
+        """Open recording (the upload button): scrub that file in the Timeline tab (the run pauses)."""
+        meta = recording.meta
+        s = self.session
+        if s is None or meta is None:
+            self.notify("Cannot open the recording", "no session to show it in", kind="error", client=client)
+            return
+        if (meta.division or s.system.division) != s.system.division:
+            self.notify("Cannot open the recording", f"it is of division {meta.division}, this field of "
+                        f"{s.system.division}: open it with `workbench replay`", kind="error", client=client)
+            return
+        self._opened = recording
+        self.timeline.show(recording, 0)
+        self._wake.set()
+        self.notify("Recording opened", f"{meta.play} · {len(recording)} frames: Start, Step or Reset goes back "
+                    "to the live run", client=client)
+
     def _run_from_here(self, history: History, index: int) -> None:
         self.command("run_from_here", history=history, index=index)
 
@@ -354,8 +373,14 @@ class Workbench:
         if frame is None:  # left the timeline in the meantime
             self._dirty = True
             return False
+        with self.timeline._lock:
+            h, i = self.timeline.history, self.timeline.index
+        if h is not None and i is not None:
+            self.plot.show_history(h, i)  # the recorded values before the frame under the cursor
         if changed:
-            view = FrameView(frame, s.system, s.play.validations)
+            opened = self._opened
+            shown = opened is not None and h is opened and opened.meta is not None
+            view = FrameView(frame, s.system, opened.meta.validations if shown else s.play.validations)  # type: ignore[union-attr]
             with self.server.atomic():
                 self.scene.update(view)  # type: ignore[arg-type]
             self.state.show_text(frame_skill_markdown(frame))
@@ -581,10 +606,9 @@ class ReplayServer:
         self.scene = FieldScene(self.server, system, _NoInteraction())  # type: ignore[arg-type]
         tabs = gui.add_tab_group()
         with tabs.add_tab("Timeline", viser.Icon.CLOCK):
-            gui.add_markdown(f"**Replay** of `{meta.play}` · seed {meta.seed} · {meta.vision} vision\n\n"
-                             f"<small>{meta.reproduce}</small>")
-            self.timeline = TimelinePanel(self.server, take=lambda: recording, notify=self.notify,
-                                          wake=self._wake.set)
+            self.header = gui.add_markdown(self._header(recording))
+            self.timeline = TimelinePanel(self.server, take=lambda: self.recording, notify=self.notify,
+                                          wake=self._wake.set, on_open=self._open)
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
             self.state = StatePanel(self.server)
         self.scene.attach(self._view(recording.frame(0)))  # type: ignore[arg-type]
@@ -595,6 +619,28 @@ class ReplayServer:
     def url(self) -> str:
         host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
         return f"http://{host}:{self.port}"
+
+    @staticmethod
+    def _header(recording: Recording) -> str:
+        meta = recording.meta
+        assert meta is not None
+        return (f"**Replay** of `{meta.play}` · seed {meta.seed} · {meta.vision} vision\n\n"
+                f"<small>{meta.reproduce}</small>")
+
+    def _open(self, recording: Recording, client: Any = None) -> None:
+        """Open recording (the upload button): show that file instead, from its first frame."""
+        meta = recording.meta
+        assert meta is not None
+        if (meta.division or self.system.division) != self.system.division:
+            self.notify("Cannot open the recording", f"it is of division {meta.division}, this field of "
+                        f"{self.system.division}: replay it on its own", kind="error", client=client)
+            return
+        self.validations = meta.validations
+        self.recording = recording
+        self.header.content = self._header(recording)
+        self.timeline.show(recording, 0)
+        self._wake.set()
+        self.notify("Recording opened", f"{meta.play} · {len(recording)} frames", client=client)
 
     def _view(self, frame: Any) -> FrameView:
         return FrameView(frame, self.system, self.validations)

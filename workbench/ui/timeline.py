@@ -8,6 +8,9 @@ and the skill panel draw). Widget writes happen at most at the panel period (~10
 
 from __future__ import annotations
 
+import contextlib
+import os
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -16,13 +19,34 @@ from typing import Any
 
 import viser
 
-from workbench.recording import FrameRecord, History, MarkerKind
+from workbench.recording import FrameRecord, History, MarkerKind, Recording, RecordingError, load_recording
 from workbench.ui.panels import _fmt
 
 __all__ = ["FrameView", "TimelinePanel", "frame_skill_markdown", "REPLAY_SPEEDS"]
 
 REPLAY_SPEEDS = ("0.1x", "0.25x", "0.5x", "1x", "2x", "3x")
 _WIDGET_PERIOD_S = 0.1
+_STRIP_PERIOD_S = 0.5
+_STRIP_WIDTH = 48
+_STRIP_SYMBOLS = {MarkerKind.OUTCOME: "◆", MarkerKind.PARAM_CHANGE: "P", MarkerKind.FRUSTRATED: "F",
+                  MarkerKind.SKILL_ERROR: "E"}
+
+
+def marker_strip(h: History, marks: list[Any], width: int = _STRIP_WIDTH) -> str:
+    """A line of ``width`` cells along the slider, a marker's symbol in the cell of its frame."""
+    n = len(h)
+    if not marks or n < 2:
+        return ""
+    cells = ["·"] * width
+    for m in marks:
+        sym = _STRIP_SYMBOLS.get(m.kind)
+        if sym is None:
+            continue
+        c = max(0, min(width - 1, round(m.index / (n - 1) * (width - 1))))
+        if cells[c] == "·" or sym == "◆":
+            cells[c] = sym
+    legend = "◆ outcome · P param change · F frustrated · E skill error"
+    return f"`{''.join(cells)}`\n\n<small>{legend}</small>"
 
 
 class FrameView:
@@ -42,6 +66,24 @@ class FrameView:
         self.reason = frame.reason
         self.play = SimpleNamespace(validations=tuple(validations))
         self.skill_sets = {rid: SimpleNamespace(debug=d) for rid, d in frame.debug.items()}
+
+
+def load_upload(name: str, content: bytes) -> Recording:
+    """A recording from an uploaded file's bytes (through a temporary file); RecordingError if bad."""
+    fd, tmp = tempfile.mkstemp(suffix=".mcap", prefix="workbench-upload-")
+    try:
+        with os.fdopen(fd, "wb") as out:
+            out.write(content)
+        try:
+            rec = load_recording(tmp)
+        except RecordingError as exc:
+            raise RecordingError(name, exc.reason) from None
+        if rec.meta is None or not len(rec):
+            raise RecordingError(name, "it holds no frames")
+        return rec
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
 
 
 def frame_skill_markdown(frame: FrameRecord) -> str:
@@ -95,6 +137,7 @@ class TimelinePanel:
         wake: Callable[[], None],
         on_run_from_here: Callable[[History, int], None] | None = None,
         on_save: Callable[[History, Any], None] | None = None,
+        on_open: Callable[[Recording, Any], None] | None = None,
     ) -> None:
         gui = server.gui
         self._take = take
@@ -109,6 +152,8 @@ class TimelinePanel:
         self._next_widgets = 0.0
         self.status = gui.add_markdown("_pause the run, then move the slider to look back_")
         self.slider = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0)
+        self.strip = gui.add_markdown("")  # the markers at their places along the slider
+        self._next_strip = 0.0
         self.steps = gui.add_button_group("Step", options=["◀ frame", "frame ▶"])
         self.outcome_btn = gui.add_button("Jump to outcome")
         self.param_btns = gui.add_button_group("Param change", options=["Prev param change", "Next param change"])
@@ -117,6 +162,8 @@ class TimelinePanel:
         self.play_btn = gui.add_button("Play replay")
         self.run_btn = gui.add_button("Run from here", visible=on_run_from_here is not None)
         self.save_btn = gui.add_button("Save recording", visible=on_save is not None)
+        self.open_btn = gui.add_upload_button("Open recording", mime_type="*/*", visible=on_open is not None,
+                                              hint="load a saved .mcap recording into this view")
         self.markers_md = gui.add_markdown("")
 
         @self.slider.on_update
@@ -172,6 +219,23 @@ class TimelinePanel:
                     self._notify("Nothing recorded", "run the play first", client=event.client)
                     return
                 on_save(h, event.client)
+
+        if on_open is not None:
+            @self.open_btn.on_upload
+            def _(event: viser.GuiEvent) -> None:
+                f = self.open_btn.value
+                self.open_upload(f.name, f.content, on_open, event.client)
+
+    def open_upload(self, name: str, content: bytes, on_open: Callable[[Recording, Any], None],
+                    client: Any = None) -> Recording | None:
+        """Load an uploaded file as a recording and hand it on; a bad file is a notification only."""
+        try:
+            rec = load_upload(name, content)
+        except RecordingError as exc:
+            self._notify("Cannot open the recording", str(exc), kind="error", client=client)
+            return None
+        on_open(rec, client)
+        return rec
 
     # ----- state changes (viser threads) ----------------------------------------------------
 
@@ -242,6 +306,8 @@ class TimelinePanel:
         """Not scrubbing: the slider sits at the live end of ``n`` recorded frames (call at ~10 Hz)."""
         if self.index is not None or n <= 0:
             return
+        if self.strip.content:
+            self.strip.content = ""  # the markers strip is for a scrubbed history
         top = max(n - 1, 1)
         if self.slider.max != top:
             self.slider.max = top
@@ -293,6 +359,11 @@ class TimelinePanel:
         self.play_btn.label = "Stop replay" if self.playing else "Play replay"
         marks = h.markers([MarkerKind.OUTCOME, MarkerKind.PARAM_CHANGE, MarkerKind.FRUSTRATED,
                            MarkerKind.SKILL_ERROR])
+        if now >= self._next_strip:
+            self._next_strip = now + _STRIP_PERIOD_S
+            strip = marker_strip(h, marks)
+            if self.strip.content != strip:
+                self.strip.content = strip
         if marks:
             lines = [f"- `{m.time_s:6.2f} s` {m.kind.value}: {_fmt(m.label)}" for m in marks[-8:]]
             text = "**Markers**\n\n" + "\n".join(lines)
