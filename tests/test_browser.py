@@ -357,11 +357,14 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     choose(page, "Play", "zz_probe")
     page.locator("table", has_text="median time").filter(has_text="zz_probe").first.wait_for()
     page.get_by_role("button", name="Start").click()
-    wait_until(lambda: frame_number(page) > 120, CLICK_S, "the play runs two seconds")
+    # Wait on the skill's own timer (a frame counter may still show the previous run's frames).
+    tab(page, "Skills")
+    page.locator("tr:visible", has_text="timer s").first.wait_for()
+    wait_until(lambda: shown_timer(page) > 1.5, 4 * CLICK_S, "the skill has run for 1.5 s")
+    tab(page, "Run")
     page.get_by_role("button", name="Pause").click()
     wait_until(lambda: "paused" in status(page), CLICK_S, "paused")
     tab(page, "Skills")
-    page.locator("tr:visible", has_text="timer s").first.wait_for()
     live = shown_timer(page)
     assert live > 1.5
 
