@@ -31,6 +31,8 @@ import timeit
 import tracemalloc
 from pathlib import Path
 
+from bench_sim import play_text  # the same crowd of skill robots as the speed benchmark
+
 from workbench.play import load_play
 from workbench.recording import Recorder, load_recording
 from workbench.runner import Session
@@ -38,40 +40,13 @@ from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]
-SKILLS = ["move_to_ball", "intercept_ball", "simple_kick", "dribble_point"]
 TARGET_MS_PER_FRAME = 0.2
 TARGET_MB_PER_MINUTE = 5.0  # "a few MB"
 
 
-def play_text(ours: int, theirs: int) -> str:
-    half_x, half_y = 4.5, 3.0
-    lines = [
-        "skill: move_to_ball",
-        "division: B",
-        "timeout_s: 100000",
-        "ball: {position: [0.5, 0.3], speed_mps: 1.5, direction_deg: 160}",
-        "ours:",
-    ]
-    for i in range(ours):
-        x = -half_x + 0.5 + (i % 6) * (half_x - 1.0) / 6
-        y = -half_y + 0.5 + (i // 6) * (2 * half_y - 1.0) / 4
-        skill = SKILLS[i % len(SKILLS)]
-        args = " args: {target: [1.5, 0.0]}," if skill == "dribble_point" else ""
-        lines.append(f"  - {{id: {i}, position: [{x:.2f}, {y:.2f}], heading_deg: 0,{args} skill: {skill}}}")
-    if theirs:
-        lines.append("theirs:")
-        for i in range(theirs):
-            x = half_x - 0.5 - (i % 6) * (half_x - 1.0) / 6
-            y = half_y - 0.5 - (i // 6) * (2 * half_y - 1.0) / 4
-            behaviour = "goalie" if i == 0 else "chase_ball"
-            lines.append(f"  - {{id: {i}, position: [{x:.2f}, {y:.2f}], heading_deg: 180, behaviour: {behaviour}}}")
-    lines += ["validations:", "  - {eventually: ball_speed_below, speed_mps: -1.0}"]  # never holds: runs on
-    return "\n".join(lines) + "\n"
-
-
 def make_session(ws: Workspace, ours: int, theirs: int, vision: VisionPreset, tmp: Path) -> Session:
     path = tmp / f"bench_recording_{ours}_{theirs}.yaml"
-    path.write_text(play_text(ours, theirs))
+    path.write_text(play_text(ours, theirs, "B"))
     play = load_play(path, skill_names=set(ws.skills().classes))
     return Session(ws, play, seed=1, vision=vision)
 
