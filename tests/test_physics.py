@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
 import pymunk
 import pytest
 
+from workbench import speculative
 from workbench.physics import Simulator, _robot_vertices
 from workbench.system import SystemParams, load_system
 from workbench.world import RobotCommand, RobotKey, RobotState, Team
@@ -351,6 +353,50 @@ def scripted_trial() -> list[tuple[float, ...]]:
 
 def test_identical_calls_give_identical_floats() -> None:
     assert scripted_trial() == scripted_trial()
+
+
+def crowd_trial() -> list[tuple[float, ...]]:
+    """Six robots crowding one point near a corner, spinning: robot-robot and wall contacts."""
+    sim = make_sim()
+    keys = [(Team.OURS if i % 2 else Team.THEIRS, i) for i in range(6)]
+    for i, key in enumerate(keys):
+        sim.add_robot(*key, 2.0 + 0.4 * (i % 3), 1.2 + 0.5 * (i // 3), i * 1.1)
+    out: list[tuple[float, ...]] = []
+    for frame in range(240):
+        commands = {}
+        for i, key in enumerate(keys):
+            r = sim.robot(key)
+            gx, gy = FIELD.wall_x_m - 0.2 - 0.5 * r.x, FIELD.wall_y_m - 0.2
+            d = math.hypot(gx - r.x, gy - r.y) or 1.0
+            turn = (i - 2.5) * math.cos(frame / 30)
+            commands[key] = towards(r, 3.0 * (gx - r.x) / d, 3.0 * (gy - r.y) / d, turn)
+        sim.step(commands)
+        out.extend((r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in sim.robots())
+    return out
+
+
+def test_compiled_contacts_match_the_python_ones_bit_for_bit(monkeypatch: pytest.MonkeyPatch) -> None:
+    if shutil.which("cc") is None and shutil.which("gcc") is None:
+        pytest.skip("no C compiler: the Python contacts are the only ones")
+    assert speculative.backend() == "c"  # with a compiler, the fast path is what runs
+    compiled = crowd_trial(), scripted_trial()
+    monkeypatch.setattr(speculative, "_library", lambda: None)
+    assert speculative.backend() == "python"
+    assert (crowd_trial(), scripted_trial()) == compiled
+
+
+def test_crowded_robots_never_overlap_each_other_or_walls() -> None:
+    trial = crowd_trial()
+    states = [RobotState(Team.OURS, 0, *row) for row in trial[-6 * 60 :]]
+    for frame in range(0, len(states), 6):
+        robots = states[frame : frame + 6]
+        for i, a in enumerate(robots):
+            assert wall_overlap_m(a) < OVERLAP_LIMIT_M
+            for b in robots[i + 1 :]:
+                assert robot_overlap_m(a, b) < OVERLAP_LIMIT_M
+    last = states[-6:]
+    assert sum(wall_overlap_m(r, grown_m=OVERLAP_LIMIT_M) > 0.0 for r in last) >= 2  # pressed on the wall
+    assert sum(robot_overlap_m(a, b, grown_m=OVERLAP_LIMIT_M) > 0.0 for a in last for b in last if a is not b) >= 4
 
 
 # ------------------------------------------------------------------------------ dribbler

@@ -13,9 +13,9 @@ How the pieces are modelled, and why:
   substep's travel (12.5 mm at 240 Hz) into a wall before anything stops it. Robots therefore
   collide with walls and each other through a *hull*, the robot polygon grown by a margin
   larger than a substep's travel, and its contacts are made speculative in a pre-solve
-  callback (see :func:`_speculative_pre_solve`): a contact the robot cannot reach this
-  substep is ignored, and one it can reach lets it close exactly the real gap. The ball
-  collides with an exact *skin* instead.
+  callback (see :mod:`workbench.speculative`, compiled C with a Python fallback): a contact
+  the robot cannot reach this substep is ignored, and one it can reach lets it close exactly
+  the real gap. The ball collides with an exact *skin* instead.
 - Ground friction on the ball is a ``PivotJoint`` to the static body with ``max_bias = 0``
   and ``max_force = mass * deceleration`` (Coulomb friction in C: a constant deceleration
   that stops at zero without jitter). A Python ``velocity_func`` doing the same cost more
@@ -38,10 +38,10 @@ from typing import Any
 
 import pymunk
 
-# Private pymunk names: the speculative pre-solve reads and rewrites contact points per point,
-# which pymunk's public ContactPointSet setter cannot do (it copies point 0 into every point).
-from pymunk._chipmunk_cffi import ffi, lib
+# Private pymunk name: the per-frame loop calls Chipmunk's body getters and setters directly.
+from pymunk._chipmunk_cffi import lib
 
+from workbench import speculative
 from workbench.system import SystemParams
 from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
@@ -121,93 +121,6 @@ def _robot_vertices(radius_m: float, front_distance_m: float) -> list[tuple[floa
     ]
 
 
-def _speculative_pre_solve(margin_a_m: float, margin_b_m: float, dt_s: float, slack_mps: float) -> Any:
-    """Build a pre-solve callback that makes hull contacts speculative.
-
-    Shape A of the handler is a hull grown by ``margin_a_m``; B is a hull grown by
-    ``margin_b_m``, or a static wall (``margin_b_m`` = 0). For each contact point the real
-    gap is the hull distance plus the margins. A point that cannot close its gap within this
-    substep, even after the most its velocity can change (``slack_mps``), needs nothing: the
-    contact is skipped. Otherwise the points are moved back to the real surfaces (so
-    Chipmunk's overlap correction sees the real gap, not the hull overlap) and the
-    restitution is set negative, so the solver allows at most ``gap / dt`` of approach: the
-    robot arrives exactly touching, never inside.
-
-    Runs only while hulls overlap, so its cost (about 10 us a call) is paid per substep
-    only for robots within a margin of a wall or of each other.
-    """
-    out_a = ffi.new("cpBody *[1]")
-    out_b = ffi.new("cpBody *[1]")
-    margin_m = margin_a_m + margin_b_m
-    inv_dt = 1.0 / dt_s
-    b_is_static = margin_b_m == 0.0
-    get_points = lib.cpArbiterGetContactPointSet
-    set_points = lib.cpArbiterSetContactPointSet
-    get_bodies = lib.cpArbiterGetBodies
-    get_velocity = lib.cpBodyGetVelocity
-    get_angular_velocity = lib.cpBodyGetAngularVelocity
-    get_position = lib.cpBodyGetPosition
-    set_process = lib.cpArbiterSetProcessCollision
-    set_restitution = lib.cpArbiterSetRestitution
-    addressof = ffi.addressof
-
-    def pre_solve(arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
-        arb = arbiter._arbiter
-        point_set = get_points(arb)
-        get_bodies(arb, out_a, out_b)
-        body_a = out_a[0]
-        va = get_velocity(body_a)
-        wa = get_angular_velocity(body_a)
-        pa = get_position(body_a)
-        vax, vay, pax, pay = va.x, va.y, pa.x, pa.y
-        if b_is_static:
-            vbx = vby = wb = pbx = pby = 0.0
-        else:
-            body_b = out_b[0]
-            vb = get_velocity(body_b)
-            wb = get_angular_velocity(body_b)
-            pb = get_position(body_b)
-            vbx, vby, pbx, pby = vb.x, vb.y, pb.x, pb.y
-        normal = point_set.normal
-        nx = normal.x
-        ny = normal.y
-        count = point_set.count
-        points = point_set.points
-        needed = False
-        restitution = -1.0
-        for i in range(count):
-            point = points[i]
-            gap_m = point.distance + margin_m
-            point_a = point.pointA
-            point_b = point.pointB
-            # Relative normal velocity at the point (B relative to A), as Chipmunk computes it.
-            vrn = (vbx - wb * (point_b.y - pby) - vax + wa * (point_a.y - pay)) * nx + (
-                vby + wb * (point_b.x - pbx) - vay - wa * (point_a.x - pax)
-            ) * ny
-            if gap_m >= (max(-vrn, 0.0) + slack_mps) * dt_s:
-                continue
-            needed = True
-            e = 0.0 if gap_m <= 0.0 or vrn >= -1e-9 else max(gap_m * inv_dt / vrn, -1.0)
-            if e > restitution:
-                restitution = e
-        set_process(arb, needed)
-        if not needed:
-            return
-        set_restitution(arb, restitution)
-        for i in range(count):
-            point = points[i]
-            point_a = point.pointA
-            point_a.x -= nx * margin_a_m
-            point_a.y -= ny * margin_a_m
-            if not b_is_static:
-                point_b = point.pointB
-                point_b.x += nx * margin_b_m
-                point_b.y += ny * margin_b_m
-        set_points(arb, addressof(point_set))
-
-    return pre_solve
-
-
 class Simulator:
     """The true world of one trial: robots, ball, walls and goals, stepped one frame at a time.
 
@@ -247,15 +160,9 @@ class Simulator:
             * SPECULATIVE_SLACK_FACTOR
         )
         margin = self._hull_margin_m
-        space.on_collision(
-            _TYPE_HULL,
-            _TYPE_WALL,
-            pre_solve=_speculative_pre_solve(margin, 0.0, self._dt_s, slack_mps),
-        )
-        space.on_collision(
-            _TYPE_HULL,
-            _TYPE_HULL,
-            pre_solve=_speculative_pre_solve(margin, margin, self._dt_s, 2.0 * slack_mps),
+        self._contact_data = (
+            speculative.install(space, _TYPE_HULL, _TYPE_WALL, margin, 0.0, self._dt_s, slack_mps),
+            speculative.install(space, _TYPE_HULL, _TYPE_HULL, margin, margin, self._dt_s, 2.0 * slack_mps),
         )
         self._build_walls()
 
