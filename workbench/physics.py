@@ -80,6 +80,7 @@ _get_angle = lib.cpBodyGetAngle
 _get_angular_velocity = lib.cpBodyGetAngularVelocity
 _set_velocity = lib.cpBodySetVelocity
 _set_angular_velocity = lib.cpBodySetAngularVelocity
+_space_step = lib.cpSpaceStep
 
 # Collision categories (filter bits) and types (pre-solve handlers).
 _CAT_HULL = 1
@@ -154,6 +155,7 @@ class Simulator:
         space.collision_slop = 1e-4
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
+        self._space_ptr = space._space
         slack_mps = (
             (self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m)
             * self._dt_s
@@ -564,10 +566,12 @@ class Simulator:
             unknown = [key for key in commands if key not in robots]
             raise KeyError(f"commands for unknown robots: {unknown}")
         self._ground_friction()
-        space_step = self._space.step
+        # Chipmunk's step itself: pymunk's wrapper only adds bookkeeping for shapes added or
+        # removed inside callbacks, and this space has no Python callbacks.
+        space_ptr = self._space_ptr
         dt = self._dt_s
         for _ in range(self._substeps):
-            space_step(dt)
+            _space_step(space_ptr, dt)
         self.time_s += self._frame_dt_s
         if self._holder is not None:
             self._check_hold()
