@@ -12,12 +12,16 @@ Every robot that "runs a skill" is one of ours (the runtime runs skills for our 
 cycling through move_to_ball, intercept_ball, simple_kick and dribble_point, so robots crowd the
 ball as in a game; the play never ends (a validation that cannot hold), and the world is reset
 every 20 simulated seconds. Prints one JSON line per case and a table.
+
+Both the wall-clock real-time factor and the one from the process's CPU time are printed: on
+a shared machine the CPU figure is what the code costs, the wall figure what this run got.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import tempfile
 import time
@@ -91,19 +95,23 @@ def measure(ws: Workspace, ours: int, theirs: int, division: str, seconds: float
         session.step()
     frames = 0
     started = time.perf_counter()
+    cpu_started = time.process_time()
     while time.perf_counter() - started < seconds:
         session.reset(1 + frames // frames_per_reset)
         for _ in range(frames_per_reset):
             session.step()
         frames += frames_per_reset
     elapsed = time.perf_counter() - started
+    cpu_s = time.process_time() - cpu_started
     sim_s = frames * session.frame_dt_s
     return {
         "robots": ours + theirs,
         "skill_robots": ours,
         "division": division,
         "frames_per_s": round(frames / elapsed),
+        "us_per_frame_cpu": round(cpu_s / frames * 1e6),
         "real_time_factor": round(sim_s / elapsed, 1),
+        "real_time_factor_cpu": round(sim_s / cpu_s, 1),
     }
 
 
@@ -136,16 +144,20 @@ def main() -> None:
         print(json.dumps(result), flush=True)
     if args.json:
         return
-    print(f"\nmachine: {platform.machine()}, Python {platform.python_version()}, one process")
-    print("| case | robots | real-time factor | target |")
-    print("|---|---|---|---|")
+    load = " / ".join(f"{x:.1f}" for x in os.getloadavg())
+    print(f"\nmachine: {platform.machine()}, Python {platform.python_version()}, one process, load {load}")
+    print("| case | robots | real-time factor (wall) | (CPU time) | target |")
+    print("|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['case']} | {r['robots']} | {r['real_time_factor']}x | {r['target_rtf']}x |")
-    print("\n| robots | division | real-time factor | RTF x robots |")
-    print("|---|---|---|---|")
+        print(
+            f"| {r['case']} | {r['robots']} | {r['real_time_factor']}x | {r['real_time_factor_cpu']}x"
+            f" | {r['target_rtf']}x |"
+        )
+    print("\n| robots | division | real-time factor (wall) | (CPU time) | RTF x robots (CPU) |")
+    print("|---|---|---|---|---|")
     for r in scaling:
-        rtf = r["real_time_factor"]
-        print(f"| {r['robots']} | {r['division']} | {rtf}x | {rtf * r['robots']:.0f} |")
+        rtf = r["real_time_factor_cpu"]
+        print(f"| {r['robots']} | {r['division']} | {r['real_time_factor']}x | {rtf}x | {rtf * r['robots']:.0f} |")
 
 
 if __name__ == "__main__":
