@@ -156,6 +156,7 @@ class Simulator:
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
         self._space_ptr = space._space
+        space.iterations = system.loop.solver_iterations
         slack_mps = (
             (self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m)
             * self._dt_s

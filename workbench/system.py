@@ -54,6 +54,7 @@ class BallConstants:
 class LoopConstants:
     vision_rate_hz: float = param(doc="vision frames (and skill runs) a second", min=10.0, max=400.0)
     physics_substeps: int = param(doc="physics steps a frame", min=1, max=50)
+    solver_iterations: int = param(doc="contact and joint solver iterations a physics step", min=1, max=50)
 
     @property
     def frame_dt_s(self) -> float:
