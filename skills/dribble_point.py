@@ -29,6 +29,10 @@ class State(enum.Enum):
     ARRIVED = "arrived"
 
 
+# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
+GET_BALL, CARRY, ARRIVED = State.GET_BALL, State.CARRY, State.ARRIVED
+
+
 class DribblePoint(Skill):
     """Collect the ball facing the point, then carry it there on the dribbler."""
 
@@ -39,8 +43,9 @@ class DribblePoint(Skill):
         self.target = (0.0, 0.0)
         self.carry_speed_mps: float | None = None  # adapted; None = the param's
         self.losses = 0
-        self.state = State.GET_BALL
+        self.state = GET_BALL
         self.remaining_m = math.inf
+        self._contact_m = self.system.robot.front_distance_m + self.system.ball.radius_m
 
     def configure(self, *, target: tuple[float, float] | list[float]) -> None:
         """``target``: where the ball must end up."""
@@ -50,7 +55,7 @@ class DribblePoint(Skill):
         return self.params.carry_speed_mps if self.carry_speed_mps is None else self.carry_speed_mps
 
     def initialize(self) -> None:
-        self.state = State.GET_BALL
+        self.state = GET_BALL
         self.out_of_mouth_since_s: float | None = None
         self.lost = False
         self.best_m = math.inf
@@ -67,14 +72,10 @@ class DribblePoint(Skill):
             self.out_of_mouth_since_s = None
         elif self.out_of_mouth_since_s is None:
             self.out_of_mouth_since_s = now
-        if (
-            self.state is not State.GET_BALL
-            and not in_mouth
-            and now - self.out_of_mouth_since_s >= self.params.lost_ball_s
-        ):
+        if self.state is not GET_BALL and not in_mouth and now - self.out_of_mouth_since_s >= self.params.lost_ball_s:
             self.lost = True
-            self.state = State.GET_BALL
-        if self.state is State.GET_BALL:
+            self.state = GET_BALL
+        if self.state is GET_BALL:
             move_to_ball = self.skill_set.get_skill("move_to_ball")
             if self.remaining_m > self.params.arrive_distance_m:
                 move_to_ball.configure(target=self.target)
@@ -83,21 +84,21 @@ class DribblePoint(Skill):
             move_to_ball.run()
             if move_to_ball.is_finished(0.01):
                 move_to_ball.uninitialize()
-                self.state = State.CARRY
+                self.state = CARRY
                 self.best_m, self.best_at_s = self.remaining_m, self.timer.elapsed_s()
             else:
                 return
-        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
+        contact = self._contact_m
         cmd = self.command
         cmd.dribble = True
         if self.remaining_m <= self.params.arrive_distance_m:
-            self.state = State.ARRIVED
+            self.state = ARRIVED
             # Stop with the ball on the point, keeping the heading we came in with.
             h = me.heading
             cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
             cmd.max_speed_mps = 0.5
             return
-        self.state = State.CARRY
+        self.state = CARRY
         h = math.atan2(ty - me.y, tx - me.x)
         cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
         cmd.max_speed_mps = self.speed_mps()
@@ -107,7 +108,7 @@ class DribblePoint(Skill):
         """Frustrated when the ball was lost, or the carry makes no progress."""
         if self.lost:
             return False
-        if self.state is not State.CARRY:
+        if self.state is not CARRY:
             return True
         t = self.timer.elapsed_s()
         if self.remaining_m < self.best_m - 0.05:

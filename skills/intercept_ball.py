@@ -43,6 +43,10 @@ class State(enum.Enum):
     RECEIVE = "receive"
 
 
+# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
+GET_SLOW_BALL, CHASE, INTERCEPT, RECEIVE = State.GET_SLOW_BALL, State.CHASE, State.INTERCEPT, State.RECEIVE
+
+
 class InterceptBall(Skill):
     """Meet a rolling ball on its path and catch it in the mouth."""
 
@@ -53,9 +57,10 @@ class InterceptBall(Skill):
         self.target: tuple[float, float] | None = None
         self.lead_time_s: float | None = None  # adapted lead time; None = the param's
         self.misses = 0
-        self.state = State.INTERCEPT
+        self.state = INTERCEPT
         self.meet_x = self.meet_y = 0.0
         self.missed = False
+        self._contact_m = self.system.robot.front_distance_m + self.system.ball.radius_m
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face once the ball is still (default: their goal)."""
@@ -65,7 +70,7 @@ class InterceptBall(Skill):
         return self.frame.ball.seen or self.frame.ball.speed > 0
 
     def initialize(self) -> None:
-        self.state = State.INTERCEPT
+        self.state = INTERCEPT
         self.missed = False
         self.approached = False
 
@@ -75,17 +80,17 @@ class InterceptBall(Skill):
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
         speed = ball.speed
-        slow = p.slow_ball_speed_mps + (p.slow_hysteresis_mps if self.state is State.GET_SLOW_BALL else 0.0)
+        slow = p.slow_ball_speed_mps + (p.slow_hysteresis_mps if self.state is GET_SLOW_BALL else 0.0)
         move_to_ball = self.skill_set.get_skill("move_to_ball")
         if speed < slow:
-            self._enter(State.GET_SLOW_BALL)
+            self.state = GET_SLOW_BALL
             self.missed = False
             move_to_ball.configure(target=self.target)
             move_to_ball.run()
             return
-        if self.state is State.GET_SLOW_BALL:
+        if self.state is GET_SLOW_BALL:
             move_to_ball.uninitialize()
-            self._enter(State.INTERCEPT)
+            self.state = INTERCEPT
         ux, uy = ball.vx / speed, ball.vy / speed
         to_ball = math.atan2(ball.y - me.y, ball.x - me.x)
         heading = math.atan2(uy, ux)
@@ -99,10 +104,10 @@ class InterceptBall(Skill):
             self.approached = True
         cmd = self.command
         cmd.max_speed_mps = 0.0
-        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
+        contact = self._contact_m
         facing_ball = heading + math.pi
         if fleeing and along <= 0:
-            self._enter(State.CHASE)
+            self.state = CHASE
             cmd.dribble = False
             ahead = p.chase_lookahead_s
             tx, ty = ball.x + ball.vx * ahead, ball.y + ball.vy * ahead
@@ -110,7 +115,7 @@ class InterceptBall(Skill):
             self.meet_x, self.meet_y = tx, ty
             return
         if along > 0 and off_line < p.receive_radius_frac * self.system.robot.radius_m:
-            self._enter(State.RECEIVE)
+            self.state = RECEIVE
             # On the line: stand with the mouth on it, facing the ball, and give as it arrives.
             gap = along - contact
             give = p.cushion_m if gap < 0.3 else 0.0
@@ -119,7 +124,7 @@ class InterceptBall(Skill):
             cmd.dribble = True
             self.meet_x, self.meet_y = px, py
             return
-        self._enter(State.INTERCEPT)
+        self.state = INTERCEPT
         s = self._meeting_distance(ball.x, ball.y, ux, uy, speed)
         mx, my = ball.x + ux * s, ball.y + uy * s
         self.meet_x, self.meet_y = mx, my
@@ -141,11 +146,12 @@ class InterceptBall(Skill):
         s_max = min(limits)
         lead = self.current_lead_time_s()
         me, limits_robot = self.me, self.system.robot
+        speed2, decel2 = speed * speed, 2 * decel
+        contact = limits_robot.front_distance_m
 
         def slack(s: float) -> float:
-            v2 = speed * speed - 2 * decel * s
+            v2 = speed2 - decel2 * s
             t_ball = (speed - math.sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
-            contact = limits_robot.front_distance_m
             t_robot = time_to_reach(me, bx + ux * (s + contact), by + uy * (s + contact), limits_robot)
             return t_ball - t_robot - lead
 
@@ -159,9 +165,6 @@ class InterceptBall(Skill):
             else:
                 lo = mid
         return hi
-
-    def _enter(self, state: State) -> None:
-        self.state = state
 
     def evaluate(self) -> bool:
         """Frustrated while the ball is getting away past the robot (a missed intercept)."""

@@ -6,7 +6,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, point_segment_distance
+from workbench.api import Skill, param
 
 
 @dataclass(frozen=True)
@@ -35,6 +35,12 @@ class State(enum.Enum):
     ARRIVED = "arrived"
 
 
+# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
+GO_BEHIND, APPROACH, ARRIVED = State.GO_BEHIND, State.APPROACH, State.ARRIVED
+ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
+ORBIT_STEP_RAD = math.radians(60)
+
+
 class MoveToBall(Skill):
     """Drive behind the ball on the line to the target, then onto it, mouth first."""
 
@@ -43,19 +49,32 @@ class MoveToBall(Skill):
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self.target: tuple[float, float] | None = None
-        self.state = State.GO_BEHIND
+        self.state = GO_BEHIND
         self.extra_clearance_m = 0.0
         self.distance_m = math.inf
+        rob, ball = self.system.robot, self.system.ball
+        self._contact_m = rob.front_distance_m + ball.radius_m
+        self._touch_m = rob.radius_m + ball.radius_m  # robot and ball centres when they touch
+        self._their_goal = self.system.field.their_goal
+        self._tolerances_of: MoveToBallParams | None = None
+        self._tolerances = (0.0, 0.0, 0.0)
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face (default: the centre of their goal)."""
         self.target = None if target is None else (float(target[0]), float(target[1]))
 
     def aim(self) -> tuple[float, float]:
-        return self.target if self.target is not None else self.system.field.their_goal
+        return self.target if self.target is not None else self._their_goal
+
+    def tolerances(self, p: MoveToBallParams) -> tuple[float, float, float]:
+        """(align tolerance in radians, lateral tolerance, twice it) of these params."""
+        if p is not self._tolerances_of:
+            self._tolerances_of = p
+            self._tolerances = (math.radians(p.align_tolerance_deg), p.lateral_tolerance_m, 2 * p.lateral_tolerance_m)
+        return self._tolerances
 
     def initialize(self) -> None:
-        self.state = State.GO_BEHIND
+        self.state = GO_BEHIND
         self.extra_clearance_m = 0.0
         self.best_m = math.inf
         self.best_at_s = 0.0
@@ -63,54 +82,65 @@ class MoveToBall(Skill):
 
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
-        rob = self.system.robot
-        bx, by = ball.x + ball.vx * p.ball_lookahead_s, ball.y + ball.vy * p.ball_lookahead_s
-        tx, ty = self.aim()
+        align_rad, lateral_tol_m, lateral_out_m = self.tolerances(p)
+        lookahead_s = p.ball_lookahead_s
+        bx, by = ball.x + ball.vx * lookahead_s, ball.y + ball.vy * lookahead_s
+        tx, ty = self.target if self.target is not None else self._their_goal
         facing = math.atan2(ty - by, tx - bx)
         ux, uy = math.cos(facing), math.sin(facing)
-        contact = rob.front_distance_m + self.system.ball.radius_m
+        contact = self._contact_m
         final_x, final_y = bx - ux * contact, by - uy * contact
         # Robot position in the ball's frame: along < 0 is behind the ball.
-        rx, ry = me.x - bx, me.y - by
+        mx, my = me.x, me.y
+        rx, ry = mx - bx, my - by
         along, lateral = rx * ux + ry * uy, -rx * uy + ry * ux
-        heading_err = abs(math.remainder(facing - me.heading, math.tau))
-        self.distance_m = math.hypot(me.x - final_x, me.y - final_y)
+        self.distance_m = math.hypot(mx - final_x, my - final_y)
         self.along_m, self.lateral_m = along, lateral
 
-        lined_up = (
-            along < -contact + 0.02
-            and abs(lateral) < p.lateral_tolerance_m
-            and heading_err < math.radians(p.align_tolerance_deg)
-        )
-        if self.state is State.GO_BEHIND and lined_up:
-            self.state = State.APPROACH
-        elif self.state is not State.GO_BEHIND and (
-            abs(lateral) > 2 * p.lateral_tolerance_m or along > -contact + 0.04
-        ):
-            self.state = State.GO_BEHIND
-        if self.state is not State.GO_BEHIND:
-            self.state = State.ARRIVED if self.is_finished() else State.APPROACH
+        state = self.state
+        if state is GO_BEHIND:
+            lined_up = (
+                along < -contact + 0.02
+                and abs(lateral) < lateral_tol_m
+                and abs(math.remainder(facing - me.heading, math.tau)) < align_rad
+            )
+            if lined_up:
+                state = APPROACH
+        elif abs(lateral) > lateral_out_m or along > -contact + 0.04:
+            state = GO_BEHIND
+        self.state = state
+        if state is not GO_BEHIND:
+            self.state = state = ARRIVED if self.is_finished() else APPROACH
 
         cmd = self.command
         cmd.dribble = False
-        if self.state is State.GO_BEHIND:
+        if state is GO_BEHIND:
             behind = p.behind_distance_m + self.extra_clearance_m
             gx, gy = bx - ux * behind, by - uy * behind
-            hit_m = rob.radius_m + self.system.ball.radius_m + 0.02
-            d, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
+            hit_m = self._touch_m + 0.02
+            # point_segment_distance(bx, by, mx, my, gx, gy), written out.
+            dx, dy = gx - mx, gy - my
+            length2 = dx * dx + dy * dy
+            if length2 == 0:
+                t = 0.0
+            else:
+                t = ((bx - mx) * dx + (by - my) * dy) / length2
+                t = t if t < 1.0 else 1.0
+                t = t if t > 0.0 else 0.0
+            d = math.hypot(bx - (mx + t * dx), by - (my + t * dy))
             phi = math.atan2(lateral, along)  # pi = straight behind the ball
-            if d < hit_m and abs(phi) < math.radians(150):
+            if d < hit_m and abs(phi) < ORBIT_BELOW_RAD:
                 # The straight way would hit the ball: orbit it, 60 degrees at a time.
-                keep_off = rob.radius_m + self.system.ball.radius_m + p.clearance_m + self.extra_clearance_m
-                step = math.copysign(math.radians(60), phi if phi != 0 else 1.0)
+                keep_off = self._touch_m + p.clearance_m + self.extra_clearance_m
+                step = math.copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
                 nxt = phi + step if abs(phi + step) < math.pi else math.copysign(math.pi, phi)
                 ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
                 gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
                 self.debug.point(gx, gy, "orange")
-            cmd.set_pose(gx, gy, facing)
+            cmd.x, cmd.y, cmd.rotation = gx, gy, facing
             cmd.max_speed_mps = 0.0
         else:
-            cmd.set_pose(final_x, final_y, facing)
+            cmd.x, cmd.y, cmd.rotation = final_x, final_y, facing
             cmd.max_speed_mps = p.approach_speed_mps
         self.debug.line(bx, by, tx, ty, "yellow")
 
@@ -130,11 +160,12 @@ class MoveToBall(Skill):
 
     def is_finished(self, tolerance: float = 0.0) -> bool:
         """Ball in the mouth and facing the target within the align tolerance."""
-        if not self.has_ball(margin_m=0.02 + tolerance):
+        if not self.has_ball(0.02 + tolerance):
             return False
-        me, (tx, ty) = self.me, self.aim()
+        me = self.me
+        tx, ty = self.target if self.target is not None else self._their_goal
         facing = math.atan2(ty - me.y, tx - me.x)
-        return abs(math.remainder(facing - me.heading, math.tau)) < math.radians(self.params.align_tolerance_deg)
+        return abs(math.remainder(facing - me.heading, math.tau)) < self.tolerances(self.params)[0]
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

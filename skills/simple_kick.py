@@ -35,6 +35,10 @@ class State(enum.Enum):
     KICKED = "kicked"
 
 
+# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
+GET_BALL, AIM, KICKED = State.GET_BALL, State.AIM, State.KICKED
+
+
 class SimpleKick(Skill):
     """Get behind the ball facing the widest gap in their goal, then kick."""
 
@@ -42,13 +46,15 @@ class SimpleKick(Skill):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
-        self.state = State.GET_BALL
+        self.state = GET_BALL
         self.aim_tolerance_deg: float | None = None  # adapted; None = the param's
         self.aim_x, self.aim_y = self.system.field.their_goal
         self.opening_deg = 0.0
+        self._goal_x_m = self.system.field.half_length_m
+        self._touch_m = self.system.robot.radius_m + self.system.ball.radius_m
 
     def initialize(self) -> None:
-        self.state = State.GET_BALL
+        self.state = GET_BALL
         self.holding_since_s: float | None = None
         self.kicks = 0
         self.kicked_at_s = 0.0
@@ -58,34 +64,43 @@ class SimpleKick(Skill):
 
     def widest_opening(self, bx: float, by: float) -> tuple[float, float]:
         """(aim angle, opening width) in radians, of the widest gap seen from the ball."""
-        f, p = self.system.field, self.params
-        gx = f.half_length_m
-        half = f.goal_width_m / 2 - p.post_margin_m
+        p, frame = self.params, self.frame
+        gx = self._goal_x_m
+        half = self.system.field.goal_width_m / 2 - p.post_margin_m
         lo, hi = math.atan2(-half - by, gx - bx), math.atan2(half - by, gx - bx)
         blocked = []
-        reach = self.system.robot.radius_m + self.system.ball.radius_m + p.shadow_margin_m
-        for team in (self.frame.theirs, self.frame.ours):
+        reach = self._touch_m + p.shadow_margin_m
+        atan2, asin, hypot = math.atan2, math.asin, math.hypot
+        my_id = self.robot_id
+        for team, mine in ((frame.theirs, False), (frame.ours, True)):
             for r in team.values():
-                if (team is self.frame.ours and r.robot_id == self.robot_id) or r.x <= bx:
+                x = r.x
+                if x <= bx or (mine and r.robot_id == my_id):
                     continue
-                d = math.hypot(r.x - bx, r.y - by)
-                centre = math.atan2(r.y - by, r.x - bx)
-                width = math.asin(min(1.0, reach / d))
+                dx, dy = x - bx, r.y - by
+                d = hypot(dx, dy)
+                centre = atan2(dy, dx)
+                ratio = reach / d
+                width = asin(ratio if ratio < 1.0 else 1.0)
                 blocked.append((centre - width, centre + width))
-        gaps = []
+        # The gaps between the shadows (widest first found wins a tie, as max() would).
+        best = None
+        best_width = 0.0
         start = lo
-        for b_lo, b_hi in sorted(blocked):
+        blocked.sort()
+        for b_lo, b_hi in blocked:
             if b_lo > start:
-                gaps.append((start, min(b_lo, hi)))
-            start = max(start, b_hi)
-        if start < hi:
-            gaps.append((start, hi))
-        gaps = [(a, b) for a, b in gaps if b > a]
-        if not gaps:
+                end = hi if hi < b_lo else b_lo
+                if end > start and (best is None or end - start > best_width):
+                    best, best_width = (start, end), end - start
+            start = b_hi if b_hi > start else start
+        if start < hi and (best is None or hi - start > best_width):
+            best = (start, hi)
+        if best is None:
             return (lo + hi) / 2, 0.0
-        a, b = max(gaps, key=lambda g: g[1] - g[0])
+        a, b = best
         # A gap between a post and a robot's shadow: aim toward the post, away from the robot.
-        frac = self.params.post_side_frac
+        frac = p.post_side_frac
         if a == lo and b != hi:
             frac = 1.0 - frac
         elif a == lo and b == hi:
@@ -94,24 +109,24 @@ class SimpleKick(Skill):
 
     def execute(self) -> None:
         p, ball, me = self.params, self.frame.ball, self.me
-        if self.state is State.KICKED:
+        if self.state is KICKED:
             if ball.speed > 0.5 or self.frame.time_s - self.kicked_at_s < 0.2:
                 self.command.set_pose(me.x, me.y, me.heading)
                 self.command.dribble = False
                 return
-            self.state = State.GET_BALL  # the kick did not take: go again
+            self.state = GET_BALL  # the kick did not take: go again
         angle, opening = self.widest_opening(ball.x, ball.y)
         self.opening_deg = math.degrees(opening)
-        gx = self.system.field.half_length_m
+        gx = self._goal_x_m
         self.aim_x, self.aim_y = gx, ball.y + (gx - ball.x) * math.tan(angle)
         self.debug.line(ball.x, ball.y, self.aim_x, self.aim_y, "red")
         move_to_ball = self.skill_set.get_skill("move_to_ball")
         move_to_ball.configure(target=(self.aim_x, self.aim_y))
         move_to_ball.run()
         if not self.has_ball(0.03):
-            self.state, self.holding_since_s = State.GET_BALL, None
+            self.state, self.holding_since_s = GET_BALL, None
             return
-        self.state = State.AIM
+        self.state = AIM
         if self.holding_since_s is None:
             self.holding_since_s = self.frame.time_s
         self.command.dribble = True
@@ -122,11 +137,11 @@ class SimpleKick(Skill):
             self.command.dribble = False
             self.kicks += 1
             self.kicked_at_s = self.frame.time_s
-            self.state = State.KICKED
+            self.state = KICKED
 
     def evaluate(self) -> bool:
         """Frustrated when holding the ball too long without a shot it dares to take."""
-        if self.state is not State.AIM or self.holding_since_s is None:
+        if self.state is not AIM or self.holding_since_s is None:
             return True
         return self.frame.time_s - self.holding_since_s < self.params.align_timeout_s
 
@@ -140,7 +155,7 @@ class SimpleKick(Skill):
     def is_finished(self, tolerance: float = 0.0) -> bool:
         """Kicked, and the ball is on its way toward their goal."""
         ball = self.frame.ball
-        return self.state is State.KICKED and ball.vx > 0.5 - tolerance
+        return self.state is KICKED and ball.vx > 0.5 - tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

@@ -219,3 +219,95 @@ def test_timeout_outcome_names_what_was_not_reached(session: Session) -> None:
     assert result.outcome is Outcome.TIMEOUT
     assert "robot_near_point" in result.reason
     assert result.frames == 60 and result.time_s == pytest.approx(1.0)
+
+
+SOMETIMES = """
+from workbench.api import Skill
+
+class Sometimes(Skill):
+    frames = 0
+
+    def execute(self):
+        self.frames += 1
+        if self.frames % 3 == 0:
+            self.skill_set.get_skill("child").run()
+
+    def evaluate(self):
+        if self.frames == 4:
+            raise KeyError("evaluate on purpose")
+        return True
+"""
+
+BLIND = """
+from workbench.api import Skill
+
+class Blind(Skill):
+    def execute(self):
+        pass
+"""
+
+SEEING = """
+from workbench.api import Skill
+
+class Seeing(Skill):
+    def execute(self):
+        pass
+
+    def ball_in_robot_frame(self):
+        ahead = self.system.robot.front_distance_m + self.system.ball.radius_m
+        return (ahead, 0.0)  # pretends the ball touches the front
+"""
+
+FAST_PATH_PLAY = """
+skill: sometimes
+timeout_s: 1.0
+ball: {position: [0.0, 0.0]}
+ours:
+  - {id: 0, position: [-2.0, 1.0], heading_deg: 0, skill: sometimes}
+  - {id: 1, position: [-2.0, -1.0], heading_deg: 0, skill: counter}
+validations:
+  - {eventually: ball_speed_below, speed_mps: -1.0}
+"""
+
+
+@pytest.fixture
+def fast_path_session(workspace_factory) -> Session:
+    ws = workspace_factory(
+        {
+            "skills/sometimes.py": SOMETIMES,
+            "skills/blind.py": BLIND,
+            "skills/seeing.py": SEEING,
+            "skills/counter.py": COUNTER,
+            "skills/child.py": CHILD,
+            "params/counter.yaml": "gain_frac: 1.0\n",
+            "plays/fast.yaml": FAST_PATH_PLAY,
+        }
+    )
+    play = load_play(ws.play_file("fast"), skill_names=set(ws.skills().classes))
+    return Session(ws, play, seed=3)
+
+
+def test_which_skills_ran_is_named_afresh_whenever_it_changes(fast_path_session: Session) -> None:
+    seen = []
+    for _ in range(3):
+        fast_path_session.step()
+        seen.append(fast_path_session.ran_last_frame[0])
+    assert seen == [("sometimes",), ("sometimes",), ("sometimes", "child")]
+    assert fast_path_session.ran_last_frame[1] == ("counter",)
+
+
+def test_an_evaluate_that_raises_stops_the_robot_and_is_reported_once(fast_path_session: Session) -> None:
+    for _ in range(6):
+        fast_path_session.step()
+    errors = [e for e in fast_path_session.events if e.kind is EventKind.SKILL_ERROR]
+    assert len(errors) == 1 and errors[0].robot_id == 0 and "sometimes.evaluate()" in errors[0].message
+    assert "KeyError" in errors[0].traceback
+    assert fast_path_session.assignments[0].stopped and not fast_path_session.assignments[1].stopped
+    assert fast_path_session.ran_last_frame[0] == ()  # a stopped robot runs nothing
+
+
+def test_has_ball_asks_a_skill_that_sees_the_ball_its_own_way(fast_path_session: Session) -> None:
+    fast_path_session.step()
+    skill_set = fast_path_session.skill_sets[0]
+    assert not skill_set.get_skill("blind").has_ball()  # the ball is 2 m away
+    assert skill_set.get_skill("seeing").has_ball() and skill_set.get_skill("seeing").has_ball(0.0)

@@ -12,7 +12,7 @@ import math
 from collections import deque
 
 from workbench.destination import Destination
-from workbench.geometry import wrap_angle
+from workbench.geometry import TAU
 from workbench.system import RobotConstants
 from workbench.vision import RobotObservation
 from workbench.world import RobotCommand
@@ -23,6 +23,9 @@ __all__ = ["MotionController", "time_to_distance", "time_to_reach"]
 _POSITION_GAIN_PER_S = 6.0
 _ANGLE_GAIN_PER_S = 8.0
 _ARRIVED_M = 0.002
+_PI = math.pi
+_TAU = TAU
+_hypot, _sqrt, _fmod, _copysign, _cos, _sin = math.hypot, math.sqrt, math.fmod, math.copysign, math.cos, math.sin
 
 
 class MotionController:
@@ -33,7 +36,11 @@ class MotionController:
     brakes on where the robot is, not where it was.
     """
 
-    __slots__ = ("limits", "vx", "vy", "w", "command", "_sent", "_latency_frames")
+    __slots__ = (
+        "limits", "vx", "vy", "w", "command", "_sent", "_latency_frames",
+        "_derived_for", "_v_max", "_a_max", "_two_a", "_a_dt", "_a_dt_dt", "_w_max", "_two_alpha", "_alpha_dt",
+        "_neg_alpha_dt",
+    )  # fmt: skip
 
     def __init__(self, limits: RobotConstants, *, latency_frames: int = 0) -> None:
         self.limits = limits
@@ -41,51 +48,88 @@ class MotionController:
         self.command = RobotCommand()
         self._latency_frames = latency_frames
         self._sent: deque[tuple[float, float, float]] = deque(maxlen=max(latency_frames, 1))
+        self._derived_for: tuple[RobotConstants, float] | None = None
 
     def reset(self) -> None:
         self.vx = self.vy = self.w = 0.0
         self._sent.clear()
 
+    def _derive(self, dt: float) -> None:
+        """The limits' products with the frame time, computed once for this dt (each exactly
+        as the per-frame expression would be: ``2 * a_max``, ``a_max * dt * dt``...)."""
+        lim = self.limits
+        a_max, alpha = lim.max_acceleration_mps2, lim.max_angular_acceleration_radps2
+        self._derived_for = (lim, dt)
+        self._v_max, self._a_max, self._two_a = lim.max_speed_mps, a_max, 2 * a_max
+        self._a_dt, self._a_dt_dt = a_max * dt, a_max * dt * dt
+        self._w_max, self._two_alpha = lim.max_angular_speed_radps, 2 * alpha
+        self._alpha_dt, self._neg_alpha_dt = alpha * dt, -alpha * dt
+
     def control(self, robot: RobotObservation, dest: Destination, dt: float) -> RobotCommand:
         """The command for this frame; consumes the Destination's one-shot kick."""
+        # Hot path: min/max and wrap_angle are written out (same operations, same results).
         x, y, heading = robot.x, robot.y, robot.heading
-        if self._latency_frames:
+        latency = self._latency_frames
+        if latency:
             for vx, vy, w in self._sent:
                 x, y, heading = x + vx * dt, y + vy * dt, heading + w * dt
-        lim = self.limits
-        v_max = lim.max_speed_mps if dest.max_speed_mps <= 0 else min(dest.max_speed_mps, lim.max_speed_mps)
-        a_max = lim.max_acceleration_mps2
+        derived_for = self._derived_for
+        if derived_for is None or derived_for[1] != dt or derived_for[0] is not self.limits:
+            self._derive(dt)
+        v_max = dest.max_speed_mps
+        if v_max <= 0 or self._v_max < v_max:
+            v_max = self._v_max
         ex, ey = dest.x - x, dest.y - y
-        dist = math.hypot(ex, ey)
+        dist = _hypot(ex, ey)
         if dist < _ARRIVED_M:
             want_x = want_y = 0.0
         else:
             # Speed from which we can still stop in the remaining distance (one frame early).
-            speed = min(v_max, math.sqrt(2 * a_max * max(dist - a_max * dt * dt, 0.0)), _POSITION_GAIN_PER_S * dist)
+            left = dist - self._a_dt_dt
+            speed = v_max
+            stop = _sqrt(self._two_a * (0.0 if left < 0.0 else left))
+            if stop < speed:
+                speed = stop
+            gain = _POSITION_GAIN_PER_S * dist
+            if gain < speed:
+                speed = gain
             want_x, want_y = ex / dist * speed, ey / dist * speed
-        dvx, dvy = want_x - self.vx, want_y - self.vy
-        dv = math.hypot(dvx, dvy)
-        if dv > a_max * dt:
+        vx, vy = self.vx, self.vy
+        dvx, dvy = want_x - vx, want_y - vy
+        dv = _hypot(dvx, dvy)
+        if dv > self._a_dt:
+            a_max = self._a_max
             dvx, dvy = dvx / dv * a_max * dt, dvy / dv * a_max * dt
-        self.vx += dvx
-        self.vy += dvy
+        self.vx = vx = vx + dvx
+        self.vy = vy = vy + dvy
 
-        w_max, alpha = lim.max_angular_speed_radps, lim.max_angular_acceleration_radps2
-        err = wrap_angle(dest.rotation - heading)
-        want_w = math.copysign(
-            min(w_max, math.sqrt(2 * alpha * abs(err)), _ANGLE_GAIN_PER_S * abs(err)), err
-        )
-        dw = want_w - self.w
-        self.w += max(-alpha * dt, min(alpha * dt, dw))
+        err = _fmod(dest.rotation - heading + _PI, _TAU)  # wrap_angle(dest.rotation - heading)
+        if err <= 0:
+            err += _TAU
+        err -= _PI
+        abs_err = abs(err)
+        want_w = self._w_max
+        turn = _sqrt(self._two_alpha * abs_err)
+        if turn < want_w:
+            want_w = turn
+        turn = _ANGLE_GAIN_PER_S * abs_err
+        if turn < want_w:
+            want_w = turn
+        want_w = _copysign(want_w, err)
+        w = self.w
+        dw = want_w - w
+        dw = dw if dw < self._alpha_dt else self._alpha_dt
+        dw = dw if dw > self._neg_alpha_dt else self._neg_alpha_dt
+        self.w = w = w + dw
 
-        if self._latency_frames:
-            self._sent.append((self.vx, self.vy, self.w))
+        if latency:
+            self._sent.append((vx, vy, w))
         # The robot turns its command with its true heading: convert with the best guess of it.
-        c, s = math.cos(heading), math.sin(heading)
+        c, s = _cos(heading), _sin(heading)
         cmd = self.command
-        cmd.forward_mps = c * self.vx + s * self.vy
-        cmd.left_mps = -s * self.vx + c * self.vy
-        cmd.angular_radps = self.w
+        cmd.forward_mps = c * vx + s * vy
+        cmd.left_mps = -s * vx + c * vy
+        cmd.angular_radps = w
         cmd.dribble = dest.dribble
         cmd.kick_speed_mps = dest.kick_speed_mps
         cmd.chip = dest.chip
@@ -108,7 +152,8 @@ def time_to_distance(distance_m: float, speed_mps: float, max_speed_mps: float, 
         t += -v / a
         d += v * v / (2 * a)
         v = 0.0
-    v = min(v, v_max)
+    if v_max < v:  # min(v, v_max)
+        v = v_max
     # Accelerate to v_max, then cruise.
     t_acc = (v_max - v) / a
     d_acc = (v + v_max) / 2 * t_acc
@@ -131,5 +176,7 @@ def time_to_reach(robot: RobotObservation, x: float, y: float, limits: RobotCons
     ux, uy = dx / d, dy / d
     along = robot.vx * ux + robot.vy * uy
     across = abs(-robot.vx * uy + robot.vy * ux)
-    t = time_to_distance(d, along, limits.max_speed_mps, limits.max_acceleration_mps2)
-    return max(t, across / limits.max_acceleration_mps2)
+    a_max = limits.max_acceleration_mps2
+    t = time_to_distance(d, along, limits.max_speed_mps, a_max)
+    braking = across / a_max
+    return braking if braking > t else t  # max(t, braking)

@@ -16,6 +16,20 @@ from workbench.world import BallState, RobotState
 __all__ = ["Opponent"]
 
 
+class _B:
+    """The behaviours, bound once: reading an Enum member from its class is a slow lookup in
+    Python 3.11, and ``decide`` matches against them for every opponent every frame."""
+
+    STATIC = Behaviour.STATIC
+    PATH = Behaviour.PATH
+    CHASE_BALL = Behaviour.CHASE_BALL
+    GOALIE = Behaviour.GOALIE
+    BLOCK = Behaviour.BLOCK
+    KICK_TO = Behaviour.KICK_TO
+    GUARD = Behaviour.GUARD
+    HOLD_BALL = Behaviour.HOLD_BALL
+
+
 class Opponent:
     def __init__(self, setup: RobotSetup, system: SystemParams, *, target: tuple[float, float] | None = None) -> None:
         self.setup = setup
@@ -35,31 +49,31 @@ class Opponent:
         d.dribble = False
         goal_x = f.half_length_m  # opponents defend the goal at +x
         match s.behaviour:
-            case Behaviour.STATIC:
+            case _B.STATIC:
                 d.set_pose(me.x, me.y, me.heading)
-            case Behaviour.PATH:
+            case _B.PATH:
                 tx, ty = self._next_waypoint(me)
                 d.set_pose(tx, ty, face_ball)
-            case Behaviour.CHASE_BALL:
+            case _B.CHASE_BALL:
                 dist = math.hypot(ball.x - me.x, ball.y - me.y)
                 stop = self.radius_m + 0.03
                 k = max(dist - stop, 0.0) / dist if dist > 1e-6 else 0.0
                 d.set_pose(me.x + (ball.x - me.x) * k, me.y + (ball.y - me.y) * k, face_ball)
-            case Behaviour.GOALIE:
+            case _B.GOALIE:
                 half = f.goal_width_m / 2 - self.radius_m
                 x = goal_x - self.radius_m - 0.02
                 d.set_pose(x, max(-half, min(half, ball.y)), math.pi)
-            case Behaviour.BLOCK:
+            case _B.BLOCK:
                 gx, gy = goal_x, 0.0
                 dx, dy = gx - ball.x, gy - ball.y
                 n = math.hypot(dx, dy) or 1.0
                 t = min(s.distance_m, n)
                 d.set_pose(ball.x + dx / n * t, ball.y + dy / n * t, face_ball)
-            case Behaviour.KICK_TO:
+            case _B.KICK_TO:
                 self._kick_to(me, ball, holds_ball, time_s)
-            case Behaviour.GUARD:
+            case _B.GUARD:
                 self._guard(me, ball, face_ball)
-            case Behaviour.HOLD_BALL:
+            case _B.HOLD_BALL:
                 d.dribble = True
                 if holds_ball:
                     if s.path:

@@ -36,6 +36,8 @@ from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
 __all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
 
+_ALWAYS = Mode.ALWAYS  # an Enum member read from its class is a slow lookup (Python 3.11)
+
 
 class Outcome(enum.Enum):
     SUCCESS = "success"
@@ -118,6 +120,7 @@ class Session:
         self.catalog = catalog or workspace.skills()
         self.vision_preset = vision
         self.system = workspace.system(play.division)
+        self._frame_dt_s = self.system.loop.frame_dt_s  # a property (a division): read once
         merged: dict[str, dict[str, Any]] = {k: dict(v) for k, v in play.params.items()}
         for skill, values in (overrides or {}).items():
             merged.setdefault(skill, {}).update(values)
@@ -198,18 +201,37 @@ class Session:
         self.outcome: Outcome | None = None
         self.reason = ""
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
+        self._judged = list(zip(self.play.validations, self.validation_status, strict=True))
         self._commands: dict[RobotKey, RobotCommand] = {}
+        # The frame loop's per-robot work, looked up once: (key, id, Destination, control).
+        self._our_motion = [
+            ((Team.OURS, rid), rid, dest, self.controllers[(Team.OURS, rid)].control)
+            for rid, dest in self.destinations.items()
+        ]
+        self._their_motion = [
+            ((Team.THEIRS, rid), rid, opponent.decide, self.controllers[(Team.THEIRS, rid)].control)
+            for rid, opponent in self.opponents.items()
+        ]
+        self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
 
     # ----- driving -------------------------------------------------------------------------
 
     @property
     def time_s(self) -> float:
         """Simulated time: frames times the frame period (no drift from summing steps)."""
-        return self.frame_number * self.system.loop.frame_dt_s
+        return self.frame_number * self._frame_dt_s
 
     @property
     def frame_dt_s(self) -> float:
-        return self.system.loop.frame_dt_s
+        return self._frame_dt_s
+
+    @property
+    def robots(self) -> dict[RobotKey, RobotState]:
+        """The true robots after the last physics step, by key (built when first asked for)."""
+        robots = self._robots
+        if robots is None:
+            robots = self._robots = {(r.team, r.robot_id): r for r in self.robot_list}
+        return robots
 
     def submit(self, change: Callable[[], None]) -> None:
         """Run ``change`` at the next frame boundary, on the thread that steps (thread-safe)."""
@@ -226,13 +248,16 @@ class Session:
 
     def step(self) -> None:
         """One frame: vision -> skills -> evaluate/update -> motion control -> physics -> reset."""
-        self.apply_pending()
+        if not self._inbox.empty():
+            self.apply_pending()
         if self.outcome is not None:
             return
-        sim, vision = self.sim, self.vision
-        frame = vision.observe(self.frame_number, self.time_s, self.ball, self.robot_list)
-        for skill_set in self.skill_sets.values():
-            skill_set.debug.clear()
+        sim = self.sim
+        frame_number = self.frame_number
+        time_s = frame_number * self._frame_dt_s
+        frame = self.vision.observe(frame_number, time_s, self.ball, self.robot_list)
+        for debug in self._debug_draws:
+            debug.clear()
         for a in self.assignments.values():
             if not a.stopped:
                 try:
@@ -240,26 +265,26 @@ class Session:
                 except Exception:
                     self._stop(a.robot_id, a.skill, "execute")
         for robot_id, skill_set in self.skill_sets.items():
-            failed = skill_set.evaluate_skills() + skill_set.update_skills()
-            if failed:
-                self._stop(robot_id, failed[0], None)
-        dt = self.frame_dt_s
+            if skill_set.ran:  # nothing to evaluate or update otherwise
+                failed = skill_set.evaluate_and_update()
+                if failed is not None:
+                    self._stop(robot_id, failed, None)
+        dt = self._frame_dt_s
         commands = self._commands
-        for robot_id, dest in self.destinations.items():
-            key = (Team.OURS, robot_id)
-            commands[key] = self.controllers[key].control(frame.ours[robot_id], dest, dt)
-        if self.opponents:
-            ball = self.ball
-            for robot_id, opponent in self.opponents.items():
-                key = (Team.THEIRS, robot_id)
-                holds = sim.ball_in_mouth(key)
-                dest = opponent.decide(self.robots[key], ball, holds_ball=holds, time_s=self.time_s)
-                commands[key] = self.controllers[key].control(frame.theirs[robot_id], dest, dt)
+        seen = frame.ours
+        for key, robot_id, dest, control in self._our_motion:
+            commands[key] = control(seen[robot_id], dest, dt)
+        if self._their_motion:
+            ball, robots, seen = self.ball, self.robots, frame.theirs
+            for key, robot_id, decide, control in self._their_motion:
+                dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
+                commands[key] = control(seen[robot_id], dest, dt)
         sim.step(commands)
         self._snapshot()
         for skill_set in self.skill_sets.values():
-            skill_set.reset_skills()
-        self.frame_number += 1
+            if skill_set.ran or skill_set.last_ran:
+                skill_set.reset_skills()
+        self.frame_number = frame_number + 1
         self._judge()
         for listener in self._frame_listeners:
             listener(self)
@@ -368,7 +393,7 @@ class Session:
         """Read the true world once a frame: ``ball``, ``robot_list`` and ``robots`` by key."""
         self.ball = self.sim.ball()
         self.robot_list = self.sim.robots()
-        self.robots = {(r.team, r.robot_id): r for r in self.robot_list}
+        self._robots: dict[RobotKey, RobotState] | None = None  # ``robots`` builds it if asked
 
     def _report(self, event: Event) -> None:
         self.events.append(event)
@@ -405,12 +430,12 @@ class Session:
         self.destinations[robot_id].hold(me.x, me.y, me.heading)
 
     def _judge(self) -> None:
-        t = self.time_s
+        t = self.frame_number * self._frame_dt_s
         all_done = True
-        for v, status in zip(self.play.validations, self.validation_status, strict=True):
+        for v, status in self._judged:
             ok = v.holds(self)
             status.holds = ok
-            if v.mode is Mode.ALWAYS:
+            if v.mode is _ALWAYS:
                 if not ok:
                     self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
                     return
@@ -425,10 +450,14 @@ class Session:
         if all_done:
             self.outcome, self.reason = Outcome.SUCCESS, "all validations held"
             return
-        if self.assignments and all(a.stopped for a in self.assignments.values()):
-            errors = [a.skill.get_name() for a in self.assignments.values()]
-            self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised"
-            return
+        if self.assignments:
+            for a in self.assignments.values():
+                if not a.stopped:
+                    break
+            else:  # every assigned skill was stopped
+                errors = [a.skill.get_name() for a in self.assignments.values()]
+                self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised"
+                return
         if t >= self.play.timeout_s - 1e-9:
             pending = [v.label for v, s in zip(self.play.validations, self.validation_status, strict=True)
                        if v.mode is Mode.EVENTUALLY and not s.satisfied]

@@ -29,6 +29,8 @@ from workbench.vision import RobotObservation, VisionFrame, VisionModule
 if TYPE_CHECKING:
     from workbench.skill_set import ParamSource, SkillSet
 
+_cos, _sin = math.cos, math.sin
+
 __all__ = ["DebugDraw", "Event", "EventKind", "Skill", "Strategy", "VisionTimer"]
 
 
@@ -92,10 +94,14 @@ class DebugDraw:
         self.texts.append((x, y, text))
 
     def clear(self) -> None:
-        self.points.clear()
-        self.lines.clear()
-        self.circles.clear()
-        self.texts.clear()
+        if self.points:
+            self.points.clear()
+        if self.lines:
+            self.lines.clear()
+        if self.circles:
+            self.circles.clear()
+        if self.texts:
+            self.texts.clear()
 
 
 class Strategy:
@@ -140,6 +146,17 @@ class Skill:
 
     Params: ClassVar[type | None] = None
     name: ClassVar[str] = ""  # the file stem; set by discovery
+    # A subclass that redefines how it sees the ball or itself: has_ball asks those, else it
+    # computes the same thing inline.
+    _own_ball_frame: ClassVar[bool] = False
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        cls._own_ball_frame = (
+            cls.ball_in_robot_frame is not Skill.ball_in_robot_frame
+            or cls.me is not Skill.me
+            or cls.frame is not Skill.frame
+        )
 
     def __init__(
         self,
@@ -161,12 +178,14 @@ class Skill:
         self.debug = debug
         self.timer = VisionTimer(vision)
         robot = system.robot
-        # (front, ball touching the front, half mouth width, kicker reach): has_ball's constants.
+        touching_m = robot.front_distance_m + system.ball.radius_m
+        # has_ball's constants: (nearest the ball centre may be ahead, ball touching the front,
+        # half mouth width, farthest with the default margin: the kicker's reach).
         self._mouth = (
-            robot.front_distance_m,
-            robot.front_distance_m + system.ball.radius_m,
+            robot.front_distance_m - 0.01,
+            touching_m,
             robot.mouth_half_width_m,
-            robot.mouth_catch_distance_m,
+            touching_m + robot.mouth_catch_distance_m,
         )
         self.initialized = False
         self.has_been_run = False
@@ -266,12 +285,21 @@ class Skill:
     def has_ball(self, margin_m: float | None = None) -> bool:
         """Vision says the ball sits in this robot's mouth: its surface within ``margin_m``
         of the flat front (default: the kicker's own reach, ``mouth_catch_distance_m``)."""
-        ahead, left = self.ball_in_robot_frame()
-        front_m, touching_m, half_width_m, catch_m = self._mouth
-        return (
-            front_m - 0.01 <= ahead <= touching_m + (catch_m if margin_m is None else margin_m)
-            and abs(left) <= half_width_m
-        )
+        nearest_m, touching_m, half_width_m, farthest_m = self._mouth
+        if margin_m is not None:
+            farthest_m = touching_m + margin_m
+        if self._own_ball_frame:
+            ahead, left = self.ball_in_robot_frame()
+            return nearest_m <= ahead <= farthest_m and abs(left) <= half_width_m
+        # ball_in_robot_frame written out (has_ball runs several times a robot a frame).
+        frame = self.vision.current
+        me, ball = frame.ours[self.robot_id], frame.ball
+        heading = me.heading
+        c, s = _cos(heading), _sin(heading)
+        dx, dy = ball.x - me.x, ball.y - me.y
+        if not nearest_m <= c * dx + s * dy <= farthest_m:
+            return False
+        return abs(-s * dx + c * dy) <= half_width_m
 
     @property
     def frustrated_for_s(self) -> float:

@@ -73,6 +73,7 @@ class SkillSet:
         self.skills: dict[str, Skill] = {}
         self.ran: list[Skill] = []  # run() appends; reset_skills() moves it to last_ran
         self.last_ran: tuple[str, ...] = ()
+        self._last_ran_skills: list[Skill] | None = None  # the list last_ran was named from
         for name, cls in skill_classes.items():
             self.skills[name] = cls(
                 robot_id=robot_id,
@@ -123,6 +124,37 @@ class SkillSet:
                 failed.append(self._failed(skill, "update"))
         return failed
 
+    def evaluate_and_update(self) -> Skill | None:
+        """``evaluate_skills`` then ``update_skills``, as the frame loop runs them: the first
+        skill that raised (an evaluate before an update), or None. Without allocating lists."""
+        ran = self.ran
+        failed = None
+        for skill in ran:
+            try:
+                ok = skill.evaluate()
+                if ok is not True and ok is not False:
+                    ok = bool(ok)
+            except Exception:
+                if failed is None:
+                    failed = self._failed(skill, "evaluate")
+                else:
+                    self._failed(skill, "evaluate")
+                continue
+            skill.last_evaluation = ok
+            if ok:
+                skill.frustrated_since_s = None
+            elif skill.frustrated_since_s is None:
+                skill.frustrated_since_s = skill.frame.time_s
+        for skill in ran:
+            try:
+                skill.update()
+            except Exception:
+                if failed is None:
+                    failed = self._failed(skill, "update")
+                else:
+                    self._failed(skill, "update")
+        return failed
+
     def load_skill_params(self, source: ParamSource, names: Iterable[str] | None = None) -> list[Problem]:
         """``load_values`` on every skill (or the named ones); the problems of those that failed."""
         problems: list[Problem] = []
@@ -134,9 +166,15 @@ class SkillSet:
 
     def reset_skills(self) -> None:
         """Let every skill run again next frame."""
-        for skill in self.ran:
+        ran = self.ran
+        if not ran:
+            self.last_ran, self._last_ran_skills = (), None
+            return
+        for skill in ran:
             skill.has_been_run = False
-        self.last_ran = tuple(s.get_name() for s in self.ran)
+        if ran != self._last_ran_skills:  # else the same skills as the frame before: same names
+            self.last_ran = tuple([skill.get_name() for skill in ran])
+        self._last_ran_skills = ran
         self.ran = []
 
     def _failed(self, skill: Skill, hook: str) -> Skill:

@@ -17,6 +17,8 @@ import numpy as np
 from workbench.geometry import wrap_angle
 from workbench.world import BallState, RobotState, Team
 
+_OURS = Team.OURS  # an Enum member read from its class is a slow lookup (Python 3.11)
+
 __all__ = ["BallObservation", "RobotObservation", "VisionFrame", "VisionModule", "VisionPreset"]
 
 
@@ -122,6 +124,7 @@ class VisionModule:
 
     def __init__(self, preset: VisionPreset, *, frame_dt_s: float, rng: np.random.Generator) -> None:
         self.preset = preset
+        self._perfect = preset is VisionPreset.PERFECT
         self.frame_dt_s = frame_dt_s
         self._rng = rng
         self._realism = _Realism()
@@ -142,11 +145,17 @@ class VisionModule:
 
     def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
         """Build (and keep as ``current``) the frame for this instant of the true world."""
-        if self.preset is VisionPreset.PERFECT:
-            frame = VisionFrame(frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy))
+        if self._perfect:
+            ours: dict[int, RobotObservation] = {}
+            theirs: dict[int, RobotObservation] = {}
             for r in robots:
-                obs = RobotObservation(r.team, r.robot_id, r.x, r.y, r.heading, r.vx, r.vy, r.omega)
-                (frame.ours if r.team is Team.OURS else frame.theirs)[r.robot_id] = obs
+                team = r.team
+                (ours if team is _OURS else theirs)[r.robot_id] = RobotObservation(
+                    team, r.robot_id, r.x, r.y, r.heading, r.vx, r.vy, r.omega
+                )
+            frame = VisionFrame(
+                frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs
+            )
         else:
             frame = self._realistic(frame_number, time_s, ball, robots)
         self.current = frame
@@ -208,5 +217,5 @@ class VisionModule:
             obs = RobotObservation(
                 r.team, r.robot_id, track.x, track.y, track.h, track.vx, track.vy, track.w, seen=not drops[i]
             )
-            (frame.ours if r.team is Team.OURS else frame.theirs)[r.robot_id] = obs
+            (frame.ours if r.team is _OURS else frame.theirs)[r.robot_id] = obs
         return frame
