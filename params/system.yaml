@@ -58,4 +58,5 @@ ball:
 loop:
   vision_rate_hz: 60.0            # frames a second; skills run once a frame
   physics_substeps: 4             # physics steps a frame (60 Hz x 4 = 240 Hz)
-  solver_iterations: 10           # Chipmunk's solver passes a physics step (its default is 10)
+  solver_iterations: 6            # Chipmunk's solver passes a physics step (its default is 10;
+                                  # 6 kept every physics test and the success table, 40% cheaper)
