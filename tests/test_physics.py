@@ -10,7 +10,7 @@ from pathlib import Path
 import pymunk
 import pytest
 
-from workbench import speculative
+from workbench import native
 from workbench.physics import Simulator, _robot_vertices
 from workbench.system import SystemParams, load_system
 from workbench.world import RobotCommand, RobotKey, RobotState, Team
@@ -375,13 +375,13 @@ def crowd_trial() -> list[tuple[float, ...]]:
     return out
 
 
-def test_compiled_contacts_match_the_python_ones_bit_for_bit(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_compiled_code_matches_the_python_code_bit_for_bit(monkeypatch: pytest.MonkeyPatch) -> None:
     if shutil.which("cc") is None and shutil.which("gcc") is None:
         pytest.skip("no C compiler: the Python contacts are the only ones")
-    assert speculative.backend() == "c"  # with a compiler, the fast path is what runs
+    assert native.backend() == "c"  # with a compiler, the fast path is what runs
     compiled = crowd_trial(), scripted_trial()
-    monkeypatch.setattr(speculative, "_library", lambda: None)
-    assert speculative.backend() == "python"
+    monkeypatch.setattr(native, "library", lambda: None)
+    assert native.backend() == "python"
     assert (crowd_trial(), scripted_trial()) == compiled
 
 

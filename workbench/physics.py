@@ -31,6 +31,7 @@ How the pieces are modelled, and why:
 
 from __future__ import annotations
 
+import ctypes
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -39,9 +40,9 @@ from typing import Any
 import pymunk
 
 # Private pymunk name: the per-frame loop calls Chipmunk's body getters and setters directly.
-from pymunk._chipmunk_cffi import lib
+from pymunk._chipmunk_cffi import ffi, lib
 
-from workbench import speculative
+from workbench import native, speculative
 from workbench.system import SystemParams
 from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
@@ -81,6 +82,8 @@ _get_angular_velocity = lib.cpBodyGetAngularVelocity
 _set_velocity = lib.cpBodySetVelocity
 _set_angular_velocity = lib.cpBodySetAngularVelocity
 _space_step = lib.cpSpaceStep
+_BODY_API = native.BodyApi.from_pymunk()
+_BODY_API_REF = ctypes.byref(_BODY_API)
 
 # Collision categories (filter bits) and types (pre-solve handlers).
 _CAT_HULL = 1
@@ -155,6 +158,7 @@ class Simulator:
         space.collision_slop = 1e-4
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
+        self._native = native.library()
         self._space_ptr = space._space
         space.iterations = system.loop.solver_iterations
         slack_mps = (
@@ -278,6 +282,11 @@ class Simulator:
         turn.max_torque = self._max_torque_nm
         self._space.add(body, hull, skin, control, drive, turn)
         self._robots[key] = _Robot(key, body, control, hull, skin, body._body, control._body)
+        if self._native is not None:
+            bodies = [int(ffi.cast("uintptr_t", r.body_ptr)) for r in self._robots.values()]
+            self._native_bodies = (ctypes.c_void_p * len(bodies))(*bodies)
+            self._native_states = (ctypes.c_double * (6 * len(bodies)))()
+            self._native_keys = [(k, 6 * i) for i, k in enumerate(self._robots)]
 
     def place_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         """Teleport a robot and stop it; it drops the ball if its dribbler held it."""
@@ -309,7 +318,14 @@ class Simulator:
 
     def robots(self) -> list[RobotState]:
         """Every robot's true state, in the order added."""
-        return [self._robot_state(r) for r in self._robots.values()]
+        if self._native is None or not self._robots:
+            return [self._robot_state(r) for r in self._robots.values()]
+        states = self._native_states
+        self._native.robots_read(_BODY_API_REF, self._native_bodies, len(self._robots), states)
+        v = states[:]
+        return [
+            RobotState(t, i, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5]) for (t, i), k in self._native_keys
+        ]
 
     def robot(self, key: RobotKey) -> RobotState:
         """One robot's true state."""

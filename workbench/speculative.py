@@ -7,26 +7,14 @@ pre-solve (see :func:`_python_pre_solve` for what it does) that makes it specula
 
 That pre-solve runs for every hull contact in every substep: in Python it cost 10-12 us a call
 and dominated crowded scenes (1.2 of 1.7 ms a frame with 12 robots around the ball). The same
-arithmetic is in ``speculative.c``, compiled on first use with the machine's C compiler into a
-cache folder (``$XDG_CACHE_HOME/skill-workbench``, else ``~/.cache/skill-workbench``), loaded
-with ctypes and handed to Chipmunk as the handler's C function, so Python is never entered. It
-needs no Chipmunk header and links against nothing: it calls Chipmunk through function pointers
-taken from pymunk's own cffi library. Both versions do the same floating-point operations in
-the same order, so they give bit-identical worlds (a test checks it); without a C compiler, or
-with ``WORKBENCH_PURE_PYTHON_CONTACTS=1``, the Python version runs instead.
+arithmetic is ``speculative_pre_solve`` in ``native.c`` (see :mod:`workbench.native`), handed
+to Chipmunk as the handler's C function, so Python is never entered; the Python version runs
+only where the C one cannot be built.
 """
 
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
-import platform
-import shutil
-import subprocess
-import sys
-import tempfile
-from pathlib import Path
 from typing import Any
 
 import pymunk
@@ -35,12 +23,10 @@ import pymunk
 # pymunk's public ContactPointSet setter cannot do (it copies point 0 into every point).
 from pymunk._chipmunk_cffi import ffi, lib
 
-__all__ = ["backend", "install"]
+from workbench import native
 
-_SOURCE = Path(__file__).with_name("speculative.c")
-_PURE_PYTHON_ENV = "WORKBENCH_PURE_PYTHON_CONTACTS"
-# No -ffast-math, no fused multiply-add: the C version must round exactly as Python does.
-_CFLAGS = ["-O2", "-shared", "-fPIC", "-ffp-contract=off", "-fno-fast-math"]
+__all__ = ["Speculation", "install"]
+
 _CHIPMUNK_FUNCTIONS = (
     "cpArbiterGetContactPointSet",
     "cpArbiterSetContactPointSet",
@@ -53,7 +39,7 @@ _CHIPMUNK_FUNCTIONS = (
 )
 
 
-class _Speculation(ctypes.Structure):
+class Speculation(ctypes.Structure):
     """The C callback's data: the contact's margins and limits, and Chipmunk's functions."""
 
     _fields_ = [
@@ -65,79 +51,6 @@ class _Speculation(ctypes.Structure):
     ]
 
 
-_loaded: ctypes.CDLL | None = None
-_load_error: str | None = None
-
-
-def _cache_dir() -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "skill-workbench"
-
-
-def _compile(source: bytes) -> Path:
-    """Build the shared library (once per source, compiler flags and machine); its path."""
-    compiler = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    if compiler is None:
-        raise OSError("no C compiler (cc or gcc) on PATH")
-    key = hashlib.sha1(source + " ".join(_CFLAGS).encode() + platform.machine().encode()).hexdigest()[:16]
-    target = None
-    for folder in (_cache_dir(), Path(tempfile.gettempdir()) / "skill-workbench"):
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-        except OSError:
-            continue
-        target = folder / f"speculative-{key}.so"
-        if target.exists():
-            return target
-        break
-    if target is None:
-        raise OSError("no writable cache folder for the compiled contacts")
-    # Build beside the target and rename: parallel workers never load a half-written file.
-    fd, partial = tempfile.mkstemp(dir=target.parent, suffix=".so")
-    os.close(fd)
-    try:
-        result = subprocess.run(
-            [compiler, *_CFLAGS, "-o", partial, str(_SOURCE)], capture_output=True, text=True, check=False
-        )
-        if result.returncode != 0:
-            raise OSError(f"{compiler} failed on {_SOURCE}: {result.stderr.strip()[:500]}")
-        os.replace(partial, target)
-    finally:
-        if os.path.exists(partial):
-            os.unlink(partial)
-    return target
-
-
-def _library() -> ctypes.CDLL | None:
-    """The compiled pre-solve, or None (and why in ``_load_error``) to use the Python one."""
-    global _loaded, _load_error
-    if _loaded is not None or _load_error is not None:
-        return _loaded
-    if os.environ.get(_PURE_PYTHON_ENV, "") not in ("", "0"):
-        _load_error = f"{_PURE_PYTHON_ENV} is set"
-        return None
-    try:
-        dll = ctypes.CDLL(str(_compile(_SOURCE.read_bytes())))
-        dll.speculative_sizes.restype = ctypes.c_int
-        dll.speculative_sizes.argtypes = [ctypes.c_int]
-        # The C structs mirror Chipmunk's: refuse to run if pymunk's layout ever differs.
-        if dll.speculative_sizes(0) != ffi.sizeof("cpContactPointSet"):
-            raise OSError("cpContactPointSet layout differs from speculative.c")
-        if dll.speculative_sizes(1) != ctypes.sizeof(_Speculation):
-            raise OSError("the Speculation struct differs between speculative.c and speculative.py")
-    except OSError as exc:
-        _load_error = str(exc)
-        print(f"workbench: robot contacts run in Python (slower): {exc}", file=sys.stderr)
-        return None
-    _loaded = dll
-    return dll
-
-
-def backend() -> str:
-    """``"c"`` when the compiled pre-solve is in use, else ``"python"``."""
-    return "c" if _library() is not None else "python"
-
-
 def install(
     space: pymunk.Space, type_a: int, type_b: int, margin_a_m: float, margin_b_m: float, dt_s: float, slack_mps: float
 ) -> Any:
@@ -146,17 +59,11 @@ def install(
 
     Returns what must stay alive as long as the space (the C callback's data).
     """
-    dll = _library()
+    dll = native.library()
     if dll is None:
         space.on_collision(type_a, type_b, pre_solve=_python_pre_solve(margin_a_m, margin_b_m, dt_s, slack_mps))
         return None
-    data = _Speculation(
-        margin_a_m,
-        margin_b_m,
-        dt_s,
-        slack_mps,
-        *(int(ffi.cast("uintptr_t", ffi.addressof(lib, name))) for name in _CHIPMUNK_FUNCTIONS),
-    )
+    data = Speculation(margin_a_m, margin_b_m, dt_s, slack_mps, *map(native.address, _CHIPMUNK_FUNCTIONS))
     handler = lib.cpSpaceAddCollisionHandler(space._space, type_a, type_b)
     function = ctypes.cast(dll.speculative_pre_solve, ctypes.c_void_p).value
     handler.preSolveFunc = ffi.cast("cpCollisionPreSolveFunc", function)

@@ -1,14 +1,20 @@
-/* The speculative robot contact of workbench/speculative.py, in C.
+/* The simulator's hot paths in C (loaded by workbench/native.py, Python versions beside them).
  *
- * Chipmunk calls speculative_pre_solve for every hull contact in every substep; doing that in
- * Python cost 10-12 us a call and dominated crowded scenes. This is the same arithmetic, in
- * the same order, as the Python version (speculative.py: _python_pre_solve), so the two give
- * bit-identical results; compile without -ffast-math and with -ffp-contract=off.
+ * - speculative_pre_solve: the speculative robot contact of workbench/speculative.py. Chipmunk
+ *   calls it for every hull contact in every substep; in Python that cost 10-12 us a call and
+ *   dominated crowded scenes.
+ * - robots_read / robots_drive: read every robot's state and set every robot's drive, once a
+ *   frame (workbench/physics.py: Simulator.robots and Simulator.step).
+ *
+ * Each does the same arithmetic, in the same order, as its Python version, so the two give
+ * bit-identical results: compile without -ffast-math and with -ffp-contract=off.
  *
  * The file needs no Chipmunk header and links against nothing: the structs below mirror
  * Chipmunk's public ones (pymunk's cffi definitions, checked at load time by their sizes), and
- * the Chipmunk functions are called through pointers handed over in the handler's data.
+ * the Chipmunk functions are called through pointers handed over by Python.
  */
+
+#include <math.h>
 
 typedef struct { double x, y; } Vect;
 typedef struct { Vect point_a, point_b; double distance; } ContactPoint;
@@ -91,4 +97,45 @@ void speculative_pre_solve(void *arbiter, void *space, void *data) {
         }
     }
     s->set_points(arbiter, &set);
+}
+
+/* ------------------------------------------------------------------------- robot I/O */
+
+typedef struct {
+    Vect (*get_position)(void *body);
+    Vect (*get_velocity)(void *body);
+    double (*get_angle)(void *body);
+    double (*get_angular_velocity)(void *body);
+    void (*set_velocity)(void *body, Vect velocity);
+    void (*set_angular_velocity)(void *body, double omega);
+} BodyApi;
+
+int body_api_size(void) { return (int)sizeof(BodyApi); }
+
+/* Python's float %: the remainder takes the divisor's sign (CPython's float_rem). */
+static double python_mod(double x, double y) {
+    double mod = fmod(x, y);
+    if (mod != 0.0) {
+        if ((y < 0) != (mod < 0)) mod += y;
+    } else {
+        mod = copysign(0.0, y);
+    }
+    return mod;
+}
+
+/* out[6 i ...] = x, y, heading in [-pi, pi), vx, vy, omega of bodies[i]. */
+void robots_read(const BodyApi *api, void *const *bodies, int count, double *out) {
+    const double pi = 3.141592653589793;
+    for (int i = 0; i < count; i++) {
+        void *body = bodies[i];
+        Vect p = api->get_position(body);
+        Vect v = api->get_velocity(body);
+        double *o = out + 6 * i;
+        o[0] = p.x;
+        o[1] = p.y;
+        o[2] = python_mod(api->get_angle(body) + pi, 2.0 * pi) - pi;
+        o[3] = v.x;
+        o[4] = v.y;
+        o[5] = api->get_angular_velocity(body);
+    }
 }
