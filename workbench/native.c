@@ -139,3 +139,36 @@ void robots_read(const BodyApi *api, void *const *bodies, int count, double *out
         o[5] = api->get_angular_velocity(body);
     }
 }
+
+/* Set the drives (control body velocities) of the robots with drive[i] != 0 from their
+ * robot-frame commands[3 i ...] = forward, left, omega: speed and turn rate clipped, rotated into
+ * the global frame with the heading expected halfway through the frame. idle[i] = 1 when the
+ * clipped command is zero. Simulator.step's Python loop, the same operations in the same order. */
+void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls, int count,
+                  const double *commands, const unsigned char *drive, unsigned char *idle,
+                  double half_frame, double max_speed_sq, double max_w) {
+    for (int i = 0; i < count; i++) {
+        if (!drive[i]) continue;
+        double forward = commands[3 * i];
+        double left = commands[3 * i + 1];
+        double omega = commands[3 * i + 2];
+        double speed_sq = forward * forward + left * left;
+        if (speed_sq > max_speed_sq) {
+            double scale = sqrt(max_speed_sq / speed_sq);
+            forward *= scale;
+            left *= scale;
+        }
+        if (omega > max_w) {
+            omega = max_w;
+        } else if (omega < -max_w) {
+            omega = -max_w;
+        }
+        double heading = api->get_angle(bodies[i]) + omega * half_frame;
+        double c = cos(heading);
+        double s = sin(heading);
+        Vect v = {c * forward - s * left, s * forward + c * left};
+        api->set_velocity(controls[i], v);
+        api->set_angular_velocity(controls[i], omega);
+        idle[i] = forward == 0.0 && left == 0.0 && omega == 0.0;
+    }
+}

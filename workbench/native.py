@@ -115,6 +115,8 @@ def _check(dll: ctypes.CDLL) -> None:
         raise OSError("the BodyApi struct differs between native.c and native.py")
     dll.robots_read.restype = None
     dll.robots_read.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p]
+    dll.robots_drive.restype = None
+    dll.robots_drive.argtypes = [ctypes.c_void_p] * 3 + [ctypes.c_int] + [ctypes.c_void_p] * 3 + [ctypes.c_double] * 3
 
 
 def library() -> ctypes.CDLL | None:

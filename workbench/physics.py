@@ -84,6 +84,7 @@ _set_angular_velocity = lib.cpBodySetAngularVelocity
 _space_step = lib.cpSpaceStep
 _BODY_API = native.BodyApi.from_pymunk()
 _BODY_API_REF = ctypes.byref(_BODY_API)
+memset = ctypes.memset
 
 # Collision categories (filter bits) and types (pre-solve handlers).
 _CAT_HULL = 1
@@ -287,6 +288,11 @@ class Simulator:
             self._native_bodies = (ctypes.c_void_p * len(bodies))(*bodies)
             self._native_states = (ctypes.c_double * (6 * len(bodies)))()
             self._native_keys = [(k, 6 * i) for i, k in enumerate(self._robots)]
+            controls = [int(ffi.cast("uintptr_t", r.control_ptr)) for r in self._robots.values()]
+            self._native_controls = (ctypes.c_void_p * len(controls))(*controls)
+            self._native_commands = (ctypes.c_double * (3 * len(bodies)))()
+            self._native_drive = (ctypes.c_ubyte * len(bodies))()
+            self._native_idle = (ctypes.c_ubyte * len(bodies))()
 
     def place_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         """Teleport a robot and stop it; it drops the ball if its dribbler held it."""
@@ -539,7 +545,11 @@ class Simulator:
         ball_x = ball_y = 0.0
         ball_read = False
         matched = 0
-        for robot in robots.values():
+        native = self._native if robots else None
+        if native is not None:
+            drive_commands, drive, driven = self._native_commands, self._native_drive, []
+            memset(drive, 0, len(robots))
+        for index, robot in enumerate(robots.values()):
             command = commands.get(robot.key)
             if command is None:
                 if robot.idle:
@@ -564,6 +574,14 @@ class Simulator:
                             self._grab(robot)
                 if forward == 0.0 and left == 0.0 and omega == 0.0 and robot.idle:
                     continue
+            if native is not None:  # driven below, all robots in one call
+                k = 3 * index
+                drive_commands[k] = forward
+                drive_commands[k + 1] = left
+                drive_commands[k + 2] = omega
+                drive[index] = 1
+                driven.append((robot, index))
+                continue
             speed_sq = forward * forward + left * left
             if speed_sq > max_speed_sq:
                 scale = math.sqrt(max_speed_sq / speed_sq)
@@ -579,6 +597,22 @@ class Simulator:
             _set_velocity(robot.control_ptr, (c * forward - s * left, s * forward + c * left))
             _set_angular_velocity(robot.control_ptr, omega)
             robot.idle = forward == 0.0 and left == 0.0 and omega == 0.0
+        if native is not None and driven:
+            idle = self._native_idle
+            native.robots_drive(
+                _BODY_API_REF,
+                self._native_bodies,
+                self._native_controls,
+                len(robots),
+                drive_commands,
+                drive,
+                idle,
+                half_frame_s,
+                max_speed_sq,
+                max_w,
+            )
+            for robot, index in driven:
+                robot.idle = idle[index] == 1
         if matched != len(commands):
             unknown = [key for key in commands if key not in robots]
             raise KeyError(f"commands for unknown robots: {unknown}")
