@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import shutil
 from collections.abc import Iterator
 from pathlib import Path
@@ -532,3 +533,14 @@ def test_place_robot_teleports_and_stops() -> None:
     sim.step({})
     assert sim.robot(US).x == pytest.approx(1.0, abs=1e-9)
     assert [s.robot_id for s in sim.robots()] == [0] and sim.robot_keys() == [US]
+
+
+def test_without_a_working_compiler_the_python_code_runs_and_says_why(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    env = {**os.environ, "CC": "/bin/false", "XDG_CACHE_HOME": str(tmp_path)}
+    code = "from workbench import native; print(native.backend())"
+    result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "python"
+    assert "pure-Python" in result.stderr and "/bin/false failed" in result.stderr
