@@ -11,11 +11,17 @@ import socket
 import time
 from collections.abc import Callable, Iterator
 
+import numpy as np
 import pytest
+import viser
 
+from workbench.play import load_play
+from workbench.runner import Session
 from workbench.ui.panels import skill_state_markdown
+from workbench.ui.scene import FieldScene, digit_segments
 from workbench.ui.server import Workbench, port_is_free, serve
 from workbench.workspace import Workspace
+from workbench.world import Team
 
 BOUND_S = 5.0
 
@@ -148,7 +154,8 @@ def test_disk_edit_reloads_within_a_frame_of_the_event(app: Workbench, ws: Works
     # Watcher debounce (8 ms) + at most one frame (17 ms) + slack for a busy machine.
     assert latency_s < 0.5, latency_s
     wait_for(lambda: app.params.skills["go"].widgets["speed_mps"].value == 1.7, "the panel shows it")
-    assert any("speed_mps = 1.700" in body for _, body in app.notes)
+    # The notification follows the panel's update on the loop thread: wait for it too.
+    wait_for(lambda: any("speed_mps = 1.700" in body for _, body in app.notes), "the reload notified")
 
 
 def test_bad_file_keeps_old_values_and_the_loop_running(app: Workbench, ws: Workspace) -> None:
@@ -399,3 +406,109 @@ def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, w
         assert "# go: drive. Comments stay." in path.read_text()
     else:
         assert written == [] and path.read_text() == before
+
+
+PLAY_WITH_OPPONENTS = """\
+skill: go
+timeout_s: 30
+ball:
+  position: [1.0, 1.0]
+ours:
+  - {id: 3, position: [-2.0, 0.5], heading_deg: 30, skill: go}
+  - {id: 10, position: [-2.0, -0.5], heading_deg: 0, skill: go}
+theirs:
+  - {id: 0, position: [2.0, 0.0], heading_deg: 180, behaviour: goalie}
+validations:
+  - {eventually: robot_near_point, robot: 3, point: [-1.5, 0.0], distance_m: 0.1}
+"""
+
+
+class _NoDrag:
+    def move_ball(self, *args: object) -> None:
+        pass
+
+    def move_robot(self, *args: object) -> None:
+        pass
+
+
+def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> None:
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/duel.yaml": PLAY_WITH_OPPONENTS})
+    session = Session(ws, load_play(ws.play_file("duel"), skill_names=set(ws.skills().classes)), seed=0)
+    server = viser.ViserServer(port=free_port(), verbose=False)
+    try:
+        scene = FieldScene(server, session.system, _NoDrag())
+        scene.attach(session)
+        height = session.system.robot.height_m
+
+        def check() -> None:
+            order = [(Team.OURS, 3), (Team.OURS, 10), (Team.THEIRS, 0)]
+            true = np.array([(r.x, r.y, r.heading) for r in (session.robots[k] for k in order)])
+            ours = scene._teams[Team.OURS].body.batched_positions
+            theirs = scene._teams[Team.THEIRS].body.batched_positions
+            np.testing.assert_allclose(np.vstack([ours, theirs])[:, :2], true[:, :2], atol=1e-4)
+            wxyz = scene._teams[Team.OURS].body.batched_wxyzs
+            np.testing.assert_allclose(2 * np.arctan2(wxyz[:, 3], wxyz[:, 0]), true[:2, 2], atol=1e-3)
+            arrows = scene.arrows.batched_positions
+            np.testing.assert_allclose(arrows[:, :2], true[:, :2], atol=1e-4)
+            np.testing.assert_allclose(arrows[:, 2], height + 0.002, atol=1e-6)
+            # Each robot's id ("3", "10", "0") in seven-segment digits on its top, upright.
+            size = session.system.robot.radius_m * 0.6
+            want = np.concatenate([digit_segments(str(i), size) + true[n, :2] for n, (_, i) in enumerate(order)])
+            np.testing.assert_allclose(scene.ids.points[..., :2], want, atol=1e-4)
+            np.testing.assert_allclose(scene.ids.points[..., 2], height + 0.004, atol=1e-6)
+            # Destinations: a ghost on each target, a path from the robot to it.
+            dests = [session.destinations[3], session.destinations[10]]
+            ghosts = scene.dest_ghosts.batched_positions
+            np.testing.assert_allclose(ghosts[:, :2], [(d.x, d.y) for d in dests], atol=1e-4)
+            paths = scene.dest_lines.points
+            np.testing.assert_allclose(paths[:, 0, :2], true[:2, :2], atol=1e-4)
+            np.testing.assert_allclose(paths[:, 1, :2], [(d.x, d.y) for d in dests], atol=1e-4)
+            # The skill draws a circle around each of our robots.
+            circles = scene.debug_circles.points
+            assert scene.debug_circles.visible and circles.shape == (2 * 32, 2, 3)
+            centre = circles[:32, :, :2].reshape(-1, 2).mean(axis=0)
+            np.testing.assert_allclose(centre, true[0, :2], atol=0.05)  # where it saw the robot, a frame ago
+
+        for _ in range(5):
+            session.step()
+        scene.update(session)
+        check()
+        session.move_robot((Team.OURS, 10), 1.0, -1.0, 0.5)  # moved between frames: everything follows
+        scene.update(session)
+        assert scene._poses[(Team.OURS, 10)] == pytest.approx((1.0, -1.0, 0.5))
+        for _ in range(3):
+            session.step()
+        scene.update(session)
+        check()
+    finally:
+        server.stop()
+
+
+def test_every_panel_refreshes_while_running(workspace_factory) -> None:
+    """The loop spreads a panel refresh over frames: the status, the state table and the plot all follow."""
+    never = PLAY.format(timeout=30).replace("point: [-1.5, 0.0]", "point: [-1.5, 2.5]")  # never succeeds
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/go.yaml": never})
+    app = Workbench(ws, port=free_port(), play="go").start()
+    try:
+        app.plot.pickers[0].value = "ball speed m/s"
+        app.command("start")
+        wait_for(lambda: app.session.frame_number > 30, "running")
+        wait_for(lambda: "**running**" in app.controls.status.content, "the status")
+        wait_for(lambda: "Robot 0" in app.state.table.content, "the state table")
+        wait_for(lambda: len(app.plot.plot.data[0]) > 10, "the plot's samples")
+
+        def shown(pattern: str, text: Callable[[], str]) -> float:
+            m = re.search(pattern, text())
+            return float(m.group(1)) if m else -1.0
+
+        frame, timer = app.session.frame_number, app.session.assignments[0].skill.timer.elapsed_s()
+        wait_for(lambda: shown(r"frame (\d+)", lambda: app.controls.status.content) > frame, "a later status")
+        wait_for(lambda: shown(r"\| timer s \| ([\d.]+)", lambda: app.state.table.content) > timer, "a later table")
+        wait_for(lambda: app.plot.plot.data[0][-1] > frame * app.session.frame_dt_s, "later samples in the plot")
+        assert app.running and app.session.outcome is None
+        # A series picked later shows the samples kept before it was picked, too.
+        app.plot.pickers[1].value = "r0 distance to ball m"
+        wait_for(lambda: len(app.plot.plot.data) == 4 and np.isfinite(app.plot.plot.data[2]).sum() > 30,
+                 "the new series' history")
+    finally:
+        app.stop()

@@ -120,3 +120,17 @@ def test_burst_is_debounced(watched: tuple[Recorder, dict[str, Path]]) -> None:
     (folders["plays"] / "marker.yaml").write_text("x: 1\n")
     rec.wait_for(reported("plays", "marker"))
     assert sum(c.name == "kick" for c in rec.changes) <= 2
+
+
+def test_a_whole_file_is_reported_without_the_debounce(folders: dict[str, Path]) -> None:
+    """An atomic save (moved onto the name) and a closed write need no debounce: the file is whole."""
+    rec = Recorder()
+    with Watcher(folders, rec, debounce_s=3600.0):  # a debounce no report could wait out here
+        tmp = folders["params"] / ".kick.yaml.tmp"
+        tmp.write_text("speed_mps: 5.0\n")
+        os.replace(tmp, folders["params"] / "kick.yaml")
+        rec.wait_for(reported("params", "kick"))
+        with open(folders["plays"] / "kick.yaml", "w") as fh:
+            fh.write("skill: kick\n")
+        rec.wait_for(reported("plays", "kick"))
+    assert all(c.exists for c in rec.changes)

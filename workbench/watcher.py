@@ -6,7 +6,8 @@ vim-style (the file moved away, then written anew: briefly missing). So every ev
 ``*.yaml`` file, under any of its names, schedules one report after a short debounce; a file
 that is missing then is given a grace period to come back before it is reported deleted.
 Reading a file fires ``opened``/``closed_no_write``: those are ignored, or a reload would
-trigger itself.
+trigger itself. Two events say the file is whole, so they are reported without the debounce:
+a file moved onto the name (an atomic save's last step) and ``closed`` after writing.
 
 The callback runs on the watcher's own thread: it must not touch the Session (the server
 hands the reload to ``Session.submit``).
@@ -53,10 +54,12 @@ class _Handler(FileSystemEventHandler):
     def on_any_event(self, event: FileSystemEvent) -> None:
         if event.is_directory or event.event_type in _IGNORED_EVENTS:
             return
-        self._watcher._touch(Path(str(event.src_path)))
         dest = getattr(event, "dest_path", "")
+        # A file moved onto its name (an atomic save) or closed after writing is whole: report it
+        # without the debounce. A file moved away (vim) or still being written waits for more.
+        self._watcher._touch(Path(str(event.src_path)), complete=event.event_type == "closed")
         if dest:
-            self._watcher._touch(Path(str(dest)))
+            self._watcher._touch(Path(str(dest)), complete=True)
 
 
 class Watcher:
@@ -122,13 +125,14 @@ class Watcher:
                 return kind
         return None
 
-    def _touch(self, path: Path) -> None:
+    def _touch(self, path: Path, *, complete: bool = False) -> None:
+        """An event on ``path``; ``complete``: the event says the file is whole (report it now)."""
         kind = self._kind_of(path)
         if kind is None:
             return
         with self._cond:
             entry = self._pending.get(path)
-            due = time.monotonic() + self._debounce_s
+            due = time.monotonic() + (0.0 if complete else self._debounce_s)
             if entry is None:
                 self._pending[path] = _Pending(kind, due)
             else:

@@ -28,7 +28,15 @@ import numpy as np
 import viser
 import viser.uplot
 
-from workbench.params import ParamsError, ParamSpec, Problem, atomic_write_text, load_params_file, param_specs
+from workbench.params import (
+    ParamsError,
+    ParamSpec,
+    Problem,
+    atomic_write_text,
+    load_params_file,
+    param_specs,
+    params_to_dict,
+)
 from workbench.recording import MarkerKind
 from workbench.skill import Event, Skill
 from workbench.world import Team
@@ -215,11 +223,16 @@ class ControlsPanel:
 # ----- live skill state ------------------------------------------------------------------
 
 
-def _shown_skills(session: Session, robot_id: int) -> list[Skill]:
-    """The robot's assigned skill first, then every other skill that ran or is active."""
+def _shown_skills(session: Session, robot_id: int, ran_all: dict[int, tuple[str, ...]] | None = None) -> list[Skill]:
+    """The robot's assigned skill first, then every other skill that ran or is active.
+
+    ``ran_all``: ``session.ran_last_frame``, when the caller has it (it is built anew on each read).
+    """
     skill_set = session.skill_sets[robot_id]
     assigned = session.assigned_skill(robot_id)
-    ran = set(getattr(session, "ran_last_frame", {}).get(robot_id, ()))
+    if ran_all is None:
+        ran_all = getattr(session, "ran_last_frame", {})
+    ran = ran_all.get(robot_id, ())
     out = [assigned] if assigned is not None else []
     for name, skill in skill_set.skills.items():
         if skill is not assigned and (name in ran or skill.initialized or skill.last_error):
@@ -232,7 +245,7 @@ def skill_state_markdown(session: Session) -> str:
     parts: list[str] = []
     ran_all = getattr(session, "ran_last_frame", {})
     for robot_id in sorted(session.skill_sets):
-        skills = _shown_skills(session, robot_id)
+        skills = _shown_skills(session, robot_id, ran_all)
         if not skills:
             continue
         a = session.assignments.get(robot_id)
@@ -308,9 +321,12 @@ class PlotPanel:
         self._t: deque[float] = deque(maxlen=n)
         self._rows: deque[dict[str, float]] = deque(maxlen=n)
         self._marks: deque[bool] = deque(maxlen=n)
+        self._columns: dict[str, deque[float]] = {}  # the picked series, kept as they are sampled
         self._mark_pending = False
         self._lock = threading.Lock()
-        self.known: list[str] = []
+        self._known: list[str] = []
+        self._known_keys: set[str] = set()
+        self._names: dict[tuple[int, str], tuple[str, str, str]] = {}  # (robot, skill) -> its series' names
         gui = server.gui
         self.pickers = [
             gui.add_dropdown(f"Plot {i + 1}", options=[self.NONE], initial_value=self.NONE) for i in range(self.SLOTS)
@@ -323,11 +339,23 @@ class PlotPanel:
         self.plot: Any = None
         self._rebuild(())
 
+    @property
+    def known(self) -> list[str]:
+        """Every series seen so far (sorted): what the pickers offer."""
+        return self._known
+
+    @known.setter
+    def known(self, names: list[str]) -> None:
+        self._known = names
+        self._known_keys = set(names)
+
     def clear(self) -> None:
         with self._lock:
             self._t.clear()
             self._rows.clear()
             self._marks.clear()
+            for column in self._columns.values():
+                column.clear()
 
     def mark_param_change(self) -> None:
         """A parameter changed: the next sample carries a marker."""
@@ -346,25 +374,35 @@ class PlotPanel:
             self._rows.append(row)
             self._marks.append(self._mark_pending)
             self._mark_pending = False
-        if len(row) != len(self.known) or any(k not in self.known for k in row):
-            self.known = sorted(set(self.known) | set(row))
+            for k, column in self._columns.items():
+                column.append(row.get(k, math.nan))
+        if not self._known_keys.issuperset(row):
+            self.known = sorted(self._known_keys.union(row))
 
     def _row(self, session: Session) -> dict[str, float]:
         row: dict[str, float] = {}
         ball = session.ball  # the true world, read once a frame by the Session
         row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
         row["ball height m"] = ball.z
+        ran_all = getattr(session, "ran_last_frame", {})
+        robots = session.robots
+        names = self._names  # the series' names, built once (this runs every frame)
         for robot_id, a in session.assignments.items():
             s = a.skill
-            prefix = f"r{robot_id} {s.get_name()}"
-            row[f"{prefix} evaluate"] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
-            row[f"{prefix} timer s"] = s.timer.elapsed_s() if s.initialized else math.nan
-            row[f"{prefix} frustrated s"] = s.frustrated_for_s if s.initialized else 0.0
-            me = session.robots.get((Team.OURS, robot_id))
+            skill_name = s.get_name()
+            n = names.get((robot_id, skill_name))
+            if n is None:
+                prefix = f"r{robot_id} {skill_name}"
+                n = (f"{prefix} evaluate", f"{prefix} timer s", f"{prefix} frustrated s")
+                names[(robot_id, skill_name)] = n
+            row[n[0]] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
+            row[n[1]] = s.timer.elapsed_s() if s.initialized else math.nan
+            row[n[2]] = s.frustrated_for_s if s.initialized else 0.0
+            me = robots.get((Team.OURS, robot_id))
             if me is not None:
                 row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
                 row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
-            for skill in _shown_skills(session, robot_id):
+            for skill in _shown_skills(session, robot_id, ran_all):
                 values = _call(skill.exposed_values)
                 if isinstance(values, dict):
                     for k, v in values.items():
@@ -393,11 +431,10 @@ class PlotPanel:
         selection = self._pick()
         with self._lock:
             t = np.array(self._t, dtype=np.float64)
-            rows = list(self._rows)
+            ys = [np.array(self._columns[k], dtype=np.float64) for k in selection]
             marks = np.array(self._marks, dtype=np.float64)
         if len(t) < 2:
             return
-        ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
         self.plot.data = (t, *ys, marks)
 
     def show_history(self, history: Any, index: int) -> None:
@@ -411,8 +448,8 @@ class PlotPanel:
         rows = self._hist_rows
         if index not in rows:
             rows[index] = frame_row(history.frame(index))
-        if any(k not in self.known for k in rows[index]):
-            self.known = sorted(set(self.known) | set(rows[index]))
+        if not self._known_keys.issuperset(rows[index]):
+            self.known = sorted(self._known_keys.union(rows[index]))
         selection = self._pick()
         key = (id(history), index, selection)
         if key == self._shown:
@@ -438,6 +475,9 @@ class PlotPanel:
     def _rebuild(self, selection: tuple[str, ...]) -> None:
         self._shown = None
         self._selection = selection
+        with self._lock:  # the picked series' columns, from the rows kept so far
+            n = self._rows.maxlen
+            self._columns = {k: deque((r.get(k, math.nan) for r in self._rows), maxlen=n) for k in selection}
         if self.plot is not None:
             self.plot.remove()
         series: list[Any] = [viser.uplot.Series(label="t (s)")]
@@ -493,6 +533,15 @@ def _read(path: Path) -> str | None:
         return path.read_text(encoding="utf-8")
     except OSError:
         return None
+
+
+def _skill_in_use(session: Session, name: str) -> dict[str, Any] | None:
+    """``session.params_in_use().get(name)`` without building every other skill's values."""
+    for skill_set in session.skill_sets.values():
+        skill = skill_set.skills.get(name)
+        if skill is not None and skill.params is not None:
+            return params_to_dict(skill.params)
+    return None
 
 
 def _plain(value: Any) -> Any:
@@ -716,7 +765,7 @@ class ParamsPanel:
             text = _read(st.path)
             problems = session.reload_params([skill])
             mine = [p for p in problems if Path(p.file).stem == skill] or problems
-            values = session.params_in_use().get(skill)
+            values = _skill_in_use(session, skill)
             if not mine:
                 st.known_text = text
             diff = self._after_load(st, values, mine, external=external)

@@ -245,6 +245,11 @@ class FieldScene:
         self._poses: dict[tuple[Team, int], tuple[float, float, float]] = {}
         self._session_nodes: list[Any] = []
         self._sent: dict[tuple[int, str], Any] = {}
+        self._order: list[tuple[Team, int]] = []
+        self._slices: dict[Team, tuple[int, int]] = {}
+        self._id_base = np.zeros((0, 2, 3), np.float32)
+        self._id_owner = np.zeros(0, dtype=np.intp)
+        self._id_colors = np.zeros((0, 2, 3), np.uint8)
         self.arrows: Any = None
         self.ids: Any = None
         self._n_arrows = 0
@@ -390,6 +395,30 @@ class FieldScene:
         for label in self._text_labels:
             label.visible = False
         self._poses.clear()
+        # Per-frame drawing works on all robots at once, in this order (the arrows' instance order).
+        self._order = [(team, rid) for team, t in self._teams.items() for rid in t.keys]
+        self._slices = {}
+        lo = 0
+        for team, t in self._teams.items():
+            self._slices[team] = (lo, lo + len(t.keys))
+            lo += len(t.keys)
+        segs: list[np.ndarray] = []
+        owner: list[np.ndarray] = []
+        colors: list[np.ndarray] = []
+        for i, (team, rid) in enumerate(self._order):
+            digits = self._teams[team].ids.get(rid)
+            if digits is None or not len(digits):
+                continue
+            placed = np.empty((len(digits), 2, 3))
+            placed[..., :2] = digits
+            placed[..., 2] = rob.height_m + 0.004  # on the robot's top, upright for the default camera
+            segs.append(placed)
+            owner.append(np.full(len(digits), i))
+            ink = (10, 25, 80) if team is Team.OURS else (30, 30, 30)
+            colors.append(np.broadcast_to(np.array(ink, np.uint8), placed.shape))
+        self._id_base = np.concatenate(segs).astype(np.float32) if segs else np.zeros((0, 2, 3), np.float32)
+        self._id_owner = np.concatenate(owner) if owner else np.zeros(0, dtype=np.intp)
+        self._id_colors = np.concatenate(colors) if colors else np.zeros((0, 2, 3), np.uint8)
 
     # ----- per frame ---------------------------------------------------------------------
 
@@ -403,6 +432,31 @@ class FieldScene:
             return
         self._sent[slot] = key
         setattr(node, attr, value() if callable(value) else value)
+
+    def _id_points(self, poses: np.ndarray) -> np.ndarray:
+        """The robot ids' segments placed on the robots' tops (one array operation)."""
+        pts = self._id_base.copy()
+        owner = self._id_owner
+        pts[..., 0] += poses[owner, 0][:, None]
+        pts[..., 1] += poses[owner, 1][:, None]
+        return pts
+
+    def _update_robots_partly(self, session: Session, robots: dict) -> None:
+        for team, t in self._teams.items():
+            if t.body is None:
+                continue
+            states = [robots.get((team, rid)) for rid in t.keys]
+            if any(st is None for st in states):
+                continue
+            part = np.array([(st.x, st.y, st.heading) for st in states], dtype=np.float64)  # type: ignore[union-attr]
+            for rid, pose in zip(t.keys, part.tolist(), strict=True):
+                self._poses[(team, rid)] = tuple(pose)
+            key = part.round(4).tobytes()
+            self._put(t.body, "batched_positions", key,
+                      lambda part=part: np.stack([part[:, 0], part[:, 1], np.zeros(len(part))], axis=1))
+            self._put(t.body, "batched_wxyzs", key, lambda part=part: _yaws(part[:, 2]))
+        if self.ids is not None:
+            self._put(self.ids, "visible", False, False)
 
     def update(self, session: Session) -> None:
         """Draw the session's current world (call inside ``server.atomic()``)."""
@@ -418,47 +472,37 @@ class FieldScene:
         if airborne:
             put(self.ball_marker, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.0015))
         robots = session.robots
-        arrow_pose: list[tuple[float, float, float]] = []
-        id_segs: list[np.ndarray] = []
-        id_colors: list[np.ndarray] = []
-        for team, t in self._teams.items():
-            if t.body is None:
-                continue
-            states = [robots.get((team, rid)) for rid in t.keys]
-            if any(s is None for s in states):
-                continue
-            poses = [(s.x, s.y, s.heading) for s in states]  # type: ignore[union-attr]
-            key = tuple(round(v, 4) for p in poses for v in p)
-            arr = np.array(poses, dtype=np.float64)
-            put(t.body, "batched_positions", key,
-                lambda arr=arr: np.stack([arr[:, 0], arr[:, 1], np.zeros(len(arr))], axis=1))
-            put(t.body, "batched_wxyzs", key, lambda arr=arr: _yaws(arr[:, 2]))
-            ink = np.array((10, 25, 80) if team is Team.OURS else (30, 30, 30), np.uint8)
-            for rid, (x, y, h) in zip(t.keys, poses, strict=True):
-                self._poses[(team, rid)] = (x, y, h)
-                arrow_pose.append((x, y, h))
-                if opts.labels and (segs := t.ids.get(rid)) is not None and len(segs):
-                    # On the robot's top, upright for the default camera (+y up on screen).
-                    placed = np.empty((len(segs), 2, 3))
-                    placed[..., 0] = segs[..., 0] + x
-                    placed[..., 1] = segs[..., 1] + y
-                    placed[..., 2] = rob.height_m + 0.004
-                    id_segs.append(placed)
-                    id_colors.append(np.broadcast_to(ink, placed.shape))
-        if self.arrows is not None and len(arrow_pose) == self._n_arrows:
-            key = tuple(round(v, 4) for p in arrow_pose for v in p)
-            arr = np.array(arrow_pose, dtype=np.float64)
-            z = rob.height_m + 0.002
-            put(self.arrows, "batched_positions", key,
-                lambda: np.stack([arr[:, 0], arr[:, 1], np.full(len(arr), z)], axis=1))
-            put(self.arrows, "batched_wxyzs", key, lambda: _yaws(arr[:, 2]))
-        if self.ids is not None:
-            show_ids = opts.labels and bool(id_segs)
-            put(self.ids, "visible", show_ids, show_ids)
-            if show_ids:
-                pts = np.concatenate(id_segs).astype(np.float32)
-                put(self.ids, "points", pts.round(4).tobytes(), pts)
-                put(self.ids, "colors", len(pts), lambda: np.concatenate(id_colors).astype(np.uint8))
+        # Every robot's pose in one array (the teams' instance order, ours first), keys as bytes:
+        # one comparison per node instead of a tuple of rounded floats.
+        states = [robots.get((team, rid)) for team, t in self._teams.items() for rid in t.keys]
+        complete = bool(states) and all(st is not None for st in states)
+        if complete:
+            poses = np.array([(st.x, st.y, st.heading) for st in states], dtype=np.float64)  # type: ignore[union-attr]
+            rounded = poses.round(4)
+            self._poses = dict(zip(self._order, map(tuple, poses.tolist()), strict=True))
+            for team, t in self._teams.items():
+                if t.body is None:
+                    continue
+                lo, hi = self._slices[team]
+                xy_key, heading_key = rounded[lo:hi, :2].tobytes(), rounded[lo:hi, 2].tobytes()
+                part = poses[lo:hi]
+                put(t.body, "batched_positions", xy_key,
+                    lambda part=part: np.stack([part[:, 0], part[:, 1], np.zeros(len(part))], axis=1))
+                put(t.body, "batched_wxyzs", heading_key, lambda part=part: _yaws(part[:, 2]))
+            xy_key, heading_key = rounded[:, :2].tobytes(), rounded[:, 2].tobytes()
+            if self.arrows is not None and len(poses) == self._n_arrows:
+                z = rob.height_m + 0.002
+                put(self.arrows, "batched_positions", xy_key,
+                    lambda: np.stack([poses[:, 0], poses[:, 1], np.full(len(poses), z)], axis=1))
+                put(self.arrows, "batched_wxyzs", heading_key, lambda: _yaws(poses[:, 2]))
+            if self.ids is not None:
+                show_ids = opts.labels and len(self._id_owner) > 0
+                put(self.ids, "visible", show_ids, show_ids)
+                if show_ids:
+                    put(self.ids, "points", xy_key, lambda: self._id_points(poses))
+                    put(self.ids, "colors", len(self._id_owner), self._id_colors)
+        else:  # a robot without a state (cannot happen in a Session): draw the teams that are whole
+            self._update_robots_partly(session, robots)
         self._update_destinations(session, robots)
         self._update_debug(session)
         self._update_validations(session, robots)
@@ -473,26 +517,32 @@ class FieldScene:
         put(self.dest_ghosts, "visible", show, show)
         if not show:
             return
-        pos, wxyz, colors, segs = [], [], [], []
+        rows, colors, segs = [], [], []
         for rid in ours:
             d = session.destinations.get(rid)
             me = robots.get((Team.OURS, rid))
             if d is None or me is None:
-                pos.append((0.0, 0.0, -1.0))
-                wxyz.append(_yaw(0.0))
+                rows.append((0.0, 0.0, -1.0, 0.0))
                 colors.append((255, 255, 255))
                 continue
-            pos.append((d.x, d.y, 0.001))
-            wxyz.append(_yaw(d.rotation))
+            rows.append((d.x, d.y, 0.001, d.rotation))
             colors.append((255, 60, 60) if d.kick_speed_mps > 0 else (0, 230, 255) if d.dribble else (255, 255, 255))
-            segs.append(((me.x, me.y, 0.012), (d.x, d.y, 0.012)))
-        key = tuple(round(v, 4) for p in pos for v in p[:2]) + tuple(round(q[3], 4) for q in wxyz)
-        put(self.dest_ghosts, "batched_positions", key, lambda: np.array(pos, dtype=np.float32))
-        put(self.dest_ghosts, "batched_wxyzs", key, lambda: np.array(wxyz, dtype=np.float32))
+            segs.append((me.x, me.y, d.x, d.y))
+        arr = np.array(rows, dtype=np.float64)
+        rounded = arr.round(4)
+        put(self.dest_ghosts, "batched_positions", rounded[:, :3].tobytes(), lambda: arr[:, :3].astype(np.float32))
+        put(self.dest_ghosts, "batched_wxyzs", rounded[:, 3].tobytes(), lambda: _yaws(arr[:, 3]))
         put(self.dest_ghosts, "batched_colors", tuple(colors), lambda: np.array(colors, dtype=np.uint8))
         if segs:
-            skey = tuple(round(v, 4) for seg in segs for p in seg for v in p[:2])
-            put(self.dest_lines, "points", skey, lambda: np.array(segs, dtype=np.float32))
+            path = np.array(segs, dtype=np.float64)
+
+            def paths() -> np.ndarray:
+                out = np.full((len(path), 2, 3), 0.012, dtype=np.float32)
+                out[:, 0, :2] = path[:, :2]
+                out[:, 1, :2] = path[:, 2:]
+                return out
+
+            put(self.dest_lines, "points", path.round(4).tobytes(), paths)
 
     def _update_debug(self, session: Session) -> None:
         opts = self.options
@@ -510,25 +560,22 @@ class FieldScene:
                 texts += d.texts
         put(self.debug_points, "visible", bool(points), bool(points))
         if points:
-            key = tuple(points)
-            put(self.debug_points, "points", key,
+            put(self.debug_points, "points", tuple(points),
                 lambda: np.array([(x, y, _DEBUG_Z) for x, y, _ in points], dtype=np.float32))
-            put(self.debug_points, "colors", key, lambda: np.array([parse_color(c) for *_, c in points], np.uint8))
+            put(self.debug_points, "colors", tuple(c for *_, c in points),
+                lambda: np.array([parse_color(c) for *_, c in points], np.uint8))
         put(self.debug_lines, "visible", bool(lines), bool(lines))
         if lines:
-            key = tuple(lines)
-            put(self.debug_lines, "points", key, lambda: np.array(
+            put(self.debug_lines, "points", tuple(lines), lambda: np.array(
                 [((x0, y0, _DEBUG_Z), (x1, y1, _DEBUG_Z)) for x0, y0, x1, y1, _ in lines], dtype=np.float32))
-            put(self.debug_lines, "colors", key, lambda: np.repeat(
+            put(self.debug_lines, "colors", tuple(c for *_, c in lines), lambda: np.repeat(
                 np.array([parse_color(c) for *_, c in lines], dtype=np.uint8)[:, None, :], 2, axis=1))
         put(self.debug_circles, "visible", bool(circles), bool(circles))
         if circles:
-            key = tuple(circles)
-            segs = [_circle(x, y, rad, _DEBUG_Z, 32) for x, y, rad, _ in circles]
-            put(self.debug_circles, "points", key, lambda: np.concatenate(segs).astype(np.float32))
-            put(self.debug_circles, "colors", key, lambda: np.concatenate(
-                [np.broadcast_to(np.array(parse_color(c), np.uint8), seg.shape)
-                 for seg, (*_, c) in zip(segs, circles, strict=True)]))
+            put(self.debug_circles, "points", tuple(circles), lambda: np.concatenate(
+                [_circle(x, y, rad, _DEBUG_Z, 32) for x, y, rad, _ in circles]).astype(np.float32))
+            put(self.debug_circles, "colors", tuple(c for *_, c in circles), lambda: np.concatenate(
+                [np.broadcast_to(np.array(parse_color(c), np.uint8), (32, 2, 3)) for *_, c in circles]))
         while len(self._text_labels) < len(texts):
             i = len(self._text_labels)
             self._text_labels.append(

@@ -4,7 +4,8 @@ Threads:
 
 - the **live loop** (:meth:`Workbench._loop`) owns the Session: it steps it at the chosen speed,
   runs the changes submitted to it between frames, draws the scene (at most 60 times a
-  second, inside ``server.atomic()``) and refreshes the panels (10 times a second);
+  second) and refreshes the panels (10 times a second, one part a frame); what one pass sends
+  goes to the browsers in one flush (``server.atomic()``);
 - viser's callback threads turn clicks into loop commands (:meth:`Workbench.command`) or
   submitted changes (:meth:`Workbench.submit` -> ``Session.submit``): they never touch the
   Session themselves;
@@ -16,6 +17,7 @@ Threads:
 from __future__ import annotations
 
 import contextlib
+import gc
 import math
 import queue
 import signal
@@ -25,6 +27,7 @@ import threading
 import time
 import traceback
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -44,12 +47,25 @@ from workbench.watcher import FileChange, Watcher
 from workbench.workspace import Workspace
 from workbench.world import Team
 
-__all__ = ["ReplayServer", "Workbench", "port_is_free", "serve", "serve_replay"]
+__all__ = ["ReplayServer", "Workbench", "freeze_startup_objects", "port_is_free", "serve", "serve_replay"]
 
 _SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still drawn
 _PANEL_PERIOD_S = 1 / 10
 _MAX_LAG_S = 0.25  # behind real time by more than this: drop the backlog instead of racing
 _FAST_SLICE_S = 0.03  # "as fast as possible": step this long between draws
+_PANEL_PARTS = range(3)  # see Workbench._refresh_panels
+
+
+@dataclass(slots=True)
+class _LoopState:
+    """The live loop's clocks between iterations."""
+
+    fps_t0: float
+    next_scene: float = 0.0
+    next_panel: float = 0.0
+    panel_part: int = len(_PANEL_PARTS)  # the next part of the panel refresh to do (see _refresh_panels)
+    shown: int = 0  # scene draws since fps_t0
+    frames_t0: int = 0  # the frame number at fps_t0
 
 
 def port_is_free(host: str, port: int) -> bool:
@@ -316,52 +332,67 @@ class Workbench:
     # ----- the live loop -------------------------------------------------------------------
 
     def _loop(self) -> None:
-        next_scene = next_panel = 0.0
-        shown = 0
-        fps_t0 = time.perf_counter()
-        frames_t0 = 0
+        state = _LoopState(fps_t0=time.perf_counter())
         while not self._stop.is_set():
             self._wake.clear()
-            try:
-                self._run_commands()
-            except Exception as exc:
-                traceback.print_exc()
-                self.notify("Command failed", f"{type(exc).__name__}: {exc}", kind="error")
-            s = self.session
-            if s is not None and self._show_timeline(s):
-                self._wake.wait(_SCENE_PERIOD_S if self.timeline.playing else _PANEL_PERIOD_S)
-                continue
-            now = time.perf_counter()
-            frames = 0
-            if s is not None:
-                t0 = time.perf_counter()
-                if self.running and s.outcome is None:
-                    frames = self._advance(s, now)
-                else:
-                    s.apply_pending()
+            # Everything an iteration sends goes to the browsers in one flush, after the frame:
+            # a message sent on its own wakes viser's thread at once, which then holds the GIL
+            # while the frame waits. Not at full speed: viser sends nothing while a block is
+            # open, and that loop hardly ever sleeps.
+            fast = math.isinf(self.speed)
+            with contextlib.nullcontext() if fast else self.server.atomic():
+                wait_s = self._iterate(state)
+            self._wake.wait(wait_s)
+
+    def _iterate(self, st: _LoopState) -> float:
+        """One pass of the live loop: commands, frames due, the scene, a panel part; the sleep after."""
+        try:
+            self._run_commands()
+        except Exception as exc:
+            traceback.print_exc()
+            self.notify("Command failed", f"{type(exc).__name__}: {exc}", kind="error")
+        s = self.session
+        if s is not None and self._show_timeline(s):
+            return _SCENE_PERIOD_S if self.timeline.playing else _PANEL_PERIOD_S
+        now = time.perf_counter()
+        frames = 0
+        if s is not None:
+            t0 = time.perf_counter()
+            if self.running and s.outcome is None:
+                frames = self._advance(s, now)
+            else:
+                s.apply_pending()
+            if frames:
+                self.step_ms = 0.9 * self.step_ms + 0.1 * (time.perf_counter() - t0) * 1000 / frames
+            if self.running and s.outcome is not None:
+                self._ended(s)
+        now = time.perf_counter()
+        if s is not None and (frames or self._dirty) and now >= st.next_scene:
+            self._dirty = False
+            t0 = time.perf_counter()
+            with self.server.atomic():
+                self.scene.update(s)
+            self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
+            st.next_scene = now + _SCENE_PERIOD_S
+            st.shown += 1
+        if now >= st.next_panel:
+            elapsed = now - st.fps_t0
+            if elapsed >= 1.0:
+                self.shown_fps = st.shown / elapsed
+                frame_now = s.frame_number if s is not None else 0
+                self.frames_per_s = max(frame_now - st.frames_t0, 0) / elapsed
+                st.shown, st.fps_t0, st.frames_t0 = 0, now, frame_now
+            st.panel_part = 0
+            st.next_panel = now + _PANEL_PERIOD_S
+        if st.panel_part < len(_PANEL_PARTS):
+            if s is not None and self.running and s.outcome is None:  # one part a frame
                 if frames:
-                    self.step_ms = 0.9 * self.step_ms + 0.1 * (time.perf_counter() - t0) * 1000 / frames
-                if self.running and s.outcome is not None:
-                    self._ended(s)
-            now = time.perf_counter()
-            if s is not None and (frames or self._dirty) and now >= next_scene:
-                self._dirty = False
-                t0 = time.perf_counter()
-                with self.server.atomic():
-                    self.scene.update(s)
-                self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
-                next_scene = now + _SCENE_PERIOD_S
-                shown += 1
-            if now >= next_panel:
-                elapsed = now - fps_t0
-                if elapsed >= 1.0:
-                    self.shown_fps = shown / elapsed
-                    frame_now = s.frame_number if s is not None else 0
-                    self.frames_per_s = max(frame_now - frames_t0, 0) / elapsed
-                    shown, fps_t0, frames_t0 = 0, now, frame_now
-                self._refresh_panels(s)
-                next_panel = now + _PANEL_PERIOD_S
-            self._wake.wait(self._sleep_s(s, next_scene, next_panel))
+                    self._refresh_panels(s, range(st.panel_part, st.panel_part + 1))
+                    st.panel_part += 1
+            else:  # paused or ended: the rest now
+                self._refresh_panels(s, range(st.panel_part, len(_PANEL_PARTS)))
+                st.panel_part = len(_PANEL_PARTS)
+        return self._sleep_s(s, st.next_scene, st.next_panel)
 
     def _show_timeline(self, s: Session) -> bool:
         """Scrubbing: draw the frame under the cursor instead of the live world (True)."""
@@ -500,9 +531,19 @@ class Workbench:
                     self.notify(f"plays/{args['name']}.yaml {what}", "Reset or Start to run the new version"
                                 if args["exists"] else "the loaded version keeps running", kind="info")
 
-    def _refresh_panels(self, s: Session | None) -> None:
+    def _refresh_panels(self, s: Session | None, parts: range = _PANEL_PARTS) -> None:
+        """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 the skill
+        state table; 2 the plot. The running loop does one part a frame, so no frame pays for all."""
         if s is None:
             return
+        if 0 in parts:
+            self._refresh_status(s)
+        if 1 in parts:
+            self.state.update(s)
+        if 2 in parts:
+            self.plot.update()
+
+    def _refresh_status(self, s: Session) -> None:
         state = "ended" if s.outcome is not None else "running" if self.running else "paused"
         speed = "max" if math.isinf(self.speed) else f"{self.speed:g}x"
         self.controls.update_status(
@@ -512,8 +553,6 @@ class Workbench:
             f"{self.frames_per_s:.0f} frames/s · shown {self.shown_fps:.0f}/s</small>"
         )
         self.controls.update_validations(s)
-        self.state.update(s)
-        self.plot.update()
         if self.recorder.session is s:
             self.timeline.follow(len(self.recorder), s.time_s)
 
@@ -566,8 +605,21 @@ def serve(
     if app.port != port:  # lost a race for the port: still never leave the user guessing
         print(f"workbench: port {port} was taken; serving on {app.port} instead", file=sys.stderr)
     app.start()
+    freeze_startup_objects()
     print(f"Skill Workbench: {app.url}  (workspace {Path(ws.root)}; Ctrl-C to stop)", flush=True)
     return _run_until_stopped(app)
+
+
+def freeze_startup_objects() -> None:
+    """Keep the garbage collector's full passes off everything built at start-up (for a server process).
+
+    The modules, the viser server and the panels live as long as the process: moved out of the
+    collector's generations (``gc.freeze``), a full collection no longer walks them. Measured
+    with 12 robots: 32-41 ms of CPU a full collection (a stall of two or three frames of the
+    live loop), under 10 ms after the freeze.
+    """
+    gc.collect()
+    gc.freeze()
 
 
 class _NoInteraction:
@@ -691,6 +743,7 @@ def serve_replay(recording: Recording, host: str = "127.0.0.1", port: int = 8080
         print(f"workbench: error: cannot show the recording: {exc}", file=sys.stderr)
         return 2
     app.start()
+    freeze_startup_objects()
     print(f"Skill Workbench replay: {app.url}  ({len(recording)} frames; Ctrl-C to stop)", flush=True)
     return _run_until_stopped(app)
 
