@@ -100,29 +100,11 @@ class SkillSet:
 
         Returns the skills whose evaluate raised (they are reported, and the caller stops them).
         """
-        failed = []
-        for skill in self.ran_this_frame():
-            try:
-                ok = bool(skill.evaluate())
-            except Exception:
-                failed.append(self._failed(skill, "evaluate"))
-                continue
-            skill.last_evaluation = ok
-            if ok:
-                skill.frustrated_since_s = None
-            elif skill.frustrated_since_s is None:
-                skill.frustrated_since_s = skill.frame.time_s
-        return failed
+        return [skill for skill in self.ran_this_frame() if not self._evaluate(skill)]
 
     def update_skills(self) -> list[Skill]:
         """Call ``update`` on every skill that ran this frame; returns those that raised."""
-        failed = []
-        for skill in self.ran_this_frame():
-            try:
-                skill.update()
-            except Exception:
-                failed.append(self._failed(skill, "update"))
-        return failed
+        return [skill for skill in self.ran_this_frame() if not self._update(skill)]
 
     def evaluate_and_update(self) -> Skill | None:
         """``evaluate_skills`` then ``update_skills``, as the frame loop runs them: the first
@@ -130,30 +112,37 @@ class SkillSet:
         ran = self.ran
         failed = None
         for skill in ran:
-            try:
-                ok = skill.evaluate()
-                if ok is not True and ok is not False:
-                    ok = bool(ok)
-            except Exception:
-                if failed is None:
-                    failed = self._failed(skill, "evaluate")
-                else:
-                    self._failed(skill, "evaluate")
-                continue
-            skill.last_evaluation = ok
-            if ok:
-                skill.frustrated_since_s = None
-            elif skill.frustrated_since_s is None:
-                skill.frustrated_since_s = skill.frame.time_s
+            if not self._evaluate(skill) and failed is None:
+                failed = skill
         for skill in ran:
-            try:
-                skill.update()
-            except Exception:
-                if failed is None:
-                    failed = self._failed(skill, "update")
-                else:
-                    self._failed(skill, "update")
+            if not self._update(skill) and failed is None:
+                failed = skill
         return failed
+
+    def _evaluate(self, skill: Skill) -> bool:
+        """``evaluate`` one skill, keeping its result and frustration; False if it raised."""
+        try:
+            ok = skill.evaluate()
+            if ok is not True and ok is not False:
+                ok = bool(ok)
+        except Exception:
+            self._failed(skill, "evaluate")
+            return False
+        skill.last_evaluation = ok
+        if ok:
+            skill.frustrated_since_s = None
+        elif skill.frustrated_since_s is None:
+            skill.frustrated_since_s = skill.frame.time_s
+        return True
+
+    def _update(self, skill: Skill) -> bool:
+        """``update`` one skill; False if it raised."""
+        try:
+            skill.update()
+        except Exception:
+            self._failed(skill, "update")
+            return False
+        return True
 
     def load_skill_params(self, source: ParamSource, names: Iterable[str] | None = None) -> list[Problem]:
         """``load_values`` on every skill (or the named ones); the problems of those that failed."""
