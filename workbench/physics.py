@@ -39,7 +39,8 @@ from typing import Any
 
 import pymunk
 
-# Private pymunk name: the per-frame loop calls Chipmunk's body getters and setters directly.
+# Private pymunk names: the per-frame loop calls Chipmunk's body functions directly, and hands
+# body pointers to the C code (workbench/native.c).
 from pymunk._chipmunk_cffi import ffi, lib
 
 from workbench import native, speculative
@@ -84,7 +85,7 @@ _set_angular_velocity = lib.cpBodySetAngularVelocity
 _space_step = lib.cpSpaceStep
 _BODY_API = native.BodyApi.from_pymunk()
 _BODY_API_REF = ctypes.byref(_BODY_API)
-memset = ctypes.memset
+_memset = ctypes.memset
 
 # Collision categories (filter bits) and types (pre-solve handlers).
 _CAT_HULL = 1
@@ -548,7 +549,7 @@ class Simulator:
         native = self._native if robots else None
         if native is not None:
             drive_commands, drive, driven = self._native_commands, self._native_drive, []
-            memset(drive, 0, len(robots))
+            _memset(drive, 0, len(robots))
         for index, robot in enumerate(robots.values()):
             command = commands.get(robot.key)
             if command is None:
