@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
+
+from helpers import repo_skill_files
 
 from workbench.play import load_play
 from workbench.runner import Outcome, Session
 from workbench.world import Team
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("acquire_possession", "strip_ball", "move_to_ball", "intercept_ball")
 
 PLAY = """
@@ -41,8 +41,7 @@ theirs:
 
 
 def session(workspace_factory, speed: float = 0.0, theirs: str = "") -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/acquire.yaml"] = PLAY.replace("{SPEED}", str(speed)).replace("{THEIRS}", theirs)
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("acquire")), seed=1)

@@ -3,12 +3,11 @@ chips higher; a blocker too close to clear is backed away from first."""
 
 from __future__ import annotations
 
-from pathlib import Path
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Outcome, Session
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("chip_kick", "move_to_ball")
 
 PLAY = """
@@ -43,8 +42,7 @@ NEVER = "{eventually: robot_near_point, robot: 0, point: [4.4, 2.9], distance_m:
 def session(
     workspace_factory, target_x: float = 2.0, blocker_x: float = -0.4, until: str = FINISHED, always: str = CLEAR
 ) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     play = (
         PLAY.replace("{TARGET_X}", str(target_x))
         .replace("{BLOCKER_X}", str(blocker_x))
@@ -54,14 +52,6 @@ def session(
     files["plays/chip.yaml"] = play
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("chip")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def test_it_chips_over_the_blocker_and_comes_down_on_the_target(workspace_factory) -> None:

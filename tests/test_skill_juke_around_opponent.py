@@ -3,12 +3,11 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Outcome, Session
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("juke_around_opponent", "move_to_ball")
 
 PLAY = """
@@ -39,20 +38,11 @@ validations:
 
 
 def session(workspace_factory, behaviour: str = "block", speed: float = 3.0, max_time_s: float = 1.5) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     play = PLAY.replace("{BEHAVIOUR}", behaviour).replace("{SPEED}", str(speed)).replace("{MAX_TIME}", str(max_time_s))
     files["plays/juke.yaml"] = play
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("juke")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def test_it_gets_past_a_standing_defender(workspace_factory) -> None:

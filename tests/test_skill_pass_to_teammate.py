@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Outcome, Session
@@ -45,21 +46,12 @@ RECEIVE = """    skill: receive_pass
 
 
 def session(workspace_factory, params: str = "{}", receiver: str = RECEIVE) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/pass.yaml"] = PLAY.replace("{PARAMS}", params).replace(
         "{RECEIVER}\n", receiver + "\n" if receiver else ""
     )
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("pass")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def skill_module():

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Session
 from workbench.world import Team
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("pull_ball_off_wall", "pull_ball_off_corner")
 
 PLAY = """
@@ -28,19 +27,10 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/wall.yaml"] = PLAY
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("wall")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def test_bumping_the_ball_away_frustrates_it_and_it_comes_in_squarer_and_slower(workspace_factory) -> None:

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
+
+from helpers import repo_skill_files
 
 from workbench.play import load_play
 from workbench.runner import Session
 from workbench.world import Team
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("rotate_around_ball",)
 
 PLAY = """
@@ -29,8 +29,7 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/rotate.yaml"] = PLAY
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("rotate")), seed=1)

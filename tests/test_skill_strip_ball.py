@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Outcome, Session
 from workbench.world import Team
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("strip_ball", "move_to_ball", "intercept_ball")
 
 # An opponent standing still with the ball on its dribbler, facing +x; our robot behind it.
@@ -37,19 +36,10 @@ validations:
 
 
 def session(workspace_factory, params: str = "{}", hold_s: float = 0.5) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/strip.yaml"] = PLAY.replace("{PARAMS}", params).replace("{HOLD}", str(hold_s))
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("strip")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def test_it_takes_the_ball_off_a_standing_holder(workspace_factory) -> None:

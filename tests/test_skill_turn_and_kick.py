@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
+
+from helpers import repo_skill_files, step_until
 
 from workbench.play import load_play
 from workbench.runner import Session
 
-REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("turn_and_kick", "move_to_ball", "intercept_ball")
 
 PLAY = """
@@ -30,19 +30,10 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in SKILLS}
-    files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in SKILLS}
+    files = repo_skill_files(*SKILLS)
     files["plays/turn.yaml"] = PLAY
     ws = workspace_factory(files)
     return Session(ws, load_play(ws.play_file("turn")), seed=1)
-
-
-def step_until(s: Session, done, seconds: float) -> None:
-    for _ in range(int(seconds / s.frame_dt_s)):
-        s.step()
-        if done():
-            return
-    raise AssertionError("condition not reached in time")
 
 
 def test_a_ball_dropped_while_turning_frustrates_it_and_it_turns_slower(workspace_factory) -> None:
