@@ -352,6 +352,15 @@ def shown_timer(page) -> float:
     return float(m.group(1))
 
 
+def scrubbed_frame(page) -> int | None:
+    """The frame number the Timeline tab says it shows, or None while it is not scrubbing."""
+    shown = page.locator("p:visible", has_text=re.compile(r"scrubbing · frame \d+"))
+    if shown.count() == 0:
+        return None
+    m = re.search(r"scrubbing · frame (\d+)", shown.first.inner_text())
+    return int(m.group(1)) if m else None
+
+
 def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     tab(page, "Run")
     choose(page, "Play", "zz_probe")
@@ -373,10 +382,13 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     labels.first.wait_for()
     slider = page.locator(f'[id="{labels.first.get_attribute("for")}"]').get_by_role("slider")
     slider.focus()
-    slider.press("Home")  # the first recorded frame
-    page.get_by_text(re.compile(r"scrubbing · frame \d+")).first.wait_for()
+    slider.press("Home")  # the first recorded frame (its number depends on when recording began)
+    wait_until(lambda: slider.get_attribute("aria-valuenow") == "0", CLICK_S, "the slider at the first frame")
+    wait_until(lambda: scrubbed_frame(page) is not None, CLICK_S, "scrubbing the first recorded frame")
+    first = scrubbed_frame(page)
+    assert first is not None
     page.get_by_role("button", name="frame ▶").click()
-    page.get_by_text(re.compile(r"scrubbing · frame [12] ")).first.wait_for()
+    wait_until(lambda: (scrubbed_frame(page) or first) > first, CLICK_S, "a frame on")
     tab(page, "Skills")
     wait_until(lambda: shown_timer(page) < live - 1.0, CLICK_S, "the panel shows an earlier timer value")
 
