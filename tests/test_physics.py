@@ -544,3 +544,23 @@ def test_without_a_working_compiler_the_python_code_runs_and_says_why(tmp_path: 
     result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "python"
     assert "pure-Python" in result.stderr and "/bin/false failed" in result.stderr
+
+
+def test_a_dropped_simulator_is_freed_at_once_even_with_the_ball_in_the_air() -> None:
+    # No reference cycle: the garbage collector (which may run on any thread, even while
+    # another space steps) never has to finalize a simulator's Chipmunk objects.
+    import gc
+    import weakref
+
+    sim = make_sim()
+    sim.set_ball(0.0, 0.0, z=0.1, vx=1.0, vz=1.0)
+    for _ in run_frames(sim, 3):
+        pass
+    assert sim.ball().z > 0.0
+    ref = weakref.ref(sim)
+    gc.disable()
+    try:
+        del sim
+        assert ref() is None
+    finally:
+        gc.enable()

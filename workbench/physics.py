@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import ctypes
 import math
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -82,7 +83,6 @@ _get_angle = lib.cpBodyGetAngle
 _get_angular_velocity = lib.cpBodyGetAngularVelocity
 _set_velocity = lib.cpBodySetVelocity
 _set_angular_velocity = lib.cpBodySetAngularVelocity
-_space_step = lib.cpSpaceStep
 _BODY_API = native.BodyApi.from_pymunk()
 _BODY_API_REF = ctypes.byref(_BODY_API)
 _memset = ctypes.memset
@@ -161,7 +161,6 @@ class Simulator:
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
         self._native = native.library()
-        self._space_ptr = space._space
         space.iterations = system.loop.solver_iterations
         slack_mps = (
             (self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m)
@@ -174,6 +173,18 @@ class Simulator:
             speculative.install(space, _TYPE_HULL, _TYPE_HULL, margin, margin, self._dt_s, 2.0 * slack_mps),
         )
         self._build_walls()
+        # The airborne ball's velocity callback reaches this simulator through a weak reference:
+        # a bound method would make a cycle (simulator -> ball body -> callback -> simulator),
+        # freed only by a later garbage collection, which may run on any thread, even one whose
+        # finalizers then touch Chipmunk while another space is stepping.
+        this = weakref.ref(self)
+
+        def height_callback(body: pymunk.Body, gravity: Any, damping: float, dt: float) -> None:
+            sim = this()
+            if sim is not None:
+                sim._integrate_height(body, gravity, damping, dt)
+
+        self._height_callback = height_callback
 
         self._robots: dict[RobotKey, _Robot] = {}
         self._build_ball()
@@ -378,7 +389,7 @@ class Simulator:
         self._airborne = True
         self._sliding = False
         self._set_friction(0.0)
-        self._ball_body.velocity_func = self._integrate_height
+        self._ball_body.velocity_func = self._height_callback
         self._update_ball_mask()
 
     def _leave_air(self) -> None:
@@ -618,12 +629,12 @@ class Simulator:
             unknown = [key for key in commands if key not in robots]
             raise KeyError(f"commands for unknown robots: {unknown}")
         self._ground_friction()
-        # Chipmunk's step itself: pymunk's wrapper only adds bookkeeping for shapes added or
-        # removed inside callbacks, and this space has no Python callbacks.
-        space_ptr = self._space_ptr
+        # pymunk's step, not Chipmunk's directly: its wrapper locks the space for Python (an
+        # add or remove from a callback or a finalizer waits until the step is over).
+        space_step = self._space.step
         dt = self._dt_s
         for _ in range(self._substeps):
-            _space_step(space_ptr, dt)
+            space_step(dt)
         self.time_s += self._frame_dt_s
         if self._holder is not None:
             self._check_hold()
