@@ -384,11 +384,20 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     slider.focus()
     slider.press("Home")  # the first recorded frame (its number depends on when recording began)
     wait_until(lambda: slider.get_attribute("aria-valuenow") == "0", CLICK_S, "the slider at the first frame")
+    # Leave the slider before clicking: its blur sends the slider's value once more, and if that
+    # came after the click it would move the cursor back to the first frame.
+    slider.blur()
     wait_until(lambda: scrubbed_frame(page) is not None, CLICK_S, "scrubbing the first recorded frame")
     first = scrubbed_frame(page)
     assert first is not None
-    page.get_by_role("button", name="frame ▶").click()
-    wait_until(lambda: (scrubbed_frame(page) or first) > first, CLICK_S, "a frame on")
+    for attempt in range(3):  # a click the slider's own late event undid is clicked again
+        page.get_by_role("button", name="frame ▶").click()
+        try:
+            wait_until(lambda: (scrubbed_frame(page) or first) > first, CLICK_S / 3, "a frame on")
+            break
+        except AssertionError:
+            if attempt == 2:
+                raise
     tab(page, "Skills")
     wait_until(lambda: shown_timer(page) < live - 1.0, CLICK_S, "the panel shows an earlier timer value")
 
