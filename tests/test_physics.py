@@ -564,3 +564,25 @@ def test_a_dropped_simulator_is_freed_at_once_even_with_the_ball_in_the_air() ->
         assert ref() is None
     finally:
         gc.enable()
+
+
+def test_adds_and_removes_from_a_callback_inside_the_step_wait_until_it_is_over() -> None:
+    # The substeps run under pymunk's lock: Chipmunk would abort on a change mid-step.
+    sim = make_sim()
+    sim.set_ball(0.0, 0.0, z=0.1, vx=1.0, vz=1.0)  # airborne: its Python callback runs each substep
+    extra = pymunk.Body(1.0, 1.0)
+    calls = []
+
+    def callback(body: pymunk.Body, gravity, damping: float, dt: float) -> None:
+        if not calls:
+            sim._space.add(extra)  # inside the step: deferred
+            assert extra not in sim._space.bodies
+        calls.append(dt)
+
+    sim._ball_body.velocity_func = callback
+    sim.step({})
+    assert len(calls) == SYSTEM.loop.physics_substeps
+    assert extra in sim._space.bodies  # done when the substeps were over
+    sim._ball_body.velocity_func = lambda body, gravity, damping, dt: sim._space.remove(extra)
+    sim.step({})
+    assert extra not in sim._space.bodies

@@ -83,6 +83,7 @@ _get_angle = lib.cpBodyGetAngle
 _get_angular_velocity = lib.cpBodyGetAngularVelocity
 _set_velocity = lib.cpBodySetVelocity
 _set_angular_velocity = lib.cpBodySetAngularVelocity
+_space_step = lib.cpSpaceStep
 _BODY_API = native.BodyApi.from_pymunk()
 _BODY_API_REF = ctypes.byref(_BODY_API)
 _memset = ctypes.memset
@@ -161,6 +162,7 @@ class Simulator:
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
         self._native = native.library()
+        self._space_ptr = space._space
         space.iterations = system.loop.solver_iterations
         slack_mps = (
             (self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m)
@@ -629,12 +631,24 @@ class Simulator:
             unknown = [key for key in commands if key not in robots]
             raise KeyError(f"commands for unknown robots: {unknown}")
         self._ground_friction()
-        # pymunk's step, not Chipmunk's directly: its wrapper locks the space for Python (an
-        # add or remove from a callback or a finalizer waits until the step is over).
-        space_step = self._space.step
+        # Chipmunk's step under pymunk's lock, taken once for all substeps (pymunk's own
+        # step takes it for each, 2.5 us a time): an add or remove from a Python callback
+        # waits until the substeps are over, and is done then, as pymunk's step would do it.
+        space = self._space
+        space_ptr = self._space_ptr
         dt = self._dt_s
-        for _ in range(self._substeps):
-            space_step(dt)
+        space._locked = True
+        try:
+            for _ in range(self._substeps):
+                _space_step(space_ptr, dt)
+        finally:
+            space._locked = False
+        if space._add_later:
+            space.add(*space._add_later)
+            space._add_later.clear()
+        while space._remove_later:
+            deferred, _ = space._remove_later.popitem()
+            space._remove(deferred)
         self.time_s += self._frame_dt_s
         if self._holder is not None:
             self._check_hold()
