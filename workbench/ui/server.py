@@ -160,10 +160,7 @@ class Workbench:
         return self
 
     def stop(self) -> None:
-        self._stop.set()
-        self._wake.set()
-        if self._thread.is_alive():
-            self._thread.join(timeout=3)
+        _stop_loop(self)
         self.watcher.stop()
         self.tune.stop()
         self.params.stop()
@@ -583,6 +580,14 @@ class Workbench:
             self.notify("params/system.yaml changed", "the field and robot constants apply from the next Reset")
 
 
+def _stop_loop(app: Workbench | ReplayServer) -> None:
+    """Stop a server's loop thread: tell it, wake it, wait for it (at most 3 s)."""
+    app._stop.set()
+    app._wake.set()
+    if app._thread.is_alive():
+        app._thread.join(timeout=3)
+
+
 def serve(
     ws: Workspace,
     *,
@@ -708,10 +713,7 @@ class ReplayServer:
         return self
 
     def stop(self) -> None:
-        self._stop.set()
-        self._wake.set()
-        if self._thread.is_alive():
-            self._thread.join(timeout=3)
+        _stop_loop(self)
         self.server.stop()
 
     def _loop(self) -> None:
