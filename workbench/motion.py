@@ -8,8 +8,11 @@ skills ask most (the seed's intercept does): how long until this robot can be th
 
 from __future__ import annotations
 
+import ctypes
 import math
+import struct
 from collections import deque
+from collections.abc import Sequence
 
 from workbench.destination import Destination
 from workbench.geometry import TAU
@@ -17,7 +20,7 @@ from workbench.system import RobotConstants
 from workbench.vision import RobotObservation
 from workbench.world import RobotCommand
 
-__all__ = ["MotionController", "time_to_distance", "time_to_reach"]
+__all__ = ["MotionBatch", "MotionController", "time_to_distance", "time_to_reach"]
 
 # Proportional gains close to the target, where sqrt(2 a d) would overshoot in one frame.
 _POSITION_GAIN_PER_S = 6.0
@@ -136,6 +139,95 @@ class MotionController:
         dest.kick_speed_mps = 0.0
         dest.chip = False
         return cmd
+
+
+class MotionLimits(ctypes.Structure):
+    """native.c's MotionLimits: a controller's derived limits, for the C motion control."""
+
+    _fields_ = [
+        (name, ctypes.c_double)
+        for name in (
+            "dt", "v_max", "a_max", "two_a", "a_dt", "a_dt_dt", "w_max", "two_alpha", "alpha_dt", "neg_alpha_dt",
+            "position_gain", "angle_gain", "arrived",
+        )
+    ] + [("latency", ctypes.c_int)]  # fmt: skip
+
+
+class MotionBatch:
+    """Motion control of every robot of a session, once a frame, in one call.
+
+    With the compiled library (``library``: :func:`workbench.native.library`), C runs
+    :meth:`MotionController.control` for all robots at once (the same operations in the same
+    order: bit-identical commands) and writes their drive commands to ``out`` (forward, left,
+    omega per robot, in ``keys`` order), which the simulator reads directly
+    (:meth:`workbench.physics.Simulator.step_driven`). Each frame: :meth:`pack` each robot's
+    observed pose and Destination, then :meth:`run`. Without the library, ``controllers``
+    (one :class:`MotionController` a robot) do the work.
+    """
+
+    _INPUT = struct.Struct("7d")
+
+    def __init__(
+        self,
+        keys: Sequence[object],
+        limits: RobotConstants,
+        *,
+        latency_frames: int,
+        dt: float,
+        library: ctypes.CDLL | None,
+    ) -> None:
+        self.keys = list(keys)
+        self.index = {key: i for i, key in enumerate(self.keys)}
+        self.controllers = {key: MotionController(limits, latency_frames=latency_frames) for key in self.keys}
+        self.native = library is not None and bool(self.keys)
+        if not self.native:
+            return
+        n = len(self.keys)
+        probe = MotionController(limits, latency_frames=latency_frames)
+        probe._derive(dt)
+        self._limits = MotionLimits(
+            dt, probe._v_max, probe._a_max, probe._two_a, probe._a_dt, probe._a_dt_dt, probe._w_max,
+            probe._two_alpha, probe._alpha_dt, probe._neg_alpha_dt,
+            _POSITION_GAIN_PER_S, _ANGLE_GAIN_PER_S, _ARRIVED_M, latency_frames,
+        )  # fmt: skip
+        self.inputs = (ctypes.c_double * (7 * n))()
+        self.offsets = [self._INPUT.size * i for i in range(n)]
+        self.pack = self._INPUT.pack_into  # pack(inputs, offsets[i], x, y, heading, dest x, y, rotation, max speed)
+        self._velocity = (ctypes.c_double * (3 * n))()
+        self._sent = (ctypes.c_double * max(3 * latency_frames * n, 1))()
+        self._sent_count = (ctypes.c_int * n)()
+        self.out = (ctypes.c_double * (3 * n))()
+        self._count = n
+        self._control = library.motion_control
+
+    def run(self) -> None:
+        """The C motion control of every robot from the packed inputs, into ``out``."""
+        self._control(ctypes.byref(self._limits), self._count, self.inputs, self._velocity, self._sent,
+                      self._sent_count, self.out)  # fmt: skip
+
+    def reset(self, key: object) -> None:
+        """The robot was moved by hand: it starts from rest, with no commands in flight."""
+        self.controllers[key].reset()
+        if self.native:
+            i = self.index[key]
+            self._velocity[3 * i : 3 * i + 3] = [0.0, 0.0, 0.0]
+            self._sent_count[i] = 0
+
+    def set_velocity(self, key: object, vx: float, vy: float, w: float) -> None:
+        """Continue from this velocity (a restored recording), as if commanded last frame."""
+        controller = self.controllers[key]
+        controller.vx, controller.vy, controller.w = vx, vy, w
+        if self.native:
+            i = self.index[key]
+            self._velocity[3 * i : 3 * i + 3] = [vx, vy, w]
+
+    def velocity(self, key: object) -> tuple[float, float, float]:
+        """The robot's last commanded velocity (global frame)."""
+        if self.native:
+            i = self.index[key]
+            return tuple(self._velocity[3 * i : 3 * i + 3])  # type: ignore[return-value]
+        controller = self.controllers[key]
+        return controller.vx, controller.vy, controller.w
 
 
 def time_to_distance(distance_m: float, speed_mps: float, max_speed_mps: float, max_accel_mps2: float) -> float:

@@ -5,6 +5,8 @@
  *   dominated crowded scenes.
  * - robots_read / robots_drive: read every robot's state and set every robot's drive, once a
  *   frame (workbench/physics.py: Simulator.robots and Simulator.step).
+ * - motion_control: every robot's motion control in one call a frame (workbench/motion.py:
+ *   MotionController.control, batched by MotionBatch).
  *
  * Each does the same arithmetic, in the same order, as its Python version, so the two give
  * bit-identical results: compile without -ffast-math and with -ffp-contract=off.
@@ -14,6 +16,7 @@
  * the Chipmunk functions are called through pointers handed over by Python.
  */
 
+#include <float.h>
 #include <math.h>
 
 typedef struct { double x, y; } Vect;
@@ -143,15 +146,17 @@ void robots_read(const BodyApi *api, void *const *bodies, int count, double *out
 /* Set the drives (control body velocities) of the robots with drive[i] != 0 from their
  * robot-frame commands[3 i ...] = forward, left, omega: speed and turn rate clipped, rotated into
  * the global frame with the heading expected halfway through the frame. idle[i] = 1 when the
- * clipped command is zero. Simulator.step's Python loop, the same operations in the same order. */
+ * clipped command is zero. Simulator.step's Python loop, the same operations in the same order.
+ * With drive NULL, every robot is driven except an idle one whose command is zero (what
+ * Simulator.step decides in Python). */
 void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls, int count,
                   const double *commands, const unsigned char *drive, unsigned char *idle,
                   double half_frame, double max_speed_sq, double max_w) {
     for (int i = 0; i < count; i++) {
-        if (!drive[i]) continue;
         double forward = commands[3 * i];
         double left = commands[3 * i + 1];
         double omega = commands[3 * i + 2];
+        if (drive ? !drive[i] : (forward == 0.0 && left == 0.0 && omega == 0.0 && idle[i])) continue;
         double speed_sq = forward * forward + left * left;
         if (speed_sq > max_speed_sq) {
             double scale = sqrt(max_speed_sq / speed_sq);
@@ -170,5 +175,154 @@ void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls
         api->set_velocity(controls[i], v);
         api->set_angular_velocity(controls[i], omega);
         idle[i] = forward == 0.0 && left == 0.0 && omega == 0.0;
+    }
+}
+
+/* ------------------------------------------------------------------------- motion control */
+
+/* CPython's math.hypot for two arguments (3.10 and later: Modules/mathmodule.c, vector_norm),
+ * not libm's hypot, which rounds differently in about 1 case in 7000: scaled by a power of
+ * two, squared exactly (Veltkamp-Dekker split), summed with compensation, and the square root
+ * corrected once. A test compares it with math.hypot on millions of pairs. */
+static inline void exact_square_part(double x, double y, double *hi, double *lo) {
+    double t = x * 134217729.0; /* 2**27 + 1 */
+    double xh = t - (t - x);
+    double xl = x - xh;
+    t = y * 134217729.0;
+    double yh = t - (t - y);
+    double yl = y - yh;
+    double p = xh * yh;
+    double q = xh * yl + xl * yh;
+    *hi = p + q;
+    *lo = p - *hi + q + xl * yl;
+}
+
+double python_hypot(double x, double y) {
+    x = fabs(x);
+    y = fabs(y);
+    double max = x > y ? x : y;
+    if (isinf(x) || isinf(y)) return INFINITY;
+    if (isnan(x) || isnan(y)) return NAN;
+    if (max == 0.0) return max;
+    int max_e;
+    frexp(max, &max_e);
+    if (max_e < -1023) return DBL_MIN * python_hypot(x / DBL_MIN, y / DBL_MIN);
+    double scale = ldexp(1.0, -max_e);
+    double csum = 1.0, frac1 = 0.0, frac2 = 0.0, hi, lo, sum;
+    double v[2] = {x * scale, y * scale};
+    for (int i = 0; i < 2; i++) {
+        exact_square_part(v[i], v[i], &hi, &lo);
+        sum = csum + hi;
+        frac2 += (csum - sum) + hi;
+        csum = sum;
+        frac1 += lo;
+    }
+    double h = sqrt(csum - 1.0 + (frac1 + frac2));
+    exact_square_part(-h, h, &hi, &lo);
+    sum = csum + hi;
+    frac2 += (csum - sum) + hi;
+    csum = sum;
+    frac1 += lo;
+    double c = csum - 1.0 + (frac1 + frac2);
+    h += c / (2.0 * h);
+    return h / scale;
+}
+
+/* The limits' products with the frame time (MotionController._derive), the same for all. */
+typedef struct {
+    double dt, v_max, a_max, two_a, a_dt, a_dt_dt, w_max, two_alpha, alpha_dt, neg_alpha_dt;
+    double position_gain, angle_gain, arrived;
+    int latency; /* frames of vision delay predicted across (0: none) */
+} MotionLimits;
+
+int motion_limits_size(void) { return (int)sizeof(MotionLimits); }
+
+/* MotionController.control for count robots, the same operations in the same order.
+ * in[7 i ...]: seen x, y, heading, destination x, y, rotation, max speed;
+ * velocity[3 i ...]: the controller's vx, vy, w (read and updated);
+ * sent[3 latency i ...], sent_count[i]: the commands sent since the frame seen, oldest first;
+ * out[3 i ...]: forward, left, omega in the robot's frame. */
+void motion_control(const MotionLimits *m, int count, const double *in, double *velocity, double *sent,
+                    int *sent_count, double *out) {
+    const double pi = 3.141592653589793;
+    const double tau = 6.283185307179586;
+    const double dt = m->dt;
+    const int latency = m->latency;
+    for (int i = 0; i < count; i++) {
+        const double *r = in + 7 * i;
+        double x = r[0], y = r[1], heading = r[2];
+        double *history = sent + 3 * latency * i;
+        if (latency) {
+            for (int k = 0; k < sent_count[i]; k++) {
+                const double *h = history + 3 * k;
+                x = x + h[0] * dt;
+                y = y + h[1] * dt;
+                heading = heading + h[2] * dt;
+            }
+        }
+        double v_max = r[6];
+        if (v_max <= 0 || m->v_max < v_max) v_max = m->v_max;
+        double ex = r[3] - x, ey = r[4] - y;
+        double dist = python_hypot(ex, ey);
+        double want_x, want_y;
+        if (dist < m->arrived) {
+            want_x = want_y = 0.0;
+        } else {
+            double left = dist - m->a_dt_dt;
+            double speed = v_max;
+            double stop = sqrt(m->two_a * (left < 0.0 ? 0.0 : left));
+            if (stop < speed) speed = stop;
+            double gain = m->position_gain * dist;
+            if (gain < speed) speed = gain;
+            want_x = ex / dist * speed;
+            want_y = ey / dist * speed;
+        }
+        double *vel = velocity + 3 * i;
+        double vx = vel[0], vy = vel[1];
+        double dvx = want_x - vx, dvy = want_y - vy;
+        double dv = python_hypot(dvx, dvy);
+        if (dv > m->a_dt) {
+            dvx = dvx / dv * m->a_max * dt;
+            dvy = dvy / dv * m->a_max * dt;
+        }
+        vel[0] = vx = vx + dvx;
+        vel[1] = vy = vy + dvy;
+
+        double err = fmod(r[5] - heading + pi, tau);
+        if (err <= 0) err += tau;
+        err -= pi;
+        double abs_err = fabs(err);
+        double want_w = m->w_max;
+        double turn = sqrt(m->two_alpha * abs_err);
+        if (turn < want_w) want_w = turn;
+        turn = m->angle_gain * abs_err;
+        if (turn < want_w) want_w = turn;
+        want_w = copysign(want_w, err);
+        double w = vel[2];
+        double dw = want_w - w;
+        dw = dw < m->alpha_dt ? dw : m->alpha_dt;
+        dw = dw > m->neg_alpha_dt ? dw : m->neg_alpha_dt;
+        vel[2] = w = w + dw;
+
+        if (latency) {
+            if (sent_count[i] < latency) {
+                sent_count[i]++;
+            } else {
+                for (int k = 0; k + 1 < latency; k++) {
+                    history[3 * k] = history[3 * k + 3];
+                    history[3 * k + 1] = history[3 * k + 4];
+                    history[3 * k + 2] = history[3 * k + 5];
+                }
+            }
+            double *h = history + 3 * (sent_count[i] - 1);
+            h[0] = vx;
+            h[1] = vy;
+            h[2] = w;
+        }
+        double c = cos(heading), s = sin(heading);
+        double *o = out + 3 * i;
+        o[0] = c * vx + s * vy;
+        o[1] = -s * vx + c * vy;
+        o[2] = w;
     }
 }

@@ -1,7 +1,8 @@
 """The simulator's hot paths in C: ``native.c``, compiled on first use, with Python beside it.
 
-``native.c`` holds the speculative contact pre-solve (:mod:`workbench.speculative`) and the
-once-a-frame reading and driving of every robot (:mod:`workbench.physics`). It is compiled
+``native.c`` holds the speculative contact pre-solve (:mod:`workbench.speculative`), the
+once-a-frame reading and driving of every robot (:mod:`workbench.physics`) and every robot's
+motion control (:class:`workbench.motion.MotionBatch`). It is compiled
 with the machine's C compiler into a cache folder (``$XDG_CACHE_HOME/skill-workbench``, else
 ``~/.cache/skill-workbench``, else the temp folder), once per source, flags and machine, and
 loaded with ctypes. It needs no Chipmunk header and links against nothing: it calls Chipmunk
@@ -113,6 +114,15 @@ def _check(dll: ctypes.CDLL) -> None:
         raise OSError("the Speculation struct differs between native.c and speculative.py")
     if dll.body_api_size() != ctypes.sizeof(BodyApi):
         raise OSError("the BodyApi struct differs between native.c and native.py")
+    from workbench.motion import MotionLimits
+
+    dll.motion_limits_size.restype = ctypes.c_int
+    if dll.motion_limits_size() != ctypes.sizeof(MotionLimits):
+        raise OSError("the MotionLimits struct differs between native.c and motion.py")
+    dll.motion_control.restype = None
+    dll.motion_control.argtypes = [ctypes.c_void_p, ctypes.c_int] + [ctypes.c_void_p] * 5
+    dll.python_hypot.restype = ctypes.c_double
+    dll.python_hypot.argtypes = [ctypes.c_double, ctypes.c_double]
     dll.robots_read.restype = None
     dll.robots_read.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p]
     dll.robots_drive.restype = None

@@ -306,7 +306,14 @@ class Simulator:
             self._native_controls = (ctypes.c_void_p * len(controls))(*controls)
             self._native_commands = (ctypes.c_double * (3 * len(bodies)))()
             self._native_drive = (ctypes.c_ubyte * len(bodies))()
-            self._native_idle = (ctypes.c_ubyte * len(bodies))()
+            self._native_idle = (ctypes.c_ubyte * len(bodies))(*(r.idle for r in self._robots.values()))
+        self._robot_index = {k: i for i, k in enumerate(self._robots)}
+        self._robot_list = list(self._robots.values())
+
+    def _set_idle(self, robot: _Robot, idle: bool) -> None:
+        robot.idle = idle
+        if self._native is not None:
+            self._native_idle[self._robot_index[robot.key]] = idle
 
     def place_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         """Teleport a robot and stop it; it drops the ball if its dribbler held it."""
@@ -319,7 +326,7 @@ class Simulator:
         robot.body.angular_velocity = 0.0
         robot.control.velocity = (0.0, 0.0)
         robot.control.angular_velocity = 0.0
-        robot.idle = True
+        self._set_idle(robot, True)
         self._space.reindex_shapes_for_body(robot.body)
 
     def set_robot_velocity(self, key: RobotKey, vx: float, vy: float, omega: float) -> None:
@@ -330,7 +337,7 @@ class Simulator:
         robot.body.angular_velocity = omega
         robot.control.velocity = (vx, vy)
         robot.control.angular_velocity = omega
-        robot.idle = vx == 0.0 and vy == 0.0 and omega == 0.0
+        self._set_idle(robot, vx == 0.0 and vy == 0.0 and omega == 0.0)
 
     def robot_keys(self) -> list[RobotKey]:
         """Keys of all robots, in the order added."""
@@ -559,14 +566,15 @@ class Simulator:
         ball_x = ball_y = 0.0
         ball_read = False
         matched = 0
+        driven = False
         native = self._native if robots else None
-        if native is not None:
-            drive_commands, drive, driven = self._native_commands, self._native_drive, []
+        if native is not None:  # the compiled code keeps every robot's idle flag
+            drive_commands, drive, idle = self._native_commands, self._native_drive, self._native_idle
             _memset(drive, 0, len(robots))
         for index, robot in enumerate(robots.values()):
             command = commands.get(robot.key)
             if command is None:
-                if robot.idle:
+                if robot.idle if native is None else idle[index]:
                     continue
                 forward = left = omega = 0.0
             else:
@@ -586,7 +594,7 @@ class Simulator:
                             kicked = True
                         elif not kicked:
                             self._grab(robot)
-                if forward == 0.0 and left == 0.0 and omega == 0.0 and robot.idle:
+                if forward == 0.0 and left == 0.0 and omega == 0.0 and (robot.idle if native is None else idle[index]):
                     continue
             if native is not None:  # driven below, all robots in one call
                 k = 3 * index
@@ -594,7 +602,7 @@ class Simulator:
                 drive_commands[k + 1] = left
                 drive_commands[k + 2] = omega
                 drive[index] = 1
-                driven.append((robot, index))
+                driven = True
                 continue
             speed_sq = forward * forward + left * left
             if speed_sq > max_speed_sq:
@@ -612,7 +620,6 @@ class Simulator:
             _set_angular_velocity(robot.control_ptr, omega)
             robot.idle = forward == 0.0 and left == 0.0 and omega == 0.0
         if native is not None and driven:
-            idle = self._native_idle
             native.robots_drive(
                 _BODY_API_REF,
                 self._native_bodies,
@@ -625,11 +632,60 @@ class Simulator:
                 max_speed_sq,
                 max_w,
             )
-            for robot, index in driven:
-                robot.idle = idle[index] == 1
         if matched != len(commands):
             unknown = [key for key in commands if key not in robots]
             raise KeyError(f"commands for unknown robots: {unknown}")
+        self._advance()
+
+    @property
+    def drives_natively(self) -> bool:
+        """True when the compiled code drives the robots: :meth:`step_driven` can be used."""
+        return self._native is not None and bool(self._robots)
+
+    def step_driven(self, drive_commands: Any, actions: list[tuple[int, bool, float, bool]]) -> None:
+        """:meth:`step` with every robot's command given as arrays (compiled code only).
+
+        ``drive_commands``: a ctypes array of forward, left, omega for every robot, in the order
+        added (:class:`workbench.motion.MotionBatch` writes it); ``actions``: (robot index,
+        dribble, kick speed, chip) of the robots whose dribbler is on or who kick, in that
+        order. The same world as :meth:`step` with the same commands, bit for bit.
+        """
+        if self._holder is not None:
+            holder = self._robot_index[self._holder]
+            if not any(index == holder and dribble for index, dribble, _, _ in actions):
+                self._release()
+        if actions:
+            kicked = False
+            ball_x, ball_y = self._ball_xy()
+            robots = self._robot_list
+            for index, dribble, kick_speed_mps, chip in actions:
+                kick = kick_speed_mps > 0.0 and not kicked and not self._airborne
+                grab = dribble and self._holder is None
+                if kick or grab:
+                    robot = robots[index]
+                    if self._mouth_offset(robot, ball_x, ball_y) is not None:
+                        if kick:
+                            self._kick(robot, kick_speed_mps, chip)
+                            kicked = True
+                        elif not kicked:
+                            self._grab(robot)
+        assert self._native is not None
+        self._native.robots_drive(
+            _BODY_API_REF,
+            self._native_bodies,
+            self._native_controls,
+            len(self._robots),
+            drive_commands,
+            None,
+            self._native_idle,
+            0.5 * self._frame_dt_s,
+            self._max_speed_sq,
+            self._robot_c.max_angular_speed_radps,
+        )
+        self._advance()
+
+    def _advance(self) -> None:
+        """The rest of a frame once the robots are driven: ground friction, the substeps."""
         self._ground_friction()
         # Chipmunk's step under pymunk's lock, taken once for all substeps (pymunk's own
         # step takes it for each, 2.5 us a time): an add or remove from a Python callback

@@ -21,8 +21,9 @@ from typing import Any
 
 import numpy as np
 
+from workbench import native
 from workbench.destination import Destination
-from workbench.motion import MotionController
+from workbench.motion import MotionBatch, MotionController
 from workbench.opponents import Opponent
 from workbench.params import ParamsError, Problem, params_to_dict
 from workbench.physics import Simulator
@@ -30,7 +31,7 @@ from workbench.play import Play, RobotSetup
 from workbench.skill import Event, EventKind, Skill, Strategy
 from workbench.skill_set import ParamSource, SkillSet
 from workbench.validation import Mode
-from workbench.vision import VisionModule, VisionPreset
+from workbench.vision import VisionFrame, VisionModule, VisionPreset
 from workbench.workspace import SkillCatalog, Workspace
 from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
@@ -192,11 +193,15 @@ class Session:
         self.opponents: dict[int, Opponent] = {
             r.robot_id: Opponent(r, system, target=setup.targets.get(r.robot_id)) for r, *_ in setup.theirs
         }
-        self.controllers: dict[RobotKey, MotionController] = {
-            key: MotionController(system.robot, latency_frames=self.vision.latency_frames)
-            for key in [(Team.OURS, r.robot_id) for r, *_ in setup.ours]
-            + [(Team.THEIRS, r.robot_id) for r, *_ in setup.theirs]
-        }
+        sim = self.sim
+        self.motion = MotionBatch(
+            sim.robot_keys(),
+            system.robot,
+            latency_frames=self.vision.latency_frames,
+            dt=self._frame_dt_s,
+            library=native.library() if sim.drives_natively else None,
+        )
+        self.controllers: dict[RobotKey, MotionController] = self.motion.controllers
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
@@ -213,6 +218,17 @@ class Session:
             for rid, opponent in self.opponents.items()
         ]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
+        # The same with the compiled motion control: (input offset, robot index, id, ...).
+        motion = self.motion
+        if motion.native:  # every robot is one of ours or an opponent: all have inputs
+            assert len(self._our_motion) + len(self._their_motion) == len(motion.keys)
+            index = motion.index
+            self._our_inputs = [
+                (motion.offsets[index[key]], index[key], rid, dest) for key, rid, dest, _ in self._our_motion
+            ]
+            self._their_inputs = [
+                (motion.offsets[index[key]], index[key], key, rid, decide) for key, rid, decide, _ in self._their_motion
+            ]
 
     # ----- driving -------------------------------------------------------------------------
 
@@ -269,17 +285,20 @@ class Session:
                 failed = skill_set.evaluate_and_update()
                 if failed is not None:
                     self._stop(robot_id, failed, None)
-        dt = self._frame_dt_s
-        commands = self._commands
-        seen = frame.ours
-        for key, robot_id, dest, control in self._our_motion:
-            commands[key] = control(seen[robot_id], dest, dt)
-        if self._their_motion:
-            ball, robots, seen = self.ball, self.robots, frame.theirs
-            for key, robot_id, decide, control in self._their_motion:
-                dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
+        if self.motion.native:
+            self._drive_natively(frame, time_s)
+        else:
+            dt = self._frame_dt_s
+            commands = self._commands
+            seen = frame.ours
+            for key, robot_id, dest, control in self._our_motion:
                 commands[key] = control(seen[robot_id], dest, dt)
-        sim.step(commands)
+            if self._their_motion:
+                ball, robots, seen = self.ball, self.robots, frame.theirs
+                for key, robot_id, decide, control in self._their_motion:
+                    dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
+                    commands[key] = control(seen[robot_id], dest, dt)
+            sim.step(commands)
         self._snapshot()
         for skill_set in self.skill_sets.values():
             if skill_set.ran or skill_set.last_ran:
@@ -288,6 +307,36 @@ class Session:
         self._judge()
         for listener in self._frame_listeners:
             listener(self)
+
+    def _drive_natively(self, frame: VisionFrame, time_s: float) -> None:
+        """Motion control and physics of the frame with the compiled code: every robot's seen
+        pose and Destination packed into one array, one C call for all controllers, the
+        simulator driven from its output. Same commands, bit for bit, as the Python loop."""
+        motion = self.motion
+        pack, inputs = motion.pack, motion.inputs
+        actions: list[tuple[int, bool, float, bool]] = []
+        seen = frame.ours
+        for offset, index, robot_id, dest in self._our_inputs:
+            o = seen[robot_id]
+            pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+            if dest.dribble or dest.kick_speed_mps or dest.chip:  # the kick is a one-shot: consumed
+                actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
+                dest.kick_speed_mps = 0.0
+                dest.chip = False
+        if self._their_inputs:
+            sim, ball, robots, seen = self.sim, self.ball, self.robots, frame.theirs
+            for offset, index, key, robot_id, decide in self._their_inputs:
+                dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
+                o = seen[robot_id]
+                pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+                if dest.dribble or dest.kick_speed_mps or dest.chip:
+                    actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
+                    dest.kick_speed_mps = 0.0
+                    dest.chip = False
+            if len(actions) > 1:
+                actions.sort()
+        motion.run()
+        self.sim.step_driven(motion.out, actions)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
         """Step until the play has an outcome (the headless runner)."""
@@ -324,7 +373,7 @@ class Session:
 
     def move_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         self.sim.place_robot(key, x, y, heading)
-        self.controllers[key].reset()
+        self.motion.reset(key)
         self._snapshot()
 
     def restore_world(
@@ -351,8 +400,7 @@ class Session:
             key = (r.team, r.robot_id)
             self.sim.place_robot(key, r.x, r.y, r.heading)
             self.sim.set_robot_velocity(key, r.vx, r.vy, r.omega)
-            controller = self.controllers[key]
-            controller.vx, controller.vy, controller.w = r.vx, r.vy, r.omega
+            self.motion.set_velocity(key, r.vx, r.vy, r.omega)
             if r.team is Team.OURS and r.robot_id in self.destinations:
                 d = (destinations or {}).get(r.robot_id)
                 dest = self.destinations[r.robot_id]
@@ -459,8 +507,11 @@ class Session:
                 self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised"
                 return
         if t >= self.play.timeout_s - 1e-9:
-            pending = [v.label for v, s in zip(self.play.validations, self.validation_status, strict=True)
-                       if v.mode is Mode.EVENTUALLY and not s.satisfied]
+            pending = [
+                v.label
+                for v, s in zip(self.play.validations, self.validation_status, strict=True)
+                if v.mode is Mode.EVENTUALLY and not s.satisfied
+            ]
             self.outcome, self.reason = Outcome.TIMEOUT, "not reached: " + "; ".join(pending)
 
 
