@@ -297,11 +297,11 @@ class Simulator:
         turn.max_torque = self._max_torque_nm
         self._space.add(body, hull, skin, control, drive, turn)
         self._robots[key] = _Robot(key, body, control, hull, skin, body._body, control._body)
+        self._robot_offsets = [(k, 6 * i) for i, k in enumerate(self._robots)]
         if self._native is not None:
             bodies = [int(ffi.cast("uintptr_t", r.body_ptr)) for r in self._robots.values()]
             self._native_bodies = (ctypes.c_void_p * len(bodies))(*bodies)
             self._native_states = (ctypes.c_double * (6 * len(bodies)))()
-            self._native_keys = [(k, 6 * i) for i, k in enumerate(self._robots)]
             controls = [int(ffi.cast("uintptr_t", r.control_ptr)) for r in self._robots.values()]
             self._native_controls = (ctypes.c_void_p * len(controls))(*controls)
             self._native_commands = (ctypes.c_double * (3 * len(bodies)))()
@@ -347,11 +347,26 @@ class Simulator:
         """Every robot's true state, in the order added."""
         if self._native is None or not self._robots:
             return [self._robot_state(r) for r in self._robots.values()]
+        return self.robots_from(self.robot_values())
+
+    def robot_values(self) -> list[float]:
+        """Every robot's x, y, heading, vx, vy, omega, flat, in the order added: :meth:`robots`
+        without building its objects (see :meth:`robots_from`)."""
+        if self._native is None or not self._robots:
+            values: list[float] = []
+            for robot in self._robots.values():
+                r = self._robot_state(robot)
+                values += (r.x, r.y, r.heading, r.vx, r.vy, r.omega)
+            return values
         states = self._native_states
         self._native.robots_read(_BODY_API_REF, self._native_bodies, len(self._robots), states)
-        v = states[:]
+        return states[:]
+
+    def robots_from(self, v: list[float]) -> list[RobotState]:
+        """The :meth:`robots` of values read earlier by :meth:`robot_values`."""
         return [
-            RobotState(t, i, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5]) for (t, i), k in self._native_keys
+            RobotState(t, i, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5])
+            for (t, i), k in self._robot_offsets
         ]
 
     def robot(self, key: RobotKey) -> RobotState:

@@ -194,6 +194,7 @@ class Session:
             r.robot_id: Opponent(r, system, target=setup.targets.get(r.robot_id)) for r, *_ in setup.theirs
         }
         sim = self.sim
+        self._robot_keys = sim.robot_keys()
         self.motion = MotionBatch(
             sim.robot_keys(),
             system.robot,
@@ -271,7 +272,11 @@ class Session:
         sim = self.sim
         frame_number = self.frame_number
         time_s = frame_number * self._frame_dt_s
-        frame = self.vision.observe(frame_number, time_s, self.ball, self.robot_list)
+        vision = self.vision
+        if vision.perfect:  # no RobotState objects unless something asks for them
+            frame = vision.observe_values(frame_number, time_s, self.ball, self._robot_keys, self._robot_values)
+        else:
+            frame = vision.observe(frame_number, time_s, self.ball, self.robot_list)
         for debug in self._debug_draws:
             debug.clear()
         for a in self.assignments.values():
@@ -438,10 +443,21 @@ class Session:
     # ----- internals -----------------------------------------------------------------------
 
     def _snapshot(self) -> None:
-        """Read the true world once a frame: ``ball``, ``robot_list`` and ``robots`` by key."""
-        self.ball = self.sim.ball()
-        self.robot_list = self.sim.robots()
-        self._robots: dict[RobotKey, RobotState] | None = None  # ``robots`` builds it if asked
+        """Read the true world once a frame: ``ball``, and the robots' values, from which
+        ``robot_list`` and ``robots`` by key are built when first asked for."""
+        sim = self.sim
+        self.ball = sim.ball()
+        self._robot_values = sim.robot_values()
+        self._robot_list: list[RobotState] | None = None
+        self._robots: dict[RobotKey, RobotState] | None = None
+
+    @property
+    def robot_list(self) -> list[RobotState]:
+        """The true robots after the last physics step, in the simulator's order."""
+        robot_list = self._robot_list
+        if robot_list is None:
+            robot_list = self._robot_list = self.sim.robots_from(self._robot_values)
+        return robot_list
 
     def _report(self, event: Event) -> None:
         self.events.append(event)

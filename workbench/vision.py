@@ -10,6 +10,7 @@ from __future__ import annotations
 import enum
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -159,6 +160,34 @@ class VisionModule:
         else:
             frame = self._realistic(frame_number, time_s, ball, robots)
         self.current = frame
+        return frame
+
+    @property
+    def perfect(self) -> bool:
+        return self._perfect
+
+    def observe_values(
+        self,
+        frame_number: int,
+        time_s: float,
+        ball: BallState,
+        keys: Sequence[tuple[Team, int]],
+        values: Sequence[float],
+    ) -> VisionFrame:
+        """Perfect vision's :meth:`observe` from the simulator's flat robot values
+        (``Simulator.robot_values``; robot ``keys`` in the same order), with no states built."""
+        assert self._perfect, "realistic vision observes states: use observe()"
+        ours: dict[int, RobotObservation] = {}
+        theirs: dict[int, RobotObservation] = {}
+        k = 0
+        for team, robot_id in keys:
+            (ours if team is _OURS else theirs)[robot_id] = RobotObservation(
+                team, robot_id, values[k], values[k + 1], values[k + 2], values[k + 3], values[k + 4], values[k + 5]
+            )
+            k += 6
+        frame = self.current = VisionFrame(
+            frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs
+        )
         return frame
 
     def _realistic(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
