@@ -118,3 +118,28 @@ def test_dribble_point_frustrated_by_losing_the_ball_carries_slower(workspace_fa
     assert frustrated and skill.losses == 1
     assert skill.speed_mps() == max(speed * skill.params.slow_down_frac, skill.params.min_carry_speed_mps)
     assert skill.state.value == "get ball"  # and it goes back for the ball
+
+
+def test_has_ball_answers_for_the_frame_vision_has_now(workspace_factory) -> None:
+    # has_ball is worked out once a vision frame for all of a robot's skills: a new frame, or a
+    # reset world, must give a fresh answer.
+    s = play_session(workspace_factory, "move_to_ball", one_robot("move_to_ball", "{position: [3.0, 2.0]}"))
+    skill = s.assigned_skill(0)
+    kick = s.skill_sets[0].get_skill("simple_kick")
+    s.step()
+    assert not skill.has_ball() and not kick.has_ball()
+    touching_m = skill.system.robot.front_distance_m + skill.system.ball.radius_m
+    r = s.robots[(Team.OURS, 0)]
+    s.move_ball(r.x + math.cos(r.heading) * (touching_m + 0.005), r.y + math.sin(r.heading) * (touching_m + 0.005))
+    assert not skill.has_ball()  # vision has not seen the move yet
+    s.step()
+    assert skill.has_ball() and kick.has_ball() and kick.has_ball(0.01) and not kick.has_ball(0.0)
+    s.move_ball(3.0, 2.0)
+    s.step()
+    assert not skill.has_ball() and not kick.has_ball()
+    s.move_ball(r.x + math.cos(r.heading) * (touching_m + 0.005), r.y + math.sin(r.heading) * (touching_m + 0.005))
+    s.step()
+    assert skill.has_ball()
+    s.reset()
+    skill = s.assigned_skill(0)
+    assert not skill.has_ball()  # the play's ball again, 5 m away

@@ -291,15 +291,19 @@ class Skill:
         if self._own_ball_frame:
             ahead, left = self.ball_in_robot_frame()
             return nearest_m <= ahead <= farthest_m and abs(left) <= half_width_m
-        # ball_in_robot_frame written out (has_ball runs several times a robot a frame).
+        # ball_in_robot_frame written out, once a vision frame for all of this robot's skills
+        # (has_ball runs several times a robot a frame). Keyed on the frame object itself:
+        # vision builds a new one every frame, and holding it keeps its identity unique.
         frame = self.vision.current
-        me, ball = frame.ours[self.robot_id], frame.ball
-        heading = me.heading
-        c, s = _cos(heading), _sin(heading)
-        dx, dy = ball.x - me.x, ball.y - me.y
-        if not nearest_m <= c * dx + s * dy <= farthest_m:
-            return False
-        return abs(-s * dx + c * dy) <= half_width_m
+        skill_set = self.skill_set
+        view = skill_set.ball_view
+        if view[0] is not frame:
+            me, ball = frame.ours[self.robot_id], frame.ball
+            heading = me.heading
+            c, s = _cos(heading), _sin(heading)
+            dx, dy = ball.x - me.x, ball.y - me.y
+            skill_set.ball_view = view = (frame, c * dx + s * dy, -s * dx + c * dy)
+        return nearest_m <= view[1] <= farthest_m and abs(view[2]) <= half_width_m
 
     @property
     def frustrated_for_s(self) -> float:

@@ -74,6 +74,9 @@ class SkillSet:
         self.ran: list[Skill] = []  # run() appends; reset_skills() moves it to last_ran
         self.last_ran: tuple[str, ...] = ()
         self._last_ran_skills: list[Skill] | None = None  # the list last_ran was named from
+        # The ball seen from this robot, (vision frame, ahead, left): Skill.has_ball's, shared
+        # by the robot's skills and computed afresh whenever vision has a new frame.
+        self.ball_view: tuple[Any, float, float] = (None, 0.0, 0.0)
         for name, cls in skill_classes.items():
             self.skills[name] = cls(
                 robot_id=robot_id,
@@ -108,15 +111,35 @@ class SkillSet:
 
     def evaluate_and_update(self) -> Skill | None:
         """``evaluate_skills`` then ``update_skills``, as the frame loop runs them: the first
-        skill that raised (an evaluate before an update), or None. Without allocating lists."""
+        skill that raised (an evaluate before an update), or None. Without allocating lists.
+
+        Runs every frame for every robot: ``_evaluate`` and ``_update`` written out here (two
+        calls a skill fewer); keep the three in step.
+        """
         ran = self.ran
         failed = None
         for skill in ran:
-            if not self._evaluate(skill) and failed is None:
-                failed = skill
+            try:
+                ok = skill.evaluate()
+                if ok is not True and ok is not False:
+                    ok = bool(ok)
+            except Exception:
+                self._failed(skill, "evaluate")
+                if failed is None:
+                    failed = skill
+                continue
+            skill.last_evaluation = ok
+            if ok:
+                skill.frustrated_since_s = None
+            elif skill.frustrated_since_s is None:
+                skill.frustrated_since_s = skill.frame.time_s
         for skill in ran:
-            if not self._update(skill) and failed is None:
-                failed = skill
+            try:
+                skill.update()
+            except Exception:
+                self._failed(skill, "update")
+                if failed is None:
+                    failed = skill
         return failed
 
     def _evaluate(self, skill: Skill) -> bool:
