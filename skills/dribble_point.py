@@ -62,11 +62,12 @@ class DribblePoint(Skill):
         self.best_at_s = 0.0
 
     def execute(self) -> None:
-        ball, me = self.frame.ball, self.me
+        frame, me = self.frame, self.me
+        ball = frame.ball
         tx, ty = self.target
         self.remaining_m = math.hypot(tx - ball.x, ty - ball.y)
         in_mouth = self.has_ball(0.03)
-        now = self.frame.time_s
+        now = frame.time_s
         self.lost = False
         if in_mouth:
             self.out_of_mouth_since_s = None

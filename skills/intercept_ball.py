@@ -138,21 +138,26 @@ class InterceptBall(Skill):
         decel = self.system.ball.rolling_deceleration_mps2
         f = self.system.field
         s_stop = speed * speed / (2 * decel) if decel > 0 else 20.0
-        # Keep the search inside the field: where the path meets a field line.
-        limits = [s_stop]
+        # Keep the search inside the field: where the path meets a field line. (min and max
+        # written out, with their tie and NaN rules: this runs every frame of an intercept.)
+        s_max = s_stop
         for u, b, half in ((ux, bx, f.half_length_m), (uy, by, f.half_width_m)):
             if abs(u) > 1e-9:
-                limits.append(max((math.copysign(half, u) - b) / u, 0.0))
-        s_max = min(limits)
+                s_line = (math.copysign(half, u) - b) / u
+                s_line = 0.0 if s_line < 0.0 else s_line
+                if s_line < s_max:
+                    s_max = s_line
         lead = self.current_lead_time_s()
         me, limits_robot = self.me, self.system.robot
         speed2, decel2 = speed * speed, 2 * decel
         contact = limits_robot.front_distance_m
+        sqrt = math.sqrt
 
         def slack(s: float) -> float:
             v2 = speed2 - decel2 * s
-            t_ball = (speed - math.sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
-            t_robot = time_to_reach(me, bx + ux * (s + contact), by + uy * (s + contact), limits_robot)
+            t_ball = (speed - sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
+            reach = s + contact
+            t_robot = time_to_reach(me, bx + ux * reach, by + uy * reach, limits_robot)
             return t_ball - t_robot - lead
 
         if slack(s_max) < 0:

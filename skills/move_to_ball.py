@@ -39,6 +39,16 @@ class State(enum.Enum):
 GO_BEHIND, APPROACH, ARRIVED = State.GO_BEHIND, State.APPROACH, State.ARRIVED
 ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
 ORBIT_STEP_RAD = math.radians(60)
+TAU = math.tau
+# Bound once too: execute runs every frame on every robot that goes for the ball.
+_atan2, _cos, _sin, _hypot, _remainder, _copysign = (
+    math.atan2,
+    math.cos,
+    math.sin,
+    math.hypot,
+    math.remainder,
+    math.copysign,
+)
 
 
 class MoveToBall(Skill):
@@ -82,42 +92,43 @@ class MoveToBall(Skill):
 
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
-        align_rad, lateral_tol_m, lateral_out_m = self.tolerances(p)
+        # self.tolerances(p), without the call when the params are the same object as before.
+        tolerances = self._tolerances if p is self._tolerances_of else self.tolerances(p)
         lookahead_s = p.ball_lookahead_s
         bx, by = ball.x + ball.vx * lookahead_s, ball.y + ball.vy * lookahead_s
-        tx, ty = self.target if self.target is not None else self._their_goal
-        facing = math.atan2(ty - by, tx - bx)
-        ux, uy = math.cos(facing), math.sin(facing)
+        target = self.target
+        tx, ty = target if target is not None else self._their_goal
+        facing = _atan2(ty - by, tx - bx)
+        ux, uy = _cos(facing), _sin(facing)
         contact = self._contact_m
         final_x, final_y = bx - ux * contact, by - uy * contact
         # Robot position in the ball's frame: along < 0 is behind the ball.
         mx, my = me.x, me.y
         rx, ry = mx - bx, my - by
         along, lateral = rx * ux + ry * uy, -rx * uy + ry * ux
-        self.distance_m = math.hypot(mx - final_x, my - final_y)
+        self.distance_m = _hypot(mx - final_x, my - final_y)
         self.along_m, self.lateral_m = along, lateral
 
         state = self.state
         if state is GO_BEHIND:
-            lined_up = (
+            if (
                 along < -contact + 0.02
-                and abs(lateral) < lateral_tol_m
-                and abs(math.remainder(facing - me.heading, math.tau)) < align_rad
-            )
-            if lined_up:
+                and abs(lateral) < tolerances[1]
+                and abs(_remainder(facing - me.heading, TAU)) < tolerances[0]
+            ):
                 state = APPROACH
-        elif abs(lateral) > lateral_out_m or along > -contact + 0.04:
+        elif abs(lateral) > tolerances[2] or along > -contact + 0.04:
             state = GO_BEHIND
-        self.state = state
         if state is not GO_BEHIND:
-            self.state = state = ARRIVED if self.is_finished() else APPROACH
+            self.state = state  # is_finished does not read it, but a subclass's might
+            state = ARRIVED if self.is_finished() else APPROACH
+        self.state = state
 
         cmd = self.command
         cmd.dribble = False
         if state is GO_BEHIND:
             behind = p.behind_distance_m + self.extra_clearance_m
             gx, gy = bx - ux * behind, by - uy * behind
-            hit_m = self._touch_m + 0.02
             # point_segment_distance(bx, by, mx, my, gx, gy), written out.
             dx, dy = gx - mx, gy - my
             length2 = dx * dx + dy * dy
@@ -127,16 +138,16 @@ class MoveToBall(Skill):
                 t = ((bx - mx) * dx + (by - my) * dy) / length2
                 t = t if t < 1.0 else 1.0
                 t = t if t > 0.0 else 0.0
-            d = math.hypot(bx - (mx + t * dx), by - (my + t * dy))
-            phi = math.atan2(lateral, along)  # pi = straight behind the ball
-            if d < hit_m and abs(phi) < ORBIT_BELOW_RAD:
-                # The straight way would hit the ball: orbit it, 60 degrees at a time.
-                keep_off = self._touch_m + p.clearance_m + self.extra_clearance_m
-                step = math.copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
-                nxt = phi + step if abs(phi + step) < math.pi else math.copysign(math.pi, phi)
-                ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
-                gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
-                self.debug.point(gx, gy, "orange")
+            if _hypot(bx - (mx + t * dx), by - (my + t * dy)) < self._touch_m + 0.02:
+                phi = _atan2(lateral, along)  # pi = straight behind the ball
+                if abs(phi) < ORBIT_BELOW_RAD:
+                    # The straight way would hit the ball: orbit it, 60 degrees at a time.
+                    keep_off = self._touch_m + p.clearance_m + self.extra_clearance_m
+                    step = _copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
+                    nxt = phi + step if abs(phi + step) < math.pi else _copysign(math.pi, phi)
+                    ca, sa = _cos(nxt) * keep_off, _sin(nxt) * keep_off
+                    gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
+                    self.debug.point(gx, gy, "orange")
             cmd.x, cmd.y, cmd.rotation = gx, gy, facing
             cmd.max_speed_mps = 0.0
         else:
@@ -148,8 +159,9 @@ class MoveToBall(Skill):
         if self.is_finished():
             return True
         t = self.timer.elapsed_s()
-        if self.distance_m < self.best_m - 0.02:
-            self.best_m, self.best_at_s = self.distance_m, t
+        distance_m = self.distance_m
+        if distance_m < self.best_m - 0.02:
+            self.best_m, self.best_at_s = distance_m, t
         return t - self.best_at_s < self.params.patience_s
 
     def update(self) -> None:
@@ -162,10 +174,10 @@ class MoveToBall(Skill):
         """Ball in the mouth and facing the target within the align tolerance."""
         if not self.has_ball(0.02 + tolerance):
             return False
-        me = self.me
-        tx, ty = self.target if self.target is not None else self._their_goal
-        facing = math.atan2(ty - me.y, tx - me.x)
-        return abs(math.remainder(facing - me.heading, math.tau)) < self.tolerances(self.params)[0]
+        me, target = self.me, self.target
+        tx, ty = target if target is not None else self._their_goal
+        facing = _atan2(ty - me.y, tx - me.x)
+        return abs(_remainder(facing - me.heading, TAU)) < self.tolerances(self.params)[0]
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

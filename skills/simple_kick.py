@@ -67,10 +67,18 @@ class SimpleKick(Skill):
         p, frame = self.params, self.frame
         gx = self._goal_x_m
         half = self.system.field.goal_width_m / 2 - p.post_margin_m
-        lo, hi = math.atan2(-half - by, gx - bx), math.atan2(half - by, gx - bx)
+        atan2, asin, hypot = math.atan2, math.asin, math.hypot
+        ax, ay_lo, ay_hi = gx - bx, -half - by, half - by  # from the ball to the posts
+        lo, hi = atan2(ay_lo, ax), atan2(ay_hi, ax)
         blocked = []
         reach = self._touch_m + p.shadow_margin_m
-        atan2, asin, hypot = math.atan2, math.asin, math.hypot
+        # A robot farther than its reach outside a post's ray casts its shadow wholly outside
+        # the goal, where it changes nothing: skip its trigonometry. The cross product with the
+        # ray is compared against a reach 1 nm longer, so rounding never skips a shadow that
+        # touches the goal. (Only when the ball is in front of the goal line.)
+        prune = ax > 0
+        out_lo = (reach + 1e-9) * hypot(ax, ay_lo)
+        out_hi = (reach + 1e-9) * hypot(ax, ay_hi)
         my_id = self.robot_id
         for team, mine in ((frame.theirs, False), (frame.ours, True)):
             for r in team.values():
@@ -78,6 +86,8 @@ class SimpleKick(Skill):
                 if x <= bx or (mine and r.robot_id == my_id):
                     continue
                 dx, dy = x - bx, r.y - by
+                if prune and (ax * dy - ay_lo * dx < -out_lo or ax * dy - ay_hi * dx > out_hi):
+                    continue
                 d = hypot(dx, dy)
                 centre = atan2(dy, dx)
                 ratio = reach / d
@@ -115,13 +125,15 @@ class SimpleKick(Skill):
                 self.command.dribble = False
                 return
             self.state = GET_BALL  # the kick did not take: go again
-        angle, opening = self.widest_opening(ball.x, ball.y)
+        bx, by = ball.x, ball.y
+        angle, opening = self.widest_opening(bx, by)
         self.opening_deg = math.degrees(opening)
         gx = self._goal_x_m
-        self.aim_x, self.aim_y = gx, ball.y + (gx - ball.x) * math.tan(angle)
-        self.debug.line(ball.x, ball.y, self.aim_x, self.aim_y, "red")
+        aim_y = by + (gx - bx) * math.tan(angle)
+        self.aim_x, self.aim_y = gx, aim_y
+        self.debug.line(bx, by, gx, aim_y, "red")
         move_to_ball = self.skill_set.get_skill("move_to_ball")
-        move_to_ball.configure(target=(self.aim_x, self.aim_y))
+        move_to_ball.configure(target=(gx, aim_y))
         move_to_ball.run()
         if not self.has_ball(0.03):
             self.state, self.holding_since_s = GET_BALL, None
