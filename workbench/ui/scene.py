@@ -20,6 +20,7 @@ import numpy as np
 import viser
 
 from workbench.system import SystemParams
+from workbench.ui.viser_writes import set_position, set_scene_props
 from workbench.world import Team
 
 if TYPE_CHECKING:
@@ -123,10 +124,22 @@ def _yaws(headings: np.ndarray) -> np.ndarray:
     return out
 
 
+_UNIT_CIRCLES: dict[int, np.ndarray] = {}  # n -> the unit circle's n segments (n, 2, 2), built once
+
+
 def _circle(x: float, y: float, r: float, z: float, n: int = _CIRCLE_SEGMENTS) -> np.ndarray:
-    a = np.linspace(0.0, 2 * np.pi, n + 1)
-    pts = np.stack([x + r * np.cos(a), y + r * np.sin(a), np.full_like(a, z)], axis=1)
-    return np.stack([pts[:-1], pts[1:]], axis=1)
+    """A circle as ``n`` line segments (n, 2, 3) at height ``z``."""
+    unit = _UNIT_CIRCLES.get(n)
+    if unit is None:
+        a = np.linspace(0.0, 2 * np.pi, n + 1)
+        ring = np.stack([np.cos(a), np.sin(a)], axis=1)
+        unit = _UNIT_CIRCLES[n] = np.stack([ring[:-1], ring[1:]], axis=1)
+    out = np.empty((n, 2, 3))
+    out[..., :2] = unit * r
+    out[..., 0] += x
+    out[..., 1] += y
+    out[..., 2] = z
+    return out
 
 
 def _rect(x0: float, y0: float, x1: float, y1: float, z: float) -> np.ndarray:
@@ -245,6 +258,7 @@ class FieldScene:
         self._poses: dict[tuple[Team, int], tuple[float, float, float]] = {}
         self._session_nodes: list[Any] = []
         self._sent: dict[tuple[int, str], Any] = {}
+        self._pending: dict[int, tuple[Any, dict[str, Any]]] = {}  # node id -> (node, fields to send)
         self._order: list[tuple[Team, int]] = []
         self._slices: dict[Team, tuple[int, int]] = {}
         self._id_base = np.zeros((0, 2, 3), np.float32)
@@ -425,13 +439,31 @@ class FieldScene:
     def _put(self, node: Any, attr: str, key: Any, value: Any) -> None:
         """Set ``node.attr`` unless the same ``key`` was sent last time (cheaper than viser's check).
 
-        ``value`` may be a callable building the value: it is only called when needed.
+        ``value`` may be a callable building the value: it is only called when needed. A value
+        sent is viser's from then on (see ``viser_writes``): build it fresh, never mutate it.
         """
         slot = (id(node), attr)
         if self._sent.get(slot, _UNSET) == key:
             return
         self._sent[slot] = key
-        setattr(node, attr, value() if callable(value) else value)
+        if callable(value):
+            value = value()
+        if attr == "visible":
+            node.visible = value  # a plain flag: viser's own setter is cheap
+        elif attr == "position":
+            set_position(node, value)
+        else:  # sent with the node's other fields by _flush, in one message
+            pending = self._pending.get(id(node))
+            if pending is None:
+                self._pending[id(node)] = (node, {attr: value})
+            else:
+                pending[1][attr] = value
+
+    def _flush(self) -> None:
+        """Send the props fields :meth:`_put` collected: one message a node."""
+        pending, self._pending = self._pending, {}
+        for node, updates in pending.values():
+            set_scene_props(node, updates)
 
     def _id_points(self, poses: np.ndarray) -> np.ndarray:
         """The robot ids' segments placed on the robots' tops (one array operation)."""
@@ -460,6 +492,12 @@ class FieldScene:
 
     def update(self, session: Session) -> None:
         """Draw the session's current world (call inside ``server.atomic()``)."""
+        try:
+            self._draw(session)
+        finally:
+            self._flush()
+
+    def _draw(self, session: Session) -> None:
         opts = self.options
         rob = session.system.robot
         ball = session.ball  # the true world, read once a frame by the Session
@@ -623,8 +661,8 @@ class FieldScene:
             colors.append(np.broadcast_to(np.array(rgb, np.uint8), geo.shape))
         put(self.validation_lines, "visible", bool(segs), bool(segs))
         if segs:
-            self.validation_lines.points = np.concatenate(segs).astype(np.float32)
-            self.validation_lines.colors = np.concatenate(colors).astype(np.uint8)
+            set_scene_props(self.validation_lines, {"points": np.concatenate(segs).astype(np.float32),
+                                                    "colors": np.concatenate(colors).astype(np.uint8)})
 
     # ----- interaction -------------------------------------------------------------------
 
