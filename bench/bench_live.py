@@ -9,8 +9,9 @@ overlay on, at 1x (60 frames a second), with a real headless Chromium (800x600) 
 Skills tab (the live state panel). For ``--seconds`` it measures:
 
 - the server's time on the view each frame: ``FieldScene.update`` (inside ``server.atomic()``,
-  as the loop calls it), the panel refresh (status, validations, state table, plot: 10 Hz)
-  and the plot's per-frame sample, summed per simulated frame: mean and 99th percentile in
+  as the loop calls it), the panel refresh (10 Hz, in five parts on consecutive frames:
+  status and validations, the state table in three slices of the robots, the plot) and the
+  plot's per-frame sample, summed per simulated frame: mean and 99th percentile in
   wall ms, and in thread CPU ms (``time.thread_time``: other processes on the machine do not
   count) (target: scene + panels <= 2 ms a frame);
 - the loop rate: frames simulated per wall second over the run against 60, and the worst
@@ -179,8 +180,10 @@ class ViewTimer:
             "scene": [],
             "panels": [],
             "panel part 0 (status, validations, timeline)": [],
-            "panel part 1 (skill state table)": [],
-            "panel part 2 (plot)": [],
+            "panel part 1 (skill state table, robots 1/3)": [],
+            "panel part 2 (skill state table, robots 2/3)": [],
+            "panel part 3 (skill state table, robots 3/3, sent)": [],
+            "panel part 4 (plot)": [],
             "plot_sample": [],
         }
         self.frame_times: list[float] = []

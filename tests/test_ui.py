@@ -512,3 +512,77 @@ def test_every_panel_refreshes_while_running(workspace_factory) -> None:
                  "the new series' history")
     finally:
         app.stop()
+
+
+PLAY_FOUR = """\
+skill: go
+timeout_s: 30
+ball:
+  position: [1.0, 1.0]
+ours:
+  - {id: 1, position: [-2.0, 1.0], heading_deg: 0, skill: go}
+  - {id: 2, position: [-2.0, 0.0], heading_deg: 0, skill: go}
+  - {id: 5, position: [-2.0, -1.0], heading_deg: 0, skill: go}
+  - {id: 7, position: [-2.0, -2.0], heading_deg: 0, skill: go}
+validations:
+  - {eventually: robot_near_point, robot: 1, point: [-1.5, 2.5], distance_m: 0.1}
+"""
+
+
+def _timers(md: str) -> list[float]:
+    return [float(t) for t in re.findall(r"\| timer s \| ([0-9.]+) \|", md)]
+
+
+def test_state_table_built_in_parts(workspace_factory) -> None:
+    """The table is built a slice of the robots at a time and shown, whole, once the last slice is built."""
+    from workbench.ui.panels import StatePanel
+
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/four.yaml": PLAY_FOUR})
+    session = Session(ws, load_play(ws.play_file("four"), skill_names=set(ws.skills().classes)), seed=0)
+    server = viser.ViserServer(port=free_port(), verbose=False)
+    try:
+        panel = StatePanel(server)
+        for _ in range(3):
+            session.step()
+        panel.update(session, 0, 3)
+        panel.update(session, 1, 3)
+        assert panel.table.content == "_waiting for the first frame_"  # nothing shown before the last part
+        panel.update(session, 2, 3)
+        assert panel.table.content == skill_state_markdown(session)  # every robot, as one table would show it
+        first = _timers(panel.table.content)
+        assert len(first) == 4 and [f"**Robot {i}**" in panel.table.content for i in (1, 2, 5, 7)] == [True] * 4
+        # The next refresh, a frame between the parts: every robot's timer moved on, each as read at its part.
+        for part in range(3):
+            session.step()
+            panel.update(session, part, 3)
+        later = _timers(panel.table.content)
+        assert all(b > a for a, b in zip(first, later, strict=True))
+        assert later[-1] == pytest.approx(_timers(skill_state_markdown(session))[-1])
+        # A new session: its robots only, never the old session's blocks.
+        other = Session(ws, load_play(ws.play_file("four"), skill_names=set(ws.skills().classes)), seed=1)
+        other.step()
+        panel.update(other, 2, 3)  # the last part alone builds what it lacks
+        assert panel.table.content == skill_state_markdown(other)
+    finally:
+        server.stop()
+
+
+@pytest.mark.parametrize("speed", [1.0, 0.25])
+def test_panels_refresh_at_any_speed(workspace_factory, speed: float) -> None:
+    """Fewer frames than panel parts in a refresh period (slow speeds): every part still refreshes."""
+    never = PLAY.format(timeout=30).replace("point: [-1.5, 0.0]", "point: [-1.5, 2.5]")  # never succeeds
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/go.yaml": never})
+    app = Workbench(ws, port=free_port(), play="go").start()
+    try:
+        app.plot.pickers[0].value = "r0 go timer s"
+        app.command("speed", factor=speed)
+        app.command("start")
+        wait_for(lambda: app.session.frame_number > 5, "running")
+        for _ in range(3):  # three refreshes, each later than the frame it follows
+            frame = app.session.frame_number
+            timer = app.session.assignments[0].skill.timer.elapsed_s()
+            wait_for(lambda timer=timer: (t := _timers(app.state.table.content)) and t[0] > timer, "a later table")
+            wait_for(lambda frame=frame: app.plot.plot.data[0][-1] > frame * app.session.frame_dt_s, "later samples")
+        assert app.running and app.session.outcome is None
+    finally:
+        app.stop()

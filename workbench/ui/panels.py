@@ -39,6 +39,7 @@ from workbench.params import (
 )
 from workbench.recording import MarkerKind
 from workbench.skill import Event, Skill
+from workbench.ui.viser_writes import set_markdown, set_prop
 from workbench.world import Team
 from workbench.yaml_edit import YamlEditError, apply_values
 
@@ -55,6 +56,7 @@ __all__ = [
     "StatePanel",
     "Tally",
     "problem_line",
+    "robot_state_block",
     "skill_state_markdown",
 ]
 
@@ -84,8 +86,22 @@ class Hooks(Protocol):
 
 
 def _fmt(value: Any) -> str:
+    """A value as table text (called for every cell of the live state table: the common types first)."""
+    kind = type(value)
+    if kind is float:
+        if value == math.inf:
+            return "∞"
+        if value == -math.inf:
+            return "-∞"
+        return f"{value:.3f}"
+    if kind is bool:
+        return "✓" if value else "✗"
     if value is None:
         return "–"
+    return _fmt_other(value)
+
+
+def _fmt_other(value: Any) -> str:
     if isinstance(value, bool):
         return "✓" if value else "✗"
     if isinstance(value, enum.Enum):
@@ -180,7 +196,7 @@ class ControlsPanel:
             self.play.value = current
 
     def update_status(self, text: str) -> None:
-        self.status.content = text
+        set_markdown(self.status, text)
 
     def show_outcome(self, session: Session | None) -> None:
         if session is None or session.outcome is None:
@@ -217,7 +233,7 @@ class ControlsPanel:
             else:
                 mark = "**done**" if s.satisfied else ("holds" if s.holds else "**fails**")
             rows.append(f"| {mark} | {_fmt(v.label)} |")
-        self.validations.content = "\n".join(rows)
+        set_markdown(self.validations, "\n".join(rows))
 
 
 # ----- live skill state ------------------------------------------------------------------
@@ -240,63 +256,104 @@ def _shown_skills(session: Session, robot_id: int, ran_all: dict[int, tuple[str,
     return out
 
 
+_STATE_ROWS = ("initialized", "has_been_run", "timer s", "is_valid", "evaluate", "frustrated for s", "is_finished",
+               "state")
+_NO_SKILLS = "_no robot runs a skill in this play_"
+
+
+def robot_state_block(session: Session, robot_id: int, ran_all: dict[int, tuple[str, ...]] | None = None) -> str:
+    """One robot's part of the live state panel: its title, its table, its skills' errors ("" if no skill shows)."""
+    if ran_all is None:
+        ran_all = getattr(session, "ran_last_frame", {})
+    skills = _shown_skills(session, robot_id, ran_all)
+    if not skills:
+        return ""
+    a = session.assignments.get(robot_id)
+    stopped = " · **stopped by an error**" if a is not None and a.stopped else ""
+    ran = ran_all.get(robot_id, ())
+    exposed = [_call(s.exposed_values) for s in skills]
+    keys: list[str] = []
+    for ex in exposed:
+        if isinstance(ex, dict):
+            keys += [k for k in ex if k not in keys]
+    fmt = _fmt
+    columns: list[list[str]] = []  # one a skill: its cells, down the rows
+    for s, ex in zip(skills, exposed, strict=True):
+        init = s.initialized
+        column = [
+            fmt(init),
+            fmt(s.get_name() in ran),
+            fmt(s.timer.elapsed_s() if init else None),
+            fmt(_call(s.is_valid)),
+            fmt(s.last_evaluation),
+            fmt(s.frustrated_for_s if init else None),
+            fmt(_call(s.is_finished) if s.params is not None else None),
+            fmt(s.state),
+        ]
+        if keys:
+            column += [fmt(ex.get(k)) for k in keys] if isinstance(ex, dict) else [fmt(ex)] * len(keys)
+        columns.append(column)
+    lines = ["| | " + " | ".join(s.get_name() for s in skills) + " |", "|---|" + "---|" * len(skills)]
+    rows = zip((*_STATE_ROWS, *keys), *columns, strict=True)
+    lines += [f"| {label} | {' | '.join(cells)} |" for label, *cells in rows]
+    parts = [f"**Robot {robot_id}**{stopped}", "\n".join(lines)]
+    for s in skills:
+        if s.last_error:
+            parts.append(f"**{s.get_name()} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
+    return "\n\n".join(parts)
+
+
+def _join_blocks(blocks: list[str]) -> str:
+    text = "\n\n".join(b for b in blocks if b)
+    return text or _NO_SKILLS
+
+
 def skill_state_markdown(session: Session) -> str:
     """The live state of every robot's skills, one table per robot (skills as columns)."""
-    parts: list[str] = []
     ran_all = getattr(session, "ran_last_frame", {})
-    for robot_id in sorted(session.skill_sets):
-        skills = _shown_skills(session, robot_id, ran_all)
-        if not skills:
-            continue
-        a = session.assignments.get(robot_id)
-        stopped = " · **stopped by an error**" if a is not None and a.stopped else ""
-        parts.append(f"**Robot {robot_id}**{stopped}")
-        ran = set(ran_all.get(robot_id, ()))
-        exposed = [_call(s.exposed_values) for s in skills]
-        keys: list[str] = []
-        for ex in exposed:
-            if isinstance(ex, dict):
-                keys += [k for k in ex if k not in keys]
-        head = "| | " + " | ".join(s.get_name() for s in skills) + " |"
-        rows = [head, "|---|" + "---|" * len(skills)]
-
-        def row(label: str, values: list[Any], rows: list[str] = rows) -> None:
-            rows.append(f"| {label} | " + " | ".join(_fmt(v) for v in values) + " |")
-
-        row("initialized", [s.initialized for s in skills])
-        row("has_been_run", [s.get_name() in ran for s in skills])
-        row("timer s", [s.timer.elapsed_s() if s.initialized else None for s in skills])
-        row("is_valid", [_call(s.is_valid) for s in skills])
-        row("evaluate", [s.last_evaluation for s in skills])
-        row("frustrated for s", [s.frustrated_for_s if s.initialized else None for s in skills])
-        row("is_finished", [_call(s.is_finished) if s.params is not None else None for s in skills])
-        row("state", [s.state for s in skills])
-        for k in keys:
-            row(k, [ex.get(k) if isinstance(ex, dict) else ex for ex in exposed])
-        parts.append("\n".join(rows))
-        for s in skills:
-            if s.last_error:
-                parts.append(f"**{s.get_name()} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
-    return "\n\n".join(parts) if parts else "_no robot runs a skill in this play_"
+    return _join_blocks([robot_state_block(session, rid, ran_all) for rid in sorted(session.skill_sets)])
 
 
 class StatePanel:
-    """The Skills tab: live skill state (refreshed by the loop at 10-20 Hz) and recent events."""
+    """The Skills tab: live skill state (refreshed by the loop at 10 Hz) and recent events.
+
+    The loop builds the state table in parts (``update(session, part, parts)``: a slice of the
+    robots each, on consecutive frames, so no frame pays for the whole table) and shows it when
+    the last part is built: one message a refresh, its robots read at most ``parts - 1`` frames
+    apart.
+    """
 
     def __init__(self, server: viser.ViserServer) -> None:
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
         self._last = ""
+        self._session: Session | None = None  # whose robots _blocks holds
+        self._blocks: dict[int, str] = {}  # robot id -> its block, as last built
 
-    def update(self, session: Session | None) -> None:
-        self.show_text(skill_state_markdown(session) if session is not None else "_no session: see the Run tab_")
+    def update(self, session: Session | None, part: int = 0, parts: int = 1) -> None:
+        """Build the table for robots ``part`` of ``parts`` (slices of the robot ids); show it after the last."""
+        if session is None:
+            self._session, self._blocks = None, {}
+            self.show_text("_no session: see the Run tab_")
+            return
+        if session is not self._session:
+            self._session, self._blocks = session, {}
+        ids = sorted(session.skill_sets)
+        ran_all = getattr(session, "ran_last_frame", {})
+        blocks = self._blocks
+        n = len(ids)
+        for rid in ids[part * n // parts : (part + 1) * n // parts]:
+            blocks[rid] = robot_state_block(session, rid, ran_all)
+        if part == parts - 1:
+            self.show_text(_join_blocks([blocks[rid] if rid in blocks else robot_state_block(session, rid, ran_all)
+                                         for rid in ids]))
 
     def show_text(self, text: str) -> None:
         """Show ``text`` (the live state, or a recorded frame's) unless it is shown already."""
         if text != self._last:
             self._last = text
-            self.table.content = text
+            set_markdown(self.table, text)
 
     def add_event(self, event: Event) -> None:
         line = f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
@@ -435,7 +492,7 @@ class PlotPanel:
             marks = np.array(self._marks, dtype=np.float64)
         if len(t) < 2:
             return
-        self.plot.data = (t, *ys, marks)
+        set_prop(self.plot, "data", (t, *ys, marks))  # fresh float64 arrays: viser's casts would copy them
 
     def show_history(self, history: Any, index: int) -> None:
         """The timeline shows a frame: the picked series recorded over the window before it.

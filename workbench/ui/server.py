@@ -53,7 +53,8 @@ _SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still
 _PANEL_PERIOD_S = 1 / 10
 _MAX_LAG_S = 0.25  # behind real time by more than this: drop the backlog instead of racing
 _FAST_SLICE_S = 0.03  # "as fast as possible": step this long between draws
-_PANEL_PARTS = range(3)  # see Workbench._refresh_panels
+_TABLE_PARTS = 3  # the skill state table is built in this many parts (slices of the robots)
+_PANEL_PARTS = range(_TABLE_PARTS + 2)  # see Workbench._refresh_panels: 5 parts, in the 6 frames of a refresh
 
 
 @dataclass(slots=True)
@@ -373,6 +374,8 @@ class Workbench:
             st.next_scene = now + _SCENE_PERIOD_S
             st.shown += 1
         if now >= st.next_panel:
+            if st.panel_part < len(_PANEL_PARTS):  # fewer frames than parts in a period (slow speeds): finish now
+                self._refresh_panels(s, range(st.panel_part, len(_PANEL_PARTS)))
             elapsed = now - st.fps_t0
             if elapsed >= 1.0:
                 self.shown_fps = st.shown / elapsed
@@ -529,16 +532,18 @@ class Workbench:
                                 if args["exists"] else "the loaded version keeps running", kind="info")
 
     def _refresh_panels(self, s: Session | None, parts: range = _PANEL_PARTS) -> None:
-        """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 the skill
-        state table; 2 the plot. The running loop does one part a frame, so no frame pays for all."""
+        """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 to 3 the skill
+        state table (a third of the robots each; shown after the last); 4 the plot. The running
+        loop does one part a frame, so no frame pays for all."""
         if s is None:
             return
-        if 0 in parts:
-            self._refresh_status(s)
-        if 1 in parts:
-            self.state.update(s)
-        if 2 in parts:
-            self.plot.update()
+        for part in parts:
+            if part == 0:
+                self._refresh_status(s)
+            elif part <= _TABLE_PARTS:
+                self.state.update(s, part - 1, _TABLE_PARTS)
+            else:
+                self.plot.update()
 
     def _refresh_status(self, s: Session) -> None:
         state = "ended" if s.outcome is not None else "running" if self.running else "paused"
