@@ -159,7 +159,7 @@ class MotionBatch:
     With the compiled library (``library``: :func:`workbench.native.library`), C runs
     :meth:`MotionController.control` for all robots at once (the same operations in the same
     order: bit-identical commands) and writes their drive commands to ``out`` (forward, left,
-    omega per robot, in ``keys`` order), which the simulator reads directly
+    omega per robot, in ``keys`` order; at ``out_address``), which the simulator reads directly
     (:meth:`workbench.physics.Simulator.step_driven`). Each frame: :meth:`pack` each robot's
     observed pose and Destination, then :meth:`run`. Without the library, ``controllers``
     (one :class:`MotionController` a robot) do the work.
@@ -197,13 +197,15 @@ class MotionBatch:
         self._sent = (ctypes.c_double * max(3 * latency_frames * n, 1))()
         self._sent_count = (ctypes.c_int * n)()
         self.out = (ctypes.c_double * (3 * n))()
-        self._count = n
+        self.out_address = ctypes.addressof(self.out)
         self._control = library.motion_control
+        self._args = (ctypes.addressof(self._limits), n) + tuple(
+            map(ctypes.addressof, (self.inputs, self._velocity, self._sent, self._sent_count, self.out))
+        )
 
     def run(self) -> None:
         """The C motion control of every robot from the packed inputs, into ``out``."""
-        self._control(ctypes.byref(self._limits), self._count, self.inputs, self._velocity, self._sent,
-                      self._sent_count, self.out)  # fmt: skip
+        self._control(*self._args)
 
     def reset(self, key: object) -> None:
         """The robot was moved by hand: it starts from rest, with no commands in flight."""

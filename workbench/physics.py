@@ -307,6 +307,17 @@ class Simulator:
             self._native_commands = (ctypes.c_double * (3 * len(bodies)))()
             self._native_drive = (ctypes.c_ubyte * len(bodies))()
             self._native_idle = (ctypes.c_ubyte * len(bodies))(*(r.idle for r in self._robots.values()))
+            # The once-a-frame calls' arguments as addresses (ctypes converts ints fastest).
+            api, n = ctypes.addressof(_BODY_API), len(bodies)
+            self._read_args = (api, ctypes.addressof(self._native_bodies), n, ctypes.addressof(self._native_states))
+            self._drive_args = (api, ctypes.addressof(self._native_bodies), ctypes.addressof(self._native_controls), n)
+            self._drive_tail = (
+                None,
+                ctypes.addressof(self._native_idle),
+                0.5 * self._frame_dt_s,
+                self._max_speed_sq,
+                self._robot_c.max_angular_speed_radps,
+            )
         self._robot_index = {k: i for i, k in enumerate(self._robots)}
         self._robot_list = list(self._robots.values())
 
@@ -358,9 +369,8 @@ class Simulator:
                 r = self._robot_state(robot)
                 values += (r.x, r.y, r.heading, r.vx, r.vy, r.omega)
             return values
-        states = self._native_states
-        self._native.robots_read(_BODY_API_REF, self._native_bodies, len(self._robots), states)
-        return states[:]
+        self._native.robots_read(*self._read_args)
+        return self._native_states[:]
 
     def robots_from(self, v: list[float]) -> list[RobotState]:
         """The :meth:`robots` of values read earlier by :meth:`robot_values`."""
@@ -657,11 +667,11 @@ class Simulator:
         """True when the compiled code drives the robots: :meth:`step_driven` can be used."""
         return self._native is not None and bool(self._robots)
 
-    def step_driven(self, drive_commands: Any, actions: list[tuple[int, bool, float, bool]]) -> None:
+    def step_driven(self, drive_commands: int, actions: list[tuple[int, bool, float, bool]]) -> None:
         """:meth:`step` with every robot's command given as arrays (compiled code only).
 
-        ``drive_commands``: a ctypes array of forward, left, omega for every robot, in the order
-        added (:class:`workbench.motion.MotionBatch` writes it); ``actions``: (robot index,
+        ``drive_commands``: the address of an array of forward, left, omega (doubles) for every
+        robot, in the order added (:class:`workbench.motion.MotionBatch` writes it); ``actions``: (robot index,
         dribble, kick speed, chip) of the robots whose dribbler is on or who kick, in that
         order. The same world as :meth:`step` with the same commands, bit for bit.
         """
@@ -685,18 +695,7 @@ class Simulator:
                         elif not kicked:
                             self._grab(robot)
         assert self._native is not None
-        self._native.robots_drive(
-            _BODY_API_REF,
-            self._native_bodies,
-            self._native_controls,
-            len(self._robots),
-            drive_commands,
-            None,
-            self._native_idle,
-            0.5 * self._frame_dt_s,
-            self._max_speed_sq,
-            self._robot_c.max_angular_speed_radps,
-        )
+        self._native.robots_drive(*self._drive_args, drive_commands, *self._drive_tail)
         self._advance()
 
     def _advance(self) -> None:

@@ -341,7 +341,7 @@ class Session:
             if len(actions) > 1:
                 actions.sort()
         motion.run()
-        self.sim.step_driven(motion.out, actions)
+        self.sim.step_driven(motion.out_address, actions)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
         """Step until the play has an outcome (the headless runner)."""
