@@ -72,13 +72,6 @@ class SimpleKick(Skill):
         lo, hi = atan2(ay_lo, ax), atan2(ay_hi, ax)
         blocked = []
         reach = self._touch_m + p.shadow_margin_m
-        # A robot farther than its reach outside a post's ray casts its shadow wholly outside
-        # the goal, where it changes nothing: skip its trigonometry. The cross product with the
-        # ray is compared against a reach 1 nm longer, so rounding never skips a shadow that
-        # touches the goal. (Only when the ball is in front of the goal line.)
-        prune = ax > 0
-        out_lo = (reach + 1e-9) * hypot(ax, ay_lo)
-        out_hi = (reach + 1e-9) * hypot(ax, ay_hi)
         my_id = self.robot_id
         for team, mine in ((frame.theirs, False), (frame.ours, True)):
             for r in team.values():
@@ -86,8 +79,6 @@ class SimpleKick(Skill):
                 if x <= bx or (mine and r.robot_id == my_id):
                     continue
                 dx, dy = x - bx, r.y - by
-                if prune and (ax * dy - ay_lo * dx < -out_lo or ax * dy - ay_hi * dx > out_hi):
-                    continue
                 d = hypot(dx, dy)
                 centre = atan2(dy, dx)
                 ratio = reach / d
