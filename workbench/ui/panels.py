@@ -383,7 +383,8 @@ class PlotPanel:
         self._lock = threading.Lock()
         self._known: list[str] = []
         self._known_keys: set[str] = set()
-        self._names: dict[tuple[int, str], tuple[str, str, str]] = {}  # (robot, skill) -> its series' names
+        self._names: dict[tuple[int, str], tuple[str, ...]] = {}  # (robot, assigned skill) -> its series' names
+        self._exposed_names: dict[tuple[int, str], dict[str, str]] = {}  # (robot, skill) -> exposed key -> name
         gui = server.gui
         self.pickers = [
             gui.add_dropdown(f"Plot {i + 1}", options=[self.NONE], initial_value=self.NONE) for i in range(self.SLOTS)
@@ -439,32 +440,47 @@ class PlotPanel:
     def _row(self, session: Session) -> dict[str, float]:
         row: dict[str, float] = {}
         ball = session.ball  # the true world, read once a frame by the Session
+        bx, by = ball.x, ball.y
         row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
         row["ball height m"] = ball.z
         ran_all = getattr(session, "ran_last_frame", {})
         robots = session.robots
         names = self._names  # the series' names, built once (this runs every frame)
+        exposed_names = self._exposed_names
+        hypot, nan, ours = math.hypot, math.nan, Team.OURS
         for robot_id, a in session.assignments.items():
             s = a.skill
             skill_name = s.get_name()
             n = names.get((robot_id, skill_name))
             if n is None:
                 prefix = f"r{robot_id} {skill_name}"
-                n = (f"{prefix} evaluate", f"{prefix} timer s", f"{prefix} frustrated s")
+                n = (f"{prefix} evaluate", f"{prefix} timer s", f"{prefix} frustrated s",
+                     f"r{robot_id} distance to ball m", f"r{robot_id} speed m/s")
                 names[(robot_id, skill_name)] = n
-            row[n[0]] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
-            row[n[1]] = s.timer.elapsed_s() if s.initialized else math.nan
-            row[n[2]] = s.frustrated_for_s if s.initialized else 0.0
-            me = robots.get((Team.OURS, robot_id))
+            evaluation = s.last_evaluation
+            row[n[0]] = nan if evaluation is None else float(bool(evaluation))
+            if s.initialized:
+                row[n[1]] = s.timer.elapsed_s()
+                row[n[2]] = s.frustrated_for_s
+            else:
+                row[n[1]], row[n[2]] = nan, 0.0
+            me = robots.get((ours, robot_id))
             if me is not None:
-                row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
-                row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
+                row[n[3]] = hypot(me.x - bx, me.y - by)
+                row[n[4]] = hypot(me.vx, me.vy)
             for skill in _shown_skills(session, robot_id, ran_all):
                 values = _call(skill.exposed_values)
                 if isinstance(values, dict):
+                    shown = skill.get_name()
+                    by_key = exposed_names.get((robot_id, shown))
+                    if by_key is None:
+                        by_key = exposed_names[(robot_id, shown)] = {}
                     for k, v in values.items():
-                        if isinstance(v, int | float):  # bools too: plotted as 0/1
-                            row[f"r{robot_id} {skill.get_name()}.{k}"] = float(v)
+                        if isinstance(v, (int, float)):  # bools too: plotted as 0/1
+                            name = by_key.get(k)
+                            if name is None:
+                                name = by_key[k] = f"r{robot_id} {shown}.{k}"
+                            row[name] = float(v)
         return row
 
     def _pick(self) -> tuple[str, ...]:
