@@ -586,3 +586,47 @@ def test_panels_refresh_at_any_speed(workspace_factory, speed: float) -> None:
         assert app.running and app.session.outcome is None
     finally:
         app.stop()
+
+
+def test_collect_between_frames_takes_the_young_generations() -> None:
+    """The loop collects the generations the collector would pick, before it would; a full collection stays its own."""
+    import gc
+
+    from workbench.ui.server import collect_between_frames
+
+    started: list[int] = []
+
+    def seen(phase: str, info: dict) -> None:
+        if phase == "start":
+            started.append(info["generation"])
+
+    before = gc.get_threshold()
+    gc.callbacks.append(seen)
+    junk: list[list[int]] = []
+    try:
+        gc.set_threshold(10_000, 10, 10)  # the collector does not start on its own during the test
+        gc.collect()
+        started.clear()
+        collect_between_frames()
+        assert started == []  # under half the threshold: nothing to do
+        junk += [[] for _ in range(6_000)]
+        collect_between_frames()
+        assert started == [0] and gc.get_count()[0] < 100
+        for _ in range(11):  # the middle generation's count past its threshold
+            gc.collect(0)
+        started.clear()
+        junk += [[] for _ in range(6_000)]
+        collect_between_frames()
+        assert started == [1]
+        for _ in range(11):  # and the oldest one's too: that collection is the collector's to decide
+            gc.collect(1)
+        for _ in range(11):
+            gc.collect(0)
+        started.clear()
+        junk += [[] for _ in range(6_000)]
+        collect_between_frames()
+        assert started == []
+    finally:
+        gc.callbacks.remove(seen)
+        gc.set_threshold(*before)
+        junk.clear()

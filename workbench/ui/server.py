@@ -47,7 +47,15 @@ from workbench.watcher import FileChange, Watcher
 from workbench.workspace import Workspace
 from workbench.world import Team
 
-__all__ = ["ReplayServer", "Workbench", "freeze_startup_objects", "port_is_free", "serve", "serve_replay"]
+__all__ = [
+    "ReplayServer",
+    "Workbench",
+    "collect_between_frames",
+    "freeze_startup_objects",
+    "port_is_free",
+    "serve",
+    "serve_replay",
+]
 
 _SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still drawn
 _PANEL_PERIOD_S = 1 / 10
@@ -340,6 +348,7 @@ class Workbench:
             fast = math.isinf(self.speed)
             with contextlib.nullcontext() if fast else self.server.atomic():
                 wait_s = self._iterate(state)
+            collect_between_frames()
             self._wake.wait(wait_s)
 
     def _iterate(self, st: _LoopState) -> float:
@@ -583,6 +592,31 @@ class Workbench:
             self.submit(lambda s, name=change.name: self.params.on_disk_change(s, name))
         elif change.name == "system":
             self.notify("params/system.yaml changed", "the field and robot constants apply from the next Reset")
+
+
+def collect_between_frames() -> None:
+    """Collect young garbage now, between two passes of the loop, if the collector would start soon on its own.
+
+    CPython collects once allocations outnumber deallocations by a threshold (700), in whatever
+    code allocates then: in the live loop mostly a frame's scene and panel work, which then
+    waits for it (measured with 12 robots: 0.13 ms for the youngest generation, every 14
+    frames or so; 1.1 ms when the middle one is due too, every 10th time). Past half the
+    threshold the loop collects after its pass instead, the generation the collector would
+    choose (the middle one once its count passes its threshold), so young collections hardly
+    ever run inside a frame. When the oldest generation is due, the collector keeps its own
+    rule (a full collection only once a quarter of the old objects are new; one took 15 ms
+    with a browser connected): the loop leaves that collection to it.
+    """
+    if not gc.isenabled():
+        return
+    t0, t1, t2 = gc.get_threshold()
+    c0, c1, c2 = gc.get_count()
+    if t0 <= 0 or c0 < t0 // 2:
+        return
+    if c1 <= t1:
+        gc.collect(0)
+    elif c2 <= t2:
+        gc.collect(1)
 
 
 def _stop_loop(app: Workbench | ReplayServer) -> None:
