@@ -2,7 +2,9 @@
 
 Cheap by construction (FACTS.md): each team's robots are one batched mesh, every kind of
 debug drawing is one node, and the live loop calls :meth:`FieldScene.update` once per shown
-frame inside ``server.atomic()``. viser skips a write whose value did not change.
+frame inside ``server.atomic()``. A write is skipped when its key (the value rounded, as
+bytes) is the one sent last; the others go straight to viser's state, one update message a
+node (``workbench.ui.viser_writes``: without viser's per-write casts and comparisons).
 
 Interaction: drag the ball to move it, shift-drag it to shoot (direction and length of the
 drag give the velocity); drag a robot to move it, shift-drag it to turn it. Every change

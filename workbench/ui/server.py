@@ -4,8 +4,9 @@ Threads:
 
 - the **live loop** (:meth:`Workbench._loop`) owns the Session: it steps it at the chosen speed,
   runs the changes submitted to it between frames, draws the scene (at most 60 times a
-  second) and refreshes the panels (10 times a second, one part a frame); what one pass sends
-  goes to the browsers in one flush (``server.atomic()``);
+  second) and refreshes the panels (10 times a second, one of five parts a frame); what one
+  pass sends goes to the browsers in one flush (``server.atomic()``); between passes it
+  collects young garbage (:func:`collect_between_frames`);
 - viser's callback threads turn clicks into loop commands (:meth:`Workbench.command`) or
   submitted changes (:meth:`Workbench.submit` -> ``Session.submit``): they never touch the
   Session themselves;
