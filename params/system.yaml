@@ -57,6 +57,8 @@ ball:
 
 loop:
   vision_rate_hz: 60.0            # frames a second; skills run once a frame
-  physics_substeps: 4             # physics steps a frame (60 Hz x 4 = 240 Hz)
+  physics_substeps: 3             # physics steps a frame, at least (60 Hz x 3 = 180 Hz)
+  max_ball_travel_m: 0.02         # a faster ball's frame gets more steps: it moves at most this
+                                  # far in one, under its radius (4 steps above 3.6 m/s, 6 at 6.5)
   solver_iterations: 6            # Chipmunk's solver passes a physics step (its default is 10;
                                   # 6 kept every physics test and the success table, 40% cheaper)

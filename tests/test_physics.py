@@ -320,6 +320,21 @@ def test_fast_ball_into_a_wall_stays_in(shot: tuple[float, float, float], speed_
             assert abs(b.x) < FIELD.half_length_m + BC.radius_m
 
 
+@pytest.mark.parametrize("speed_mps", [0.0, 2.0, 4.0, 6.5, 9.5])
+def test_a_fast_ball_gets_more_substeps_and_moves_at_most_the_travel_in_one(speed_mps: float) -> None:
+    sim = make_sim()
+    sim.set_ball(0.0, 0.0, vx=speed_mps)
+    loop = SYSTEM.loop
+    steps: list[float] = []
+    sim._ball_body.velocity_func = lambda body, gravity, damping, dt: steps.append(dt)
+    sim.step({})
+    needed = math.ceil(speed_mps * loop.frame_dt_s / loop.max_ball_travel_m)
+    assert len(steps) == sim.substeps_last_frame == max(loop.physics_substeps, needed)
+    assert sum(steps) == pytest.approx(loop.frame_dt_s)
+    assert speed_mps * steps[0] <= loop.max_ball_travel_m + 1e-12
+    assert sim.ball().x == pytest.approx(speed_mps * loop.frame_dt_s, rel=1e-3, abs=1e-9)
+
+
 # ------------------------------------------------------------------------------ determinism
 
 

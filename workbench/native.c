@@ -24,10 +24,9 @@ typedef struct { Vect point_a, point_b; double distance; } ContactPoint;
 typedef struct { int count; Vect normal; ContactPoint points[2]; } ContactPointSet;
 
 typedef struct {
-    double margin_a;  /* hull margin of shape A */
-    double margin_b;  /* hull margin of shape B; 0 for a static wall */
-    double dt;        /* substep */
-    double slack;     /* the most the relative normal velocity can change within a substep */
+    double margin_a;   /* hull margin of shape A */
+    double margin_b;   /* hull margin of shape B; 0 for a static wall */
+    double slack_rate; /* the most the relative normal velocity can change a second */
     ContactPointSet (*get_points)(void *arbiter);
     void (*set_points)(void *arbiter, ContactPointSet *points);
     void (*get_bodies)(void *arbiter, void **a, void **b);
@@ -36,6 +35,7 @@ typedef struct {
     Vect (*get_position)(void *body);
     void (*set_process)(void *arbiter, unsigned char process);
     void (*set_restitution)(void *arbiter, double restitution);
+    double (*get_time_step)(void *space); /* this substep's length (it may change a frame) */
 } Speculation;
 
 int speculative_sizes(int which) {
@@ -43,10 +43,11 @@ int speculative_sizes(int which) {
 }
 
 void speculative_pre_solve(void *arbiter, void *space, void *data) {
-    (void)space;
     const Speculation *s = (const Speculation *)data;
     const double margin = s->margin_a + s->margin_b;
-    const double inv_dt = 1.0 / s->dt;
+    const double dt = s->get_time_step(space);
+    const double inv_dt = 1.0 / dt;
+    const double slack = s->slack_rate * dt;
     const int b_is_static = s->margin_b == 0.0;
     ContactPointSet set = s->get_points(arbiter);
     void *body_a;
@@ -76,7 +77,7 @@ void speculative_pre_solve(void *arbiter, void *space, void *data) {
         double vrn = (vbx - wb * (p->point_b.y - pby) - va.x + wa * (p->point_a.y - pa.y)) * nx +
                      (vby + wb * (p->point_b.x - pbx) - va.y - wa * (p->point_a.x - pa.x)) * ny;
         double closing = -vrn > 0.0 ? -vrn : 0.0;
-        if (gap >= (closing + s->slack) * s->dt) continue;
+        if (gap >= (closing + slack) * dt) continue;
         needed = 1;
         double e;
         if (gap <= 0.0 || vrn >= -1e-9) {

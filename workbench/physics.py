@@ -1,8 +1,11 @@
 """The 2D physics simulator: robots, ball, walls and goals on a pymunk space, in metres.
 
 One :meth:`Simulator.step` is one vision frame: ``system.loop.physics_substeps`` pymunk steps
-of ``frame_dt / substeps`` each. The ball's height (chips, the robot and goal heights) is
-integrated beside the 2D physics.
+of ``frame_dt / substeps`` each, or more when the ball is fast: a frame gets as many as keep
+the ball's travel in one step within ``loop.max_ball_travel_m`` (under its radius), so a shot
+never jumps into a wall or robot before the contact catches it, while the slow-ball frames
+that make up most of a play pay for three. The ball's height (chips, the robot and goal
+heights) is integrated beside the 2D physics.
 
 How the pieces are modelled, and why:
 
@@ -53,6 +56,8 @@ __all__ = ["Simulator"]
 GRAVITY_MPS2 = 9.81
 # A landing ball slower than this (vertically) stays on the carpet instead of bouncing again.
 LANDING_SPEED_MPS = 0.3
+# The most physics steps a frame, however fast the ball (20 a frame: 0.4 m at 0.02 m a step).
+MAX_SUBSTEPS = 20
 # The dribbler lets go once the ball is this far from the mouth point.
 DRIBBLE_SLIP_DISTANCE_M = 0.02
 # Robot drive force and torque as a multiple of what the rated acceleration needs: enough
@@ -141,7 +146,10 @@ class Simulator:
         self._field = system.field
         self._substeps = system.loop.physics_substeps
         self._frame_dt_s = system.loop.frame_dt_s
-        self._dt_s = self._frame_dt_s / self._substeps
+        self._dt_s = self._frame_dt_s / self._substeps  # the longest substep (a fast ball makes more)
+        # Substeps needed per m/s of ball speed: it moves at most max_ball_travel_m in one.
+        self._substeps_per_mps = self._frame_dt_s / system.loop.max_ball_travel_m
+        self.substeps_last_frame = 0
         self.time_s: float = 0.0
         self.last_kick: tuple[RobotKey, float, bool] | None = None
 
@@ -164,15 +172,13 @@ class Simulator:
         self._native = native.library()
         self._space_ptr = space._space
         space.iterations = system.loop.solver_iterations
-        slack_mps = (
-            (self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m)
-            * self._dt_s
-            * SPECULATIVE_SLACK_FACTOR
-        )
+        slack_mps2 = (
+            self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m
+        ) * SPECULATIVE_SLACK_FACTOR
         margin = self._hull_margin_m
         self._contact_data = (
-            speculative.install(space, _TYPE_HULL, _TYPE_WALL, margin, 0.0, self._dt_s, slack_mps),
-            speculative.install(space, _TYPE_HULL, _TYPE_HULL, margin, margin, self._dt_s, 2.0 * slack_mps),
+            speculative.install(space, _TYPE_HULL, _TYPE_WALL, margin, 0.0, slack_mps2),
+            speculative.install(space, _TYPE_HULL, _TYPE_HULL, margin, margin, 2.0 * slack_mps2),
         )
         self._build_walls()
         # The airborne ball's velocity callback reaches this simulator through a weak reference:
@@ -706,10 +712,16 @@ class Simulator:
         # waits until the substeps are over, and is done then, as pymunk's step would do it.
         space = self._space
         space_ptr = self._space_ptr
-        dt = self._dt_s
+        substeps = self._substeps
+        v = _get_velocity(self._ball_ptr)
+        needed = math.sqrt(v.x * v.x + v.y * v.y) * self._substeps_per_mps
+        if needed > substeps:  # a fast ball: shorter substeps, so it never jumps into a wall
+            substeps = min(math.ceil(needed), MAX_SUBSTEPS)
+        dt = self._frame_dt_s / substeps
+        self.substeps_last_frame = substeps
         space._locked = True
         try:
-            for _ in range(self._substeps):
+            for _ in range(substeps):
                 _space_step(space_ptr, dt)
         finally:
             space._locked = False

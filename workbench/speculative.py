@@ -36,6 +36,7 @@ _CHIPMUNK_FUNCTIONS = (
     "cpBodyGetPosition",
     "cpArbiterSetProcessCollision",
     "cpArbiterSetRestitution",
+    "cpSpaceGetCurrentTimeStep",
 )
 
 
@@ -45,25 +46,26 @@ class Speculation(ctypes.Structure):
     _fields_ = [
         ("margin_a", ctypes.c_double),
         ("margin_b", ctypes.c_double),
-        ("dt", ctypes.c_double),
-        ("slack", ctypes.c_double),
+        ("slack_rate", ctypes.c_double),
         *((name, ctypes.c_void_p) for name in _CHIPMUNK_FUNCTIONS),
     ]
 
 
 def install(
-    space: pymunk.Space, type_a: int, type_b: int, margin_a_m: float, margin_b_m: float, dt_s: float, slack_mps: float
+    space: pymunk.Space, type_a: int, type_b: int, margin_a_m: float, margin_b_m: float, slack_mps2: float
 ) -> Any:
     """Make contacts between collision types ``type_a`` (a hull grown by ``margin_a_m``) and
     ``type_b`` (a hull grown by ``margin_b_m``, or a static wall when 0) speculative.
+    ``slack_mps2``: the most the relative normal velocity can change a second (the substep's
+    length, which may change from frame to frame, is read from the space at each call).
 
     Returns what must stay alive as long as the space (the C callback's data).
     """
     dll = native.library()
     if dll is None:
-        space.on_collision(type_a, type_b, pre_solve=_python_pre_solve(margin_a_m, margin_b_m, dt_s, slack_mps))
+        space.on_collision(type_a, type_b, pre_solve=_python_pre_solve(margin_a_m, margin_b_m, slack_mps2))
         return None
-    data = Speculation(margin_a_m, margin_b_m, dt_s, slack_mps, *map(native.address, _CHIPMUNK_FUNCTIONS))
+    data = Speculation(margin_a_m, margin_b_m, slack_mps2, *map(native.address, _CHIPMUNK_FUNCTIONS))
     handler = lib.cpSpaceAddCollisionHandler(space._space, type_a, type_b)
     function = ctypes.cast(dll.speculative_pre_solve, ctypes.c_void_p).value
     handler.preSolveFunc = ffi.cast("cpCollisionPreSolveFunc", function)
@@ -71,14 +73,14 @@ def install(
     return data
 
 
-def _python_pre_solve(margin_a_m: float, margin_b_m: float, dt_s: float, slack_mps: float) -> Any:
+def _python_pre_solve(margin_a_m: float, margin_b_m: float, slack_mps2: float) -> Any:
     """Build a pre-solve callback that makes hull contacts speculative.
 
     Shape A of the handler is a hull grown by ``margin_a_m``; B is a hull grown by
     ``margin_b_m``, or a static wall (``margin_b_m`` = 0). For each contact point the real
     gap is the hull distance plus the margins. A point that cannot close its gap within this
-    substep, even after the most its velocity can change (``slack_mps``), needs nothing: the
-    contact is skipped. Otherwise the points are moved back to the real surfaces (so
+    substep, even after the most its velocity can change (``slack_mps2`` times the substep's
+    length), needs nothing: the contact is skipped. Otherwise the points are moved back to the real surfaces (so
     Chipmunk's overlap correction sees the real gap, not the hull overlap) and the
     restitution is set negative, so the solver allows at most ``gap / dt`` of approach: the
     robot arrives exactly touching, never inside.
@@ -86,7 +88,6 @@ def _python_pre_solve(margin_a_m: float, margin_b_m: float, dt_s: float, slack_m
     out_a = ffi.new("cpBody *[1]")
     out_b = ffi.new("cpBody *[1]")
     margin_m = margin_a_m + margin_b_m
-    inv_dt = 1.0 / dt_s
     b_is_static = margin_b_m == 0.0
     get_points = lib.cpArbiterGetContactPointSet
     set_points = lib.cpArbiterSetContactPointSet
@@ -97,8 +98,12 @@ def _python_pre_solve(margin_a_m: float, margin_b_m: float, dt_s: float, slack_m
     set_process = lib.cpArbiterSetProcessCollision
     set_restitution = lib.cpArbiterSetRestitution
     addressof = ffi.addressof
+    get_time_step = lib.cpSpaceGetCurrentTimeStep
 
     def pre_solve(arbiter: pymunk.Arbiter, space: pymunk.Space, data: Any) -> None:
+        dt_s = get_time_step(space._space)
+        inv_dt = 1.0 / dt_s
+        slack_mps = slack_mps2 * dt_s
         arb = arbiter._arbiter
         point_set = get_points(arb)
         get_bodies(arb, out_a, out_b)

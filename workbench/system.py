@@ -53,7 +53,10 @@ class BallConstants:
 @dataclass(frozen=True, slots=True)
 class LoopConstants:
     vision_rate_hz: float = param(doc="vision frames (and skill runs) a second", min=10.0, max=400.0)
-    physics_substeps: int = param(doc="physics steps a frame", min=1, max=50)
+    physics_substeps: int = param(doc="physics steps a frame (at least: a fast ball gets more)", min=1, max=50)
+    max_ball_travel_m: float = param(
+        doc="a fast ball's frame gets more physics steps, so that it moves at most this far in one", min=0.001, max=1.0
+    )
     solver_iterations: int = param(doc="contact and joint solver iterations a physics step", min=1, max=50)
 
     @property
