@@ -11,8 +11,10 @@ import pytest
 from helpers import REPO
 
 from workbench import native
+from workbench.motion import time_to_distance, time_to_reach
 from workbench.play import load_play
 from workbench.runner import Session
+from workbench.system import load_system
 from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 from workbench.world import RobotState, Team
@@ -90,3 +92,17 @@ def test_a_restored_velocity_is_where_the_c_controller_continues_from() -> None:
         s.run_to_end(max_frames=60)
         sessions.append([(r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in s.sim.robots()])
     assert sessions[0] == sessions[1]
+
+
+def test_time_to_reach_is_time_to_distance_along_the_line_or_the_braking_across_it() -> None:
+    limits = load_system(REPO / "params" / "system.yaml").robot
+    rng = random.Random(5)
+    for _ in range(5000):
+        robot = RobotState(Team.OURS, 0, rng.uniform(-4, 4), rng.uniform(-3, 3), 0.0, rng.gauss(0, 2), rng.gauss(0, 2))
+        x, y = rng.uniform(-4, 4), rng.uniform(-3, 3)
+        d = math.hypot(x - robot.x, y - robot.y)
+        ux, uy = (x - robot.x) / d, (y - robot.y) / d
+        along = time_to_distance(d, robot.vx * ux + robot.vy * uy, limits.max_speed_mps, limits.max_acceleration_mps2)
+        braking = abs(-robot.vx * uy + robot.vy * ux) / limits.max_acceleration_mps2
+        assert time_to_reach(robot, x, y, limits) == max(along, braking)
+    assert time_to_reach(robot, robot.x, robot.y, limits) == 0.0

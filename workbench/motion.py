@@ -264,13 +264,26 @@ def time_to_reach(robot: RobotObservation, x: float, y: float, limits: RobotCons
     braked away, which is taken as happening at the same time.
     """
     dx, dy = x - robot.x, y - robot.y
-    d = math.hypot(dx, dy)
+    d = _hypot(dx, dy)
     if d < 1e-9:
         return 0.0
     ux, uy = dx / d, dy / d
-    along = robot.vx * ux + robot.vy * uy
-    across = abs(-robot.vx * uy + robot.vy * ux)
-    a_max = limits.max_acceleration_mps2
-    t = time_to_distance(d, along, limits.max_speed_mps, a_max)
-    braking = across / a_max
+    vx, vy = robot.vx, robot.vy
+    v = vx * ux + vy * uy  # along the line
+    across = abs(-vx * uy + vy * ux)
+    a, v_max = limits.max_acceleration_mps2, limits.max_speed_mps
+    # time_to_distance(d, v, v_max, a) written out (skills call this in searches, many times
+    # a frame): the same operations in the same order.
+    t = 0.0
+    if v < 0:
+        t += -v / a
+        d += v * v / (2 * a)
+        v = 0.0
+    if v_max < v:
+        v = v_max
+    t_acc = (v_max - v) / a
+    d_acc = (v + v_max) / 2 * t_acc
+    # Reach d while still accelerating (d = v t + a t^2 / 2), or accelerate, then cruise.
+    t = t + (-v + _sqrt(v * v + 2 * a * d)) / a if d_acc >= d else t + t_acc + (d - d_acc) / v_max
+    braking = across / a
     return braking if braking > t else t  # max(t, braking)

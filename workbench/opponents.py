@@ -41,6 +41,8 @@ class Opponent:
         self._waypoint = 0
         self.kicked = False
         self._guard_x: float | None = None  # guard: the x it holds (where it started)
+        # Only these behaviours look at ``holds_ball``: the others need not be told.
+        self.needs_holds_ball = setup.behaviour in (Behaviour.KICK_TO, Behaviour.HOLD_BALL)
 
     def decide(self, me: RobotState, ball: BallState, *, holds_ball: bool, time_s: float) -> Destination:
         d, s, f = self.destination, self.setup, self.field

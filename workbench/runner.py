@@ -228,7 +228,8 @@ class Session:
                 (motion.offsets[index[key]], index[key], rid, dest) for key, rid, dest, _ in self._our_motion
             ]
             self._their_inputs = [
-                (motion.offsets[index[key]], index[key], key, rid, decide) for key, rid, decide, _ in self._their_motion
+                (motion.offsets[index[key]], index[key], key, rid, opponent.decide, opponent.needs_holds_ball)
+                for (key, rid, _, _), opponent in zip(self._their_motion, self.opponents.values(), strict=True)
             ]
 
     # ----- driving -------------------------------------------------------------------------
@@ -330,8 +331,9 @@ class Session:
                 dest.chip = False
         if self._their_inputs:
             sim, ball, robots, seen = self.sim, self.ball, self.robots, frame.theirs
-            for offset, index, key, robot_id, decide in self._their_inputs:
-                dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
+            for offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
+                holds_ball = needs_holds_ball and sim.ball_in_mouth(key)
+                dest = decide(robots[key], ball, holds_ball=holds_ball, time_s=time_s)
                 o = seen[robot_id]
                 pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
                 if dest.dribble or dest.kick_speed_mps or dest.chip:
