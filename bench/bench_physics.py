@@ -138,7 +138,7 @@ def run_wall_push(frames: int, repeats: int = 3) -> None:
 def main() -> None:
     system = load_system(SYSTEM_FILE)
     print(
-        f"{system.loop.vision_rate_hz:.0f} frames/s x {system.loop.physics_substeps} substeps, "
+        f"{system.loop.vision_rate_hz:.0f} frames/s x {system.loop.physics_substeps} substeps (more for a fast ball), "
         f"division {system.division}"
     )
     run("1 robot + 1 opponent + ball", _scene_1v1, 6000)

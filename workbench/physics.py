@@ -13,7 +13,7 @@ How the pieces are modelled, and why:
   joined by a ``PivotJoint`` and a ``GearJoint`` with ``max_bias = 0`` and a bounded force and
   torque: the robot follows the commanded velocity but walls and other robots always win.
 - Chipmunk moves bodies before it looks for contacts, so a robot at 3 m/s would sink one
-  substep's travel (12.5 mm at 240 Hz) into a wall before anything stops it. Robots therefore
+  substep's travel (16.7 mm at 180 Hz) into a wall before anything stops it. Robots therefore
   collide with walls and each other through a *hull*, the robot polygon grown by a margin
   larger than a substep's travel, and its contacts are made speculative in a pre-solve
   callback (see :mod:`workbench.speculative`, compiled C with a Python fallback): a contact
@@ -70,8 +70,8 @@ DRIVE_FORCE_FACTOR = 5.0
 HULL_SPEED_FACTOR = 1.3
 # Safety factor on how much a robot's velocity can change within one substep.
 SPECULATIVE_SLACK_FACTOR = 1.5
-# Fraction of an overlap the solver removes per substep (Chipmunk's default is ~2.6 % at
-# 240 Hz); robots never overlap, so this only matters for the ball.
+# Fraction of an overlap the solver removes per (longest) substep (Chipmunk's default is
+# ~2.6 % at 240 Hz); robots never overlap, so this only matters for the ball.
 OVERLAP_CORRECTION_PER_STEP = 0.2
 ROBOT_POLY_VERTICES = 18
 WALL_THICKNESS_M = 0.5
