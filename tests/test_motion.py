@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import random
-import shutil
 import struct
 
 import pytest
@@ -20,7 +19,7 @@ from workbench.workspace import Workspace
 from workbench.world import RobotState, Team
 
 needs_compiler = pytest.mark.skipif(
-    shutil.which("cc") is None and shutil.which("gcc") is None, reason="no C compiler: Python motion control only"
+    native.library() is None, reason="no compiled code (no C compiler, or WORKBENCH_PURE_PYTHON): Python motion only"
 )
 
 # Plays where robots of both teams kick, chip, dribble, push each other and get pushed.
