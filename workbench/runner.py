@@ -195,8 +195,10 @@ class Session:
         }
         sim = self.sim
         self._robot_keys = sim.robot_keys()
+        # Motion control: the compiled MotionBatch when it can, else one Python controller a
+        # robot (``controllers``; with the compiled code their state is the batch's, not theirs).
         self.motion = MotionBatch(
-            sim.robot_keys(),
+            self._robot_keys,
             system.robot,
             latency_frames=self.vision.latency_frames,
             dt=self._frame_dt_s,
@@ -219,7 +221,8 @@ class Session:
             for rid, opponent in self.opponents.items()
         ]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
-        # The same with the compiled motion control: (input offset, robot index, id, ...).
+        # The same for the compiled motion control: (input offset, robot index, id, Destination
+        # or opponent's decide, ...).
         motion = self.motion
         if motion.native:  # every robot is one of ours or an opponent: all have inputs
             assert len(self._our_motion) + len(self._their_motion) == len(motion.keys)
