@@ -103,69 +103,51 @@ class SkillSet:
 
         Returns the skills whose evaluate raised (they are reported, and the caller stops them).
         """
-        return [skill for skill in self.ran_this_frame() if not self._evaluate(skill)]
+        return self._evaluate(self.ran_this_frame()) or []
 
     def update_skills(self) -> list[Skill]:
         """Call ``update`` on every skill that ran this frame; returns those that raised."""
-        return [skill for skill in self.ran_this_frame() if not self._update(skill)]
+        return self._update(self.ran_this_frame()) or []
 
     def evaluate_and_update(self) -> Skill | None:
-        """``evaluate_skills`` then ``update_skills``, as the frame loop runs them: the first
-        skill that raised (an evaluate before an update), or None. Without allocating lists.
-
-        Runs every frame for every robot: ``_evaluate`` and ``_update`` written out here (two
-        calls a skill fewer); keep the three in step.
-        """
+        """``evaluate_skills`` then ``update_skills``, as the frame loop runs them (every frame,
+        every robot: no lists made unless something raises): the first skill that raised (an
+        evaluate before an update), or None."""
         ran = self.ran
+        failed = self._evaluate(ran)
+        failed_update = self._update(ran)
+        first = failed or failed_update
+        return first[0] if first else None
+
+    def _evaluate(self, skills: list[Skill]) -> list[Skill] | None:
+        """``evaluate`` each skill, keeping its result and frustration; those that raised, or None."""
         failed = None
-        for skill in ran:
+        for skill in skills:
             try:
                 ok = skill.evaluate()
                 if ok is not True and ok is not False:
                     ok = bool(ok)
             except Exception:
                 self._failed(skill, "evaluate")
-                if failed is None:
-                    failed = skill
+                failed = [*(failed or ()), skill]
                 continue
             skill.last_evaluation = ok
             if ok:
                 skill.frustrated_since_s = None
             elif skill.frustrated_since_s is None:
                 skill.frustrated_since_s = skill.frame.time_s
-        for skill in ran:
+        return failed
+
+    def _update(self, skills: list[Skill]) -> list[Skill] | None:
+        """``update`` each skill; those that raised, or None."""
+        failed = None
+        for skill in skills:
             try:
                 skill.update()
             except Exception:
                 self._failed(skill, "update")
-                if failed is None:
-                    failed = skill
+                failed = [*(failed or ()), skill]
         return failed
-
-    def _evaluate(self, skill: Skill) -> bool:
-        """``evaluate`` one skill, keeping its result and frustration; False if it raised."""
-        try:
-            ok = skill.evaluate()
-            if ok is not True and ok is not False:
-                ok = bool(ok)
-        except Exception:
-            self._failed(skill, "evaluate")
-            return False
-        skill.last_evaluation = ok
-        if ok:
-            skill.frustrated_since_s = None
-        elif skill.frustrated_since_s is None:
-            skill.frustrated_since_s = skill.frame.time_s
-        return True
-
-    def _update(self, skill: Skill) -> bool:
-        """``update`` one skill; False if it raised."""
-        try:
-            skill.update()
-        except Exception:
-            self._failed(skill, "update")
-            return False
-        return True
 
     def load_skill_params(self, source: ParamSource, names: Iterable[str] | None = None) -> list[Problem]:
         """``load_values`` on every skill (or the named ones); the problems of those that failed."""

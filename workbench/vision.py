@@ -146,20 +146,11 @@ class VisionModule:
 
     def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
         """Build (and keep as ``current``) the frame for this instant of the true world."""
-        if self._perfect:
-            ours: dict[int, RobotObservation] = {}
-            theirs: dict[int, RobotObservation] = {}
-            for r in robots:
-                team = r.team
-                (ours if team is _OURS else theirs)[r.robot_id] = RobotObservation(
-                    team, r.robot_id, r.x, r.y, r.heading, r.vx, r.vy, r.omega
-                )
-            frame = VisionFrame(
-                frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs
-            )
-        else:
-            frame = self._realistic(frame_number, time_s, ball, robots)
-        self.current = frame
+        if self._perfect:  # the frame loop calls observe_values directly (no states built)
+            keys = [(r.team, r.robot_id) for r in robots]
+            values = [v for r in robots for v in (r.x, r.y, r.heading, r.vx, r.vy, r.omega)]
+            return self.observe_values(frame_number, time_s, ball, keys, values)
+        frame = self.current = self._realistic(frame_number, time_s, ball, robots)
         return frame
 
     @property
