@@ -212,7 +212,9 @@ def cmd_replay(args: argparse.Namespace) -> int:
             server = None
         serve_replay = getattr(server, "serve_replay", None)
         if serve_replay is not None:
-            extra = {"workspace": ws} if accepts_keyword(serve_replay, "workspace") else {}
+            extra: dict[str, Any] = {"workspace": ws} if accepts_keyword(serve_replay, "workspace") else {}
+            if accepts_keyword(serve_replay, "token"):
+                extra["token"] = server_token(args)
             return serve_replay(recording, host=args.host, port=args.port, **extra)
     print(format_recording_summary(recording))
     return 0
@@ -477,7 +479,27 @@ def cmd_serve(args: argparse.Namespace) -> int:
     play = args.play or names[0]
     if play not in names:
         raise UsageError(f"unknown play {play!r}; plays: {', '.join(names)}")
-    return serve(ws, host=args.host, port=args.port, play=play, seed=args.seed, vision=VisionPreset(args.vision))
+    return serve(ws, host=args.host, port=args.port, token=server_token(args), play=play, seed=args.seed,
+                 vision=VisionPreset(args.vision))
+
+
+def server_token(args: argparse.Namespace) -> str | None:
+    """The token a browser server requires: ``--token``, a new one off loopback, none on it or with ``--no-token``."""
+    from workbench.ui.access import is_loopback, new_token
+
+    if args.token is not None and args.no_token:
+        raise UsageError("--token and --no-token exclude each other")
+    if args.token is not None:
+        if not re.fullmatch(r"[A-Za-z0-9_\-]{8,128}", args.token):
+            raise UsageError("--token: 8 to 128 letters, digits, '-' or '_'")
+        return str(args.token)
+    if is_loopback(args.host):
+        return None
+    if args.no_token:
+        print(f"workbench: warning: serving on {args.host} without a token: anyone who can reach this machine "
+              "can change params, write files and run plays", file=sys.stderr)
+        return None
+    return new_token()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -491,10 +513,16 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--workers", type=int, metavar="W", help="local worker processes (default: all cores)")
         p.add_argument("--cluster", metavar="tcp://HOST:PORT", help="run the trials on this Dask scheduler's workers")
 
+    def token_options(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--token", help="require this token on every connection (default: a new one when --host "
+                       "is not loopback, printed in the URL)")
+        p.add_argument("--no-token", action="store_true", help="serve a non-loopback --host without a token (warned)")
+
     p = sub.add_parser("serve", help="start the browser workbench (the default command)")
     common(p)
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: the page writes files)")
     p.add_argument("--port", type=int, default=8080)
+    token_options(p)
     p.add_argument("--play", help="play preselected (default: the first)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
@@ -519,6 +547,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("file", help="a recording written by run --record or the browser")
     p.add_argument("--host", default="127.0.0.1", help="address to bind for the browser view")
     p.add_argument("--port", type=int, default=8080)
+    token_options(p)
     p.add_argument("--summary", action="store_true", help="print the summary, never open the browser view")
     p.set_defaults(func=cmd_replay)
 

@@ -39,6 +39,7 @@ from workbench.play import load_play
 from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
 from workbench.runner import Session
 from workbench.skill import Event, EventKind
+from workbench.ui.access import Access, AccessError, start_viser
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
 from workbench.ui.scene import FieldScene
 from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
@@ -103,10 +104,12 @@ class Workbench:
         *,
         host: str = "127.0.0.1",
         port: int = 8080,
+        token: str | None = None,
         play: str,
         seed: int = 0,
         vision: VisionPreset = VisionPreset.PERFECT,
     ) -> None:
+        """``token``: required on every connection when given (see :mod:`workbench.ui.access`)."""
         self.ws = ws
         self.catalog = ws.skills()
         self.play_name = play
@@ -129,7 +132,8 @@ class Workbench:
         self.frames_per_s = 0.0
         self.recorder = Recorder(max_duration_s=120)  # the live run is always recorded
 
-        self.server = viser.ViserServer(host=host, port=port, label="Skill Workbench", verbose=False)
+        self.access = Access(host, token)
+        self.server = start_viser(self.access, port=port, label="Skill Workbench")
         self.host, self.port = host, self.server.get_port()
         gui = self.server.gui
         gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
@@ -161,8 +165,8 @@ class Workbench:
 
     @property
     def url(self) -> str:
-        host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
-        return f"http://{host}:{self.port}"
+        """The page's address, with the token when one is required."""
+        return self.access.url(self.port)
 
     def start(self) -> Workbench:
         self.watcher.start()
@@ -633,6 +637,7 @@ def serve(
     *,
     host: str = "127.0.0.1",
     port: int = 8080,
+    token: str | None = None,
     play: str,
     seed: int = 0,
     vision: VisionPreset = VisionPreset.PERFECT,
@@ -643,8 +648,8 @@ def serve(
               file=sys.stderr)
         return 2
     try:
-        app = Workbench(ws, host=host, port=port, play=play, seed=seed, vision=vision)
-    except OSError as exc:
+        app = Workbench(ws, host=host, port=port, token=token, play=play, seed=seed, vision=vision)
+    except (OSError, AccessError) as exc:
         print(f"workbench: error: cannot start the server on {host}:{port}: {exc}", file=sys.stderr)
         return 2
     if app.port != port:  # lost a race for the port: still never leave the user guessing
@@ -681,7 +686,7 @@ class ReplayServer:
     """A saved recording in the browser: the field, the skill state and the Timeline tab."""
 
     def __init__(self, recording: Recording, *, host: str = "127.0.0.1", port: int = 8080,
-                 workspace: Workspace | None = None) -> None:
+                 token: str | None = None, workspace: Workspace | None = None) -> None:
         from workbench.system import load_system
 
         if recording.meta is None or not len(recording):
@@ -696,7 +701,8 @@ class ReplayServer:
         self.validations = meta.validations
         self._stop = threading.Event()
         self._wake = threading.Event()
-        self.server = viser.ViserServer(host=host, port=port, label="Skill Workbench replay", verbose=False)
+        self.access = Access(host, token)
+        self.server = start_viser(self.access, port=port, label="Skill Workbench replay")
         self.host, self.port = host, self.server.get_port()
         gui = self.server.gui
         gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
@@ -714,8 +720,8 @@ class ReplayServer:
 
     @property
     def url(self) -> str:
-        host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
-        return f"http://{host}:{self.port}"
+        """The page's address, with the token when one is required."""
+        return self.access.url(self.port)
 
     @staticmethod
     def _header(recording: Recording) -> str:
@@ -773,15 +779,15 @@ class ReplayServer:
 
 
 def serve_replay(recording: Recording, host: str = "127.0.0.1", port: int = 8080,
-                 workspace: Workspace | None = None) -> int:
+                 workspace: Workspace | None = None, token: str | None = None) -> int:
     """Show a saved recording in the browser (the Timeline view) until Ctrl-C; the exit status."""
     if not port_is_free(host, port):
         print(f"workbench: error: cannot listen on {host}:{port}: the port is in use (choose another with --port)",
               file=sys.stderr)
         return 2
     try:
-        app = ReplayServer(recording, host=host, port=port, workspace=workspace)
-    except (OSError, RecordingError, ParamsError) as exc:
+        app = ReplayServer(recording, host=host, port=port, token=token, workspace=workspace)
+    except (OSError, AccessError, RecordingError, ParamsError) as exc:
         print(f"workbench: error: cannot show the recording: {exc}", file=sys.stderr)
         return 2
     app.start()
