@@ -630,3 +630,34 @@ def test_collect_between_frames_takes_the_young_generations() -> None:
         gc.callbacks.remove(seen)
         gc.set_threshold(*before)
         junk.clear()
+
+
+@pytest.mark.parametrize("value", ["../../outside/secret", "/etc/passwd", "go_missing", "go/../go"])
+def test_play_value_from_the_page_must_be_an_offered_play(app: Workbench, ws: Workspace, value: str) -> None:
+    """A Play value that is not one of the offered plays (sent over a real websocket, as any page
+    could) loads nothing: the same play stays, nothing outside the workspace is read or sent."""
+    import msgspec
+    import viser
+    from websockets.sync.client import connect
+
+    outside = ws.root.parent / "outside"
+    outside.mkdir(exist_ok=True)
+    (outside / "secret.yaml").write_text("skill: SECRET-CONTENT\n")
+    before = app.session
+    update = {"type": "GuiUpdateMessage", "uuid": app.controls.play._impl.uuid, "updates": {"value": value}}
+    with connect(f"ws://127.0.0.1:{app.port}", origin=f"http://127.0.0.1:{app.port}",  # type: ignore[arg-type]
+                 subprotocols=[f"viser-v{viser.__version__}"], open_timeout=5) as page:  # type: ignore[list-item]
+        page.recv(timeout=5)  # the scene arrives
+        # viser counts a page as connected from its first camera report, as the browser sends it
+        camera = {"type": "ViewerCameraMessage", "wxyz": [1.0, 0.0, 0.0, 0.0], "position": [0.0, 0.0, 5.0],
+                  "fov": 1.0, "near": 0.01, "far": 100.0, "image_height": 600, "image_width": 800,
+                  "look_at": [0.0, 0.0, 0.0], "up_direction": [0.0, 0.0, 1.0]}
+        page.send(msgspec.msgpack.encode(camera))
+        wait_for(lambda: app.server.get_clients(), "the page counted as connected")
+        page.send(msgspec.msgpack.encode(update))
+        wait_for(lambda: app.notes, "the refusal")
+        wait_for(lambda: app.controls.play.value == "go", "the dropdown back on the running play")
+    assert app.notes == [("Cannot start the play", f"{value!r} is not one of the plays offered")]
+    assert app.session is before and app.play_name == "go"
+    with pytest.raises(FileNotFoundError, match="no play"):
+        ws.play_file(value)

@@ -17,13 +17,17 @@ from workbench.params import ParamsError, Problem
 from workbench.skill import Skill
 from workbench.system import SYSTEM_FILE, SystemParams, load_system
 
-__all__ = ["SkillCatalog", "Workspace", "WorkspaceError"]
+__all__ = ["SkillCatalog", "UnknownPlayError", "Workspace", "WorkspaceError"]
 
 RESERVED_NAMES = {"system"}
 
 
 class WorkspaceError(Exception):
     """The workspace itself cannot be used (missing folders)."""
+
+
+class UnknownPlayError(FileNotFoundError):
+    """A play name that is not one of the workspace's plays (a name from the page or a file, not a path)."""
 
 
 @dataclass(slots=True)
@@ -59,6 +63,14 @@ class Workspace:
         return sorted(p.stem for p in self.plays_dir.glob("*.yaml"))
 
     def play_file(self, name: str) -> Path:
+        """The file of the play ``name``: one of :meth:`play_names`, else :class:`UnknownPlayError`.
+
+        A play is named by its file's stem in ``plays/``; a name is never a path, so nothing
+        read through here lies outside the workspace whatever the name (``../../x`` included).
+        """
+        if not isinstance(name, str) or name not in self.play_names():
+            shown = repr(name)[:80]
+            raise UnknownPlayError(f"no play {shown} in {self.plays_dir}")
         return self.plays_dir / f"{name}.yaml"
 
     def skills(self) -> SkillCatalog:

@@ -166,7 +166,7 @@ class ControlsPanel:
         @self.play.on_update
         def _(event: viser.GuiEvent) -> None:
             if event.client is not None:
-                hooks.command("play", name=self.play.value)
+                hooks.command("play", name=self.play.value, client=event.client)
 
         @self.run_buttons.on_click
         def _(event: viser.GuiEvent) -> None:

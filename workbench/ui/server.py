@@ -524,6 +524,11 @@ class Workbench:
                 self.controls.seed.value = seed
                 self._rebuild(self.play_name, seed)
             elif name == "play":
+                if args["name"] not in self.ws.play_names():  # only the offered plays, never a path
+                    self.notify("Cannot start the play", f"{str(args['name'])[:60]!r} is not one of the plays "
+                                "offered", kind="error", client=args.get("client"))
+                    self.controls.set_plays(self.ws.play_names(), self.play_name)
+                    continue
                 self.running = False
                 if not self._rebuild(args["name"], int(self.controls.seed.value)):
                     self.controls.set_plays(self.ws.play_names(), self.play_name)
