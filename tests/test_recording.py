@@ -23,6 +23,7 @@ from workbench.recording import (
 )
 from workbench.runner import Outcome, Session
 from workbench.vision import VisionPreset
+from workbench.workspace import Workspace
 from workbench.world import Team
 
 PROBE = """
@@ -585,3 +586,60 @@ def test_a_kick_is_marked(repo_workspace) -> None:
     else:
         (team, robot_id), _, _ = session.sim.last_kick
         assert kicks and kicks[-1].label.startswith(f"{team.value} {robot_id} ")
+
+
+_REPO_WS = Workspace(Path(__file__).resolve().parents[1])
+_ROUND_TRIP_FRAMES = 150  # 2.5 s: past the kicks, passes and first contacts of every play
+
+
+@pytest.mark.parametrize("vision", [VisionPreset.PERFECT, VisionPreset.REALISTIC], ids=lambda v: v.value)
+@pytest.mark.parametrize("play_name", _REPO_WS.play_names())
+def test_every_play_records_and_reloads_in_every_vision_preset(play_name: str, vision: VisionPreset,
+                                                               tmp_path: Path) -> None:
+    """A short trial of each shipped play, recorded, saved, read back: every message matches its
+    channel's declared schema (no value of another type slips through) and every frame reads back
+    equal to the one recorded."""
+    from mcap.reader import make_reader
+
+    play = load_play(_REPO_WS.play_file(play_name), skill_names=set(_REPO_WS.skills().classes))
+    session = Session(_REPO_WS, play, seed=3, vision=vision, catalog=_REPO_WS.skills())
+    recorder = Recorder().attach(session)
+    while session.outcome is None and session.frame_number < _ROUND_TRIP_FRAMES:
+        session.step()
+    path = recorder.save(tmp_path / f"{play_name}.mcap")
+    loaded = load_recording(path)
+    assert len(loaded) == len(recorder) == session.frame_number
+    for i in range(len(recorder)):
+        assert loaded.frame(i) == recorder.frame(i), f"frame {i} differs"
+    with path.open("rb") as stream:
+        for schema, channel, message in make_reader(stream).iter_messages():
+            check_schema(json.loads(message.data), json.loads(schema.data), channel.topic)
+
+
+def test_a_realistic_vision_frame_holds_plain_python_values(repo_workspace) -> None:
+    play = load_play(repo_workspace.play_file("simple_screen"), skill_names=set(repo_workspace.skills().classes))
+    session = Session(repo_workspace, play, seed=5, vision=VisionPreset.REALISTIC)
+    for _ in range(30):
+        session.step()
+    frame = session.vision.current
+    for obs in (frame.ball, *frame.ours.values(), *frame.theirs.values()):
+        values = [getattr(obs, k) for k in ("x", "y", "vx", "vy")]
+        assert all(type(v) is float for v in values), values
+        assert type(obs.seen) is bool
+    assert all(type(v.holds) is bool for v in session.validation_status)
+
+
+def test_run_record_with_realistic_vision_writes_every_trial(repo_workspace, tmp_path: Path, capsys) -> None:
+    """The command of issue 19: it crashed with a numpy bool in the validations."""
+    out = tmp_path / "rec"
+    assert cli("run", "simple_screen", "--trials", "3", "--seed", "5", "--vision", "realistic",
+               "--record", str(out), "--workspace", str(repo_workspace.root)) in (0, 1)
+    files = sorted(out.glob("simple_screen-seed*.mcap"))
+    assert len(files) == 3
+    assert all(len(load_recording(f)) > 0 for f in files)
+    capsys.readouterr()
+    only = tmp_path / "failures"
+    assert cli("run", "simple_screen", "--trials", "3", "--seed", "5", "--vision", "realistic",
+               "--record-failures", str(only), "--workspace", str(repo_workspace.root)) in (0, 1)
+    failed = [f.name for f in files if "-failure" in f.name or "-timeout" in f.name]
+    assert failed and sorted(f.name for f in only.glob("*.mcap")) == failed

@@ -616,7 +616,9 @@ def _quantized(f: tuple[Any, ...]) -> tuple[Any, ...]:
         qa(_floats(f[_F_DESTS])),
         skills,
         f[_F_STOPPED],
-        tuple((flat_valid[i], q(flat_valid[i + 1]), flat_valid[i + 2]) for i in range(0, len(flat_valid), 3)),
+        tuple(
+            (bool(flat_valid[i]), q(flat_valid[i + 1]), bool(flat_valid[i + 2])) for i in range(0, len(flat_valid), 3)
+        ),
         debug,
         f[_F_OUTCOME],
         f[_F_REASON],
@@ -1442,7 +1444,11 @@ def save_recording(history: History, path: str | os.PathLike[str]) -> Path:
                 fn = f[_F_FRAME]
                 ns = round(f[_F_TIME] * 1e9)
                 for topic, message in _frame_messages(f, meta):
-                    writer.add_message(channels[topic], ns, dumps(message).encode(), ns, sequence=fn)
+                    try:
+                        data = dumps(message).encode()
+                    except (TypeError, ValueError) as exc:  # a value the topic's schema does not declare
+                        raise RecordingError(target, f"frame {fn}, {topic}: {exc} (a bug: please report it)") from exc
+                    writer.add_message(channels[topic], ns, data, ns, sequence=fn)
                 outcome = (f[_F_OUTCOME], f[_F_REASON])
                 if outcome != last_outcome:
                     last_outcome = outcome

@@ -250,4 +250,5 @@ class Validation:
         return f"{self.mode.value} {self.kind}({shown}){hold}"
 
     def holds(self, session: Session) -> bool:
-        return KINDS[self.kind].check(session, self.args)
+        """Does it hold in ``session``'s current frame? Always a plain ``bool`` (what the frame declares)."""
+        return bool(KINDS[self.kind].check(session, self.args))

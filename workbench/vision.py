@@ -196,8 +196,10 @@ class VisionModule:
             seen_ball, seen_robots = self._pending.popleft()
         # One draw of every random number a frame, in a fixed order: reproducible by seed.
         n = len(seen_robots)
-        noise = rng.normal(size=3 * n + 2)
-        drops = rng.random(n + 1) < cfg.drop_probability
+        # As plain floats and bools (``tolist``): a vision frame holds Python values only, never
+        # numpy scalars (a numpy bool in a skill's result once broke saving a recording).
+        noise = rng.normal(size=3 * n + 2).tolist()
+        drops = (rng.random(n + 1) < cfg.drop_probability).tolist()
         bt = self._ball_track
         if not bt.started:  # an object is always detected in the first frame it is seen
             drops[n] = False
