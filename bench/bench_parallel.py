@@ -19,8 +19,8 @@ from pathlib import Path
 
 import psutil  # comes with dask.distributed
 
-from workbench.batch import Batch, TrialPool
-from workbench.vision import VisionPreset
+from workbench.runtime.vision import VisionPreset
+from workbench.trials.batch import Batch, TrialPool
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

@@ -15,9 +15,9 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from workbench.physics import Simulator
-from workbench.system import SystemParams, load_system
-from workbench.world import RobotCommand, RobotKey, Team
+from workbench.model.system import SystemParams, load_system
+from workbench.model.world import RobotCommand, RobotKey, Team
+from workbench.sim.physics import Simulator
 
 SYSTEM_FILE = Path(__file__).resolve().parents[1] / "params" / "system.yaml"
 

@@ -33,10 +33,10 @@ from pathlib import Path
 
 from bench_sim import play_text  # the same crowd of skill robots as the speed benchmark
 
-from workbench.play import load_play
+from workbench.plays.play import load_play
 from workbench.recording import Recorder, load_recording
-from workbench.runner import Session
-from workbench.vision import VisionPreset
+from workbench.runtime.runner import Session
+from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

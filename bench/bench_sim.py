@@ -27,8 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from workbench.play import load_play
-from workbench.runner import Session
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

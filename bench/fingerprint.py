@@ -22,9 +22,9 @@ from pathlib import Path
 
 from bench_sim import GAME_6V6, play_text
 
-from workbench.play import load_play
-from workbench.runner import Session
-from workbench.vision import VisionPreset
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
+from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

@@ -36,7 +36,7 @@ def main() -> None:
     elapsed = time.perf_counter() - started
     with_skill = {}
     if args.workspace is None:
-        from workbench.play import load_play
+        from workbench.plays.play import load_play
         from workbench.workspace import Workspace
 
         ws = Workspace(Path(__file__).resolve().parents[1])

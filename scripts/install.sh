@@ -15,6 +15,6 @@ else
   [ -x .venv/bin/python ] || python3 -m venv .venv
   .venv/bin/pip install -q -e ".${extras}"
 fi
-# Build the simulator's C hot paths now (workbench/native.c, cached per machine) rather than at
+# Build the simulator's C hot paths now (workbench/sim/native.c, cached per machine) rather than at
 # the first run; without a C compiler the workbench says so and runs its Python versions.
-.venv/bin/python -c "from workbench import native; native.library()"
+.venv/bin/python -c "from workbench.sim import native; native.library()"

@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from workbench.runner import Session
+from workbench.runtime.runner import Session
 
 REPO = Path(__file__).resolve().parents[1]
 

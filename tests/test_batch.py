@@ -13,7 +13,10 @@ from pathlib import Path
 
 import pytest
 
-from workbench.batch import (
+from workbench.plays.play import Play, load_play
+from workbench.runtime.runner import run_trials
+from workbench.runtime.vision import VisionPreset
+from workbench.trials.batch import (
     Batch,
     BatchStopped,
     BatchSummary,
@@ -25,9 +28,6 @@ from workbench.batch import (
     run_batch,
     wilson_interval,
 )
-from workbench.play import Play, load_play
-from workbench.runner import run_trials
-from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]
@@ -200,8 +200,8 @@ def test_cli_run_on_the_cluster_matches_the_local_run(repo_workspace: Workspace,
 
 
 def test_sweep_and_tune_on_the_cluster_match_the_local_pool(repo_workspace: Workspace, cluster) -> None:
-    from workbench.sweep import parse_param_range, run_sweep
-    from workbench.tune import Tuner, parse_tuned_params
+    from workbench.trials.sweep import parse_param_range, run_sweep
+    from workbench.trials.tune import Tuner, parse_tuned_params
 
     play = the_play(repo_workspace, "move_to_ball")
     ranges = [parse_param_range(repo_workspace, "move_to_ball.approach_speed_mps=0.4:1.2:3")]

@@ -9,14 +9,14 @@ import struct
 import pytest
 from helpers import REPO
 
-from workbench import native
-from workbench.motion import time_to_distance, time_to_reach
-from workbench.play import load_play
-from workbench.runner import Session
-from workbench.system import load_system
-from workbench.vision import VisionPreset
+from workbench.model.system import load_system
+from workbench.model.world import RobotState, Team
+from workbench.plays.play import load_play
+from workbench.runtime.motion import time_to_distance, time_to_reach
+from workbench.runtime.runner import Session
+from workbench.runtime.vision import VisionPreset
+from workbench.sim import native
 from workbench.workspace import Workspace
-from workbench.world import RobotState, Team
 
 needs_compiler = pytest.mark.skipif(
     native.library() is None, reason="no compiled code (no C compiler, or WORKBENCH_PURE_PYTHON): Python motion only"

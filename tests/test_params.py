@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from workbench.params import ParamsError, atomic_write_text, load_params_file, param, unit_of
-from workbench.skill_set import ParamSource
+from workbench.config.params import ParamsError, atomic_write_text, load_params_file, param, unit_of
+from workbench.runtime.skill_set import ParamSource
 
 
 class Mode(enum.Enum):

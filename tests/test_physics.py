@@ -11,10 +11,10 @@ from pathlib import Path
 import pymunk
 import pytest
 
-from workbench import native
-from workbench.physics import Simulator, _robot_vertices
-from workbench.system import SystemParams, load_system
-from workbench.world import RobotCommand, RobotKey, RobotState, Team
+from workbench.model.system import SystemParams, load_system
+from workbench.model.world import RobotCommand, RobotKey, RobotState, Team
+from workbench.sim import native
+from workbench.sim.physics import Simulator, _robot_vertices
 
 SYSTEM = load_system(Path(__file__).parents[1] / "params" / "system.yaml")
 RC = SYSTEM.robot
@@ -555,7 +555,7 @@ def test_without_a_working_compiler_the_python_code_runs_and_says_why(tmp_path: 
     import sys
 
     env = {**os.environ, "CC": "/bin/false", "XDG_CACHE_HOME": str(tmp_path)}
-    code = "from workbench import native; print(native.backend())"
+    code = "from workbench.sim import native; print(native.backend())"
     result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "python"
     assert "pure-Python" in result.stderr and "/bin/false failed" in result.stderr

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.params import ParamsError
-from workbench.play import load_play
-from workbench.runner import Outcome, Session, draw_setup
+from workbench.config.params import ParamsError
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session, draw_setup
 
 BASE = """
 skill: still

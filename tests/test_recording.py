@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 
 from workbench.cli import main
-from workbench.play import load_play
+from workbench.model.world import Team
+from workbench.plays.play import load_play
 from workbench.recording import (
     FORMAT_VERSION,
     MarkerKind,
@@ -21,10 +22,9 @@ from workbench.recording import (
     load_recording,
     run_from_here,
 )
-from workbench.runner import Outcome, Session
-from workbench.vision import VisionPreset
+from workbench.runtime.runner import Outcome, Session
+from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
-from workbench.world import Team
 
 PROBE = """
 import enum

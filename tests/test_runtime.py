@@ -6,10 +6,10 @@ import math
 
 import pytest
 
-from workbench.play import load_play
-from workbench.runner import Outcome, Session
-from workbench.skill import EventKind
-from workbench.world import Team
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
+from workbench.runtime.skill import EventKind
 
 COUNTER = """
 from dataclasses import dataclass

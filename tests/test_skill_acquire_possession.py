@@ -6,9 +6,9 @@ import math
 
 from helpers import repo_skill_files
 
-from workbench.play import load_play
-from workbench.runner import Outcome, Session
-from workbench.world import Team
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
 
 SKILLS = ("acquire_possession", "strip_ball", "move_to_ball", "intercept_ball")
 

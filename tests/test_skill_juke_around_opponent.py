@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from helpers import repo_skill_files, step_until
 
-from workbench.play import load_play
-from workbench.runner import Outcome, Session
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
 
 SKILLS = ("juke_around_opponent", "move_to_ball")
 

@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 from helpers import repo_skill_files, step_until
 
-from workbench.play import load_play
-from workbench.runner import Outcome, Session
-from workbench.world import Team
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
 
 REPO = Path(__file__).resolve().parents[1]
 SKILLS = ("pass_to_teammate", "receive_pass", "move_to_ball", "intercept_ball")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from helpers import repo_skill_files, step_until
 
-from workbench.play import load_play
-from workbench.runner import Session
-from workbench.world import Team
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
 
 SKILLS = ("pull_ball_off_corner",)
 

@@ -6,8 +6,8 @@ import math
 
 from helpers import repo_skill_files, step_until
 
-from workbench.play import load_play
-from workbench.runner import Session
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
 
 SKILLS = ("turn_and_kick", "move_to_ball", "intercept_ball")
 

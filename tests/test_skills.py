@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 
-from workbench.params import param_specs, read_yaml_mapping
-from workbench.play import load_play
-from workbench.runner import Session
-from workbench.skill import EventKind
-from workbench.vision import VisionPreset
+from workbench.config.params import param_specs, read_yaml_mapping
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
+from workbench.runtime.skill import EventKind
+from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]
@@ -36,7 +36,7 @@ def test_params_schema_is_documented_and_file_validates(name: str) -> None:
         assert spec.doc, f"{name}.{spec.name} has no doc"
         if spec.type in (int, float):
             assert spec.min is not None and spec.max is not None, f"{name}.{spec.name} has no bounds"
-    from workbench.skill_set import ParamSource
+    from workbench.runtime.skill_set import ParamSource
 
     ParamSource(WORKSPACE.params_dir).load(name, cls.Params)  # raises on any problem
 

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from workbench.batch import TrialPool, check_batch
-from workbench.play import load_play
-from workbench.sweep import SweepError, parse_param_range, rank_key, run_sweep, sweep_report_html
+from workbench.plays.play import load_play
 from workbench.templates import write_new_skill
+from workbench.trials.batch import TrialPool, check_batch
+from workbench.trials.sweep import SweepError, parse_param_range, rank_key, run_sweep, sweep_report_html
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
-from workbench.batch import TrialPool, check_batch, run_batch, summarize
-from workbench.play import Play, load_play
+from workbench.plays.play import Play, load_play
 from workbench.templates import write_new_skill
-from workbench.tune import Candidate, Sampler, TuneError, Tuner, TuneResult, parse_tuned_params, score_of
+from workbench.trials.batch import TrialPool, check_batch, run_batch, summarize
+from workbench.trials.tune import Candidate, Sampler, TuneError, Tuner, TuneResult, parse_tuned_params, score_of
 from workbench.workspace import Workspace
 
 REPO = Path(__file__).resolve().parents[1]

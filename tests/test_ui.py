@@ -15,13 +15,13 @@ import numpy as np
 import pytest
 import viser
 
-from workbench.play import load_play
-from workbench.runner import Session
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Session
 from workbench.ui.panels import skill_state_markdown
 from workbench.ui.scene import FieldScene, digit_segments
 from workbench.ui.server import Workbench, port_is_free, serve
 from workbench.workspace import Workspace
-from workbench.world import Team
 
 BOUND_S = 5.0
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from workbench.vision import VisionModule, VisionPreset
-from workbench.world import BallState, RobotState, Team
+from workbench.model.world import BallState, RobotState, Team
+from workbench.runtime.vision import VisionModule, VisionPreset
 
 DT = 1 / 60
 

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from workbench.watcher import FileChange, Watcher
+from workbench.config.watcher import FileChange, Watcher
 
 BOUND_S = 3.0
 

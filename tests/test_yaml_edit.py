@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from workbench.yaml_edit import YamlEditError, set_value, set_values
+from workbench.config.yaml_edit import YamlEditError, set_value, set_values
 
 TEXT = """\
 # kick: hit the ball.

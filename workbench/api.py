@@ -3,16 +3,16 @@
 from workbench.api import Skill, param, time_to_reach
 """
 
-from workbench.destination import Destination
-from workbench.field import FieldGeometry
-from workbench.geometry import angle_diff, angle_to, distance, point_segment_distance, wrap_angle
-from workbench.motion import time_to_distance, time_to_reach
-from workbench.params import param
-from workbench.skill import DebugDraw, Skill, Strategy, VisionTimer
-from workbench.skill_set import SkillSet
-from workbench.system import BallConstants, RobotConstants, SystemParams
-from workbench.vision import BallObservation, RobotObservation, VisionFrame
-from workbench.world import Team
+from workbench.config.params import param
+from workbench.model.destination import Destination
+from workbench.model.field import FieldGeometry
+from workbench.model.geometry import angle_diff, angle_to, distance, point_segment_distance, wrap_angle
+from workbench.model.system import BallConstants, RobotConstants, SystemParams
+from workbench.model.world import Team
+from workbench.runtime.motion import time_to_distance, time_to_reach
+from workbench.runtime.skill import DebugDraw, Skill, Strategy, VisionTimer
+from workbench.runtime.skill_set import SkillSet
+from workbench.runtime.vision import BallObservation, RobotObservation, VisionFrame
 
 __all__ = [
     "BallConstants",

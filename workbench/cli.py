@@ -14,7 +14,11 @@ from typing import Any, NoReturn
 
 import yaml
 
-from workbench.batch import (
+from workbench.config.params import ParamsError, param_specs
+from workbench.plays.play import Play, load_play
+from workbench.runtime.runner import Outcome, RunSummary, Session
+from workbench.runtime.vision import VisionPreset
+from workbench.trials.batch import (
     Batch,
     BatchError,
     BatchSummary,
@@ -23,10 +27,6 @@ from workbench.batch import (
     check_batch,
     default_workers,
 )
-from workbench.params import ParamsError, param_specs
-from workbench.play import Play, load_play
-from workbench.runner import Outcome, RunSummary, Session
-from workbench.vision import VisionPreset
 from workbench.workspace import Workspace, WorkspaceError
 
 __all__ = ["main"]
@@ -221,7 +221,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from workbench.sweep import (
+    from workbench.trials.sweep import (
         SweepError,
         check_ranges,
         format_sweep,
@@ -275,7 +275,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_tune(args: argparse.Namespace) -> int:
-    from workbench.tune import (
+    from workbench.trials.tune import (
         Candidate,
         Sampler,
         TuneError,

@@ -1,6 +1,6 @@
 """Recording and replay: every frame of a run kept in memory, saved to and loaded from MCAP.
 
-A :class:`Recorder` listens to a :class:`~workbench.runner.Session` (``recorder.attach(session)``)
+A :class:`Recorder` listens to a :class:`~workbench.runtime.runner.Session` (``recorder.attach(session)``)
 and keeps every frame of the current run in a ring buffer (the last ``max_duration_s`` of
 simulated time, 120 s by default): the true world, the vision frame the skills saw, every
 robot's Destination, the live-panel state of the skills shown, validation status, debug
@@ -47,15 +47,15 @@ from operator import attrgetter, itemgetter
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from workbench.destination import Destination
-from workbench.runner import Outcome, Session, TrialResult, ValidationStatus
-from workbench.skill import DebugDraw, Event, EventKind, Skill
-from workbench.vision import BallObservation, RobotObservation, VisionFrame, VisionPreset
-from workbench.world import BallState, RobotKey, RobotState, Team
+from workbench.model.destination import Destination
+from workbench.model.world import BallState, RobotKey, RobotState, Team
+from workbench.runtime.runner import Outcome, Session, TrialResult, ValidationStatus
+from workbench.runtime.skill import DebugDraw, Event, EventKind, Skill
+from workbench.runtime.vision import BallObservation, RobotObservation, VisionFrame, VisionPreset
 
 if TYPE_CHECKING:
-    from workbench.batch import TrialRecord
-    from workbench.play import Play
+    from workbench.plays.play import Play
+    from workbench.trials.batch import TrialRecord
     from workbench.workspace import SkillCatalog, Workspace
 
 __all__ = [
@@ -1720,8 +1720,8 @@ def run_from_here(
 
     RecordingError if the play is gone, cannot start, or no longer has the recorded robots.
     """
-    from workbench.params import ParamsError
-    from workbench.play import load_play
+    from workbench.config.params import ParamsError
+    from workbench.plays.play import load_play
 
     meta = history._meta()
     frame = history.frame(index)
@@ -1769,7 +1769,7 @@ def record_trials(
     The recorder keeps the whole trial (the play's timeout plus a second, at least 120 s).
     Returns each trial's record and the file written (None when not written).
     """
-    from workbench.batch import TrialRecord, params_hash
+    from workbench.trials.batch import TrialRecord, params_hash
 
     out_dir = Path(directory)
     recorder = Recorder(max_duration_s=max(DEFAULT_MAX_DURATION_S, play.timeout_s + 1.0))

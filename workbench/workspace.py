@@ -13,9 +13,9 @@ import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from workbench.params import ParamsError, Problem
-from workbench.skill import Skill
-from workbench.system import SYSTEM_FILE, SystemParams, load_system
+from workbench.config.params import ParamsError, Problem
+from workbench.model.system import SYSTEM_FILE, SystemParams, load_system
+from workbench.runtime.skill import Skill
 
 __all__ = ["SkillCatalog", "UnknownPlayError", "Workspace", "WorkspaceError"]
 
@@ -120,7 +120,7 @@ class Workspace:
 
     def check_params_files(self, catalog: SkillCatalog) -> list[Problem]:
         """Problems with every skill's params file (missing files and bad values)."""
-        from workbench.skill_set import ParamSource
+        from workbench.runtime.skill_set import ParamSource
 
         source = ParamSource(self.params_dir)
         problems: list[Problem] = []

@@ -28,7 +28,7 @@ import numpy as np
 import viser
 import viser.uplot
 
-from workbench.params import (
+from workbench.config.params import (
     ParamsError,
     ParamSpec,
     Problem,
@@ -37,14 +37,14 @@ from workbench.params import (
     param_specs,
     params_to_dict,
 )
+from workbench.config.yaml_edit import YamlEditError, apply_values
+from workbench.model.world import Team
 from workbench.recording import MarkerKind
-from workbench.skill import Event, Skill
+from workbench.runtime.skill import Event, Skill
 from workbench.ui.viser_writes import set_markdown, set_prop
-from workbench.world import Team
-from workbench.yaml_edit import YamlEditError, apply_values
 
 if TYPE_CHECKING:
-    from workbench.runner import Session
+    from workbench.runtime.runner import Session
     from workbench.workspace import SkillCatalog
 
 __all__ = [

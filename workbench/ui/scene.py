@@ -21,12 +21,12 @@ from typing import TYPE_CHECKING, Any, Protocol
 import numpy as np
 import viser
 
-from workbench.system import SystemParams
+from workbench.model.system import SystemParams
+from workbench.model.world import Team
 from workbench.ui.viser_writes import set_position, set_scene_props
-from workbench.world import Team
 
 if TYPE_CHECKING:
-    from workbench.runner import Session
+    from workbench.runtime.runner import Session
 
 __all__ = ["DrawOptions", "FieldScene", "Interaction", "parse_color"]
 

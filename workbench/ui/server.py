@@ -34,20 +34,20 @@ from typing import Any
 
 import viser
 
-from workbench.params import ParamsError
-from workbench.play import load_play
+from workbench.config.params import ParamsError
+from workbench.config.watcher import FileChange, Watcher
+from workbench.model.world import Team
+from workbench.plays.play import load_play
 from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
-from workbench.runner import Session
-from workbench.skill import Event, EventKind
+from workbench.runtime.runner import Session
+from workbench.runtime.skill import Event, EventKind
+from workbench.runtime.vision import VisionPreset
 from workbench.ui.access import Access, AccessError, start_viser
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
 from workbench.ui.scene import FieldScene
 from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
 from workbench.ui.tune_panel import TunePanel
-from workbench.vision import VisionPreset
-from workbench.watcher import FileChange, Watcher
 from workbench.workspace import Workspace
-from workbench.world import Team
 
 __all__ = [
     "ReplayServer",
@@ -692,7 +692,7 @@ class ReplayServer:
 
     def __init__(self, recording: Recording, *, host: str = "127.0.0.1", port: int = 8080,
                  token: str | None = None, workspace: Workspace | None = None) -> None:
-        from workbench.system import load_system
+        from workbench.model.system import load_system
 
         if recording.meta is None or not len(recording):
             raise RecordingError(getattr(recording, "path", "recording"), "it holds no frames")

@@ -1,4 +1,4 @@
-"""The Tune tab: search a play's params with :mod:`workbench.tune` in a background thread.
+"""The Tune tab: search a play's params with :mod:`workbench.trials.tune` in a background thread.
 
 The tune runs on its own thread (with a :class:`TrialPool` of all cores but one); its
 callbacks only write widgets (progress, the score plot, the best so far). ``Apply best``
@@ -17,9 +17,9 @@ from typing import Any
 import numpy as np
 import viser
 
-from workbench.params import ParamsError
+from workbench.config.params import ParamsError
+from workbench.runtime.vision import VisionPreset
 from workbench.ui.panels import problem_line
-from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 
 __all__ = ["TunePanel"]
@@ -37,7 +37,7 @@ class TunePanel:
         vision: Callable[[], VisionPreset],
         notify: Callable[..., None],
     ) -> None:
-        from workbench.tune import Sampler
+        from workbench.trials.tune import Sampler
 
         gui = server.gui
         self.ws = ws
@@ -105,9 +105,9 @@ class TunePanel:
 
     def _run(self, params: str, budget: int, trials: int, sampler: str, play_name: str, vision: VisionPreset,
              client: Any) -> None:
-        from workbench.batch import TrialPool, default_workers
-        from workbench.play import load_play
-        from workbench.tune import Sampler, TuneError, Tuner, parse_tuned_params
+        from workbench.plays.play import load_play
+        from workbench.trials.batch import TrialPool, default_workers
+        from workbench.trials.tune import Sampler, TuneError, Tuner, parse_tuned_params
 
         try:
             tuned = parse_tuned_params(self.ws, [params])
@@ -167,7 +167,7 @@ class TunePanel:
 
     def apply_best(self, client: Any = None) -> list[Any]:
         """Write the best values into the params files (only if they improved); the files written."""
-        from workbench.tune import TuneError, apply_values
+        from workbench.trials.tune import TuneError, apply_values
 
         result = self.result
         if result is None or not result.improved:

@@ -7,11 +7,11 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from workbench.destination import Destination
-from workbench.params import ParamsError, Problem, load_params_file
-from workbench.skill import DebugDraw, Event, EventKind, Skill, Strategy
-from workbench.system import SystemParams
-from workbench.vision import VisionModule
+from workbench.config.params import ParamsError, Problem, load_params_file
+from workbench.model.destination import Destination
+from workbench.model.system import SystemParams
+from workbench.runtime.skill import DebugDraw, Event, EventKind, Skill, Strategy
+from workbench.runtime.vision import VisionModule
 
 __all__ = ["ParamSource", "SkillSet"]
 

@@ -21,19 +21,19 @@ from typing import Any
 
 import numpy as np
 
-from workbench import native
-from workbench.destination import Destination
-from workbench.motion import MotionBatch, MotionController
-from workbench.opponents import Opponent
-from workbench.params import ParamsError, Problem, params_to_dict
-from workbench.physics import Simulator
-from workbench.play import Play, RobotSetup
-from workbench.skill import Event, EventKind, Skill, Strategy
-from workbench.skill_set import ParamSource, SkillSet
-from workbench.validation import Mode
-from workbench.vision import VisionFrame, VisionModule, VisionPreset
+from workbench.config.params import ParamsError, Problem, params_to_dict
+from workbench.model.destination import Destination
+from workbench.model.world import BallState, RobotCommand, RobotKey, RobotState, Team
+from workbench.plays.opponents import Opponent
+from workbench.plays.play import Play, RobotSetup
+from workbench.plays.validation import Mode
+from workbench.runtime.motion import MotionBatch, MotionController
+from workbench.runtime.skill import Event, EventKind, Skill, Strategy
+from workbench.runtime.skill_set import ParamSource, SkillSet
+from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
+from workbench.sim import native
+from workbench.sim.physics import Simulator
 from workbench.workspace import SkillCatalog, Workspace
-from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
 
 __all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from workbench.params import param
+from workbench.config.params import param
 
 __all__ = ["FieldGeometry"]
 

@@ -39,9 +39,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any, Protocol
 
-from workbench.play import Play, load_play
-from workbench.runner import Outcome, RunSummary, Session, TrialResult
-from workbench.vision import VisionPreset
+from workbench.plays.play import Play, load_play
+from workbench.runtime.runner import Outcome, RunSummary, Session, TrialResult
+from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
 __all__ = [
@@ -387,7 +387,7 @@ class Batch:
         vision: VisionPreset = VisionPreset.PERFECT,
         overrides: Overrides | None = None,
     ) -> Batch:
-        """Trial i uses seed ``seed + i``, as in :func:`workbench.runner.run_trials`."""
+        """Trial i uses seed ``seed + i``, as in :func:`workbench.runtime.runner.run_trials`."""
         plain = {k: dict(v) for k, v in (overrides or {}).items()}
         return cls(play, tuple(range(seed, seed + trials)), vision, plain)
 
@@ -459,7 +459,7 @@ class _LocalProcesses:
             ctx = multiprocessing.get_context("fork")
         else:
             ctx = multiprocessing.get_context("forkserver")
-            ctx.set_forkserver_preload(["workbench.batch"])
+            ctx.set_forkserver_preload(["workbench.trials.batch"])
         self.executor = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_ignore_sigint)
 
     def submit(self, batch: Batch, seeds: tuple[int, ...]) -> Any:
@@ -659,7 +659,7 @@ def run_batch(
     cluster: str | Any | None = None,
     on_record: Callable[[TrialRecord], None] | None = None,
 ) -> BatchSummary:
-    """Like :func:`workbench.runner.run_trials`, on a pool; trial i uses seed ``seed + i``.
+    """Like :func:`workbench.runtime.runner.run_trials`, on a pool; trial i uses seed ``seed + i``.
 
     Checks that the play can start first (ParamsError), then opens a pool unless one is given.
     """

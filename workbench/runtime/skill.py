@@ -4,7 +4,7 @@ Write a skill by subclassing :class:`Skill` in ``skills/<name>.py``, declaring i
 dataclass, and filling ``execute`` and whichever hooks it has something to say in. The
 framework owns :meth:`Skill.run`, the flags and the timer.
 
-The life of a skill, frame by frame (see ``workbench.runner.Session.step``)::
+The life of a skill, frame by frame (see ``workbench.runtime.runner.Session.step``)::
 
     vision frame -> play calls run() on the robot's skill (which may run() lower-level skills)
                  -> SkillSet.evaluate_skills() -> SkillSet.update_skills()
@@ -21,13 +21,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar, final
 
-from workbench.destination import Destination
-from workbench.params import ParamsError, Problem
-from workbench.system import SystemParams
-from workbench.vision import RobotObservation, VisionFrame, VisionModule
+from workbench.config.params import ParamsError, Problem
+from workbench.model.destination import Destination
+from workbench.model.system import SystemParams
+from workbench.runtime.vision import RobotObservation, VisionFrame, VisionModule
 
 if TYPE_CHECKING:
-    from workbench.skill_set import ParamSource, SkillSet
+    from workbench.runtime.skill_set import ParamSource, SkillSet
 
 _cos, _sin = math.cos, math.sin
 

@@ -1,7 +1,7 @@
 """Plain state types shared by the simulator, vision and the skill runtime.
 
 The simulator owns the true world; it hands out these snapshots. Skills never see them: they
-see :class:`workbench.vision.VisionFrame`.
+see :class:`workbench.runtime.vision.VisionFrame`.
 """
 
 from __future__ import annotations

@@ -23,7 +23,10 @@ from typing import Any
 
 import yaml
 
-from workbench.batch import (
+from workbench.config.params import ParamSpec, atomic_write_text, param_specs
+from workbench.plays.play import Play
+from workbench.runtime.vision import VisionPreset
+from workbench.trials.batch import (
     Batch,
     BatchSummary,
     TrialPool,
@@ -31,9 +34,6 @@ from workbench.batch import (
     reproduce_command,
     summarize,
 )
-from workbench.params import ParamSpec, atomic_write_text, param_specs
-from workbench.play import Play
-from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 
 __all__ = [

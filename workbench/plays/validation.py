@@ -14,10 +14,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from workbench.world import Team
+from workbench.model.world import Team
 
 if TYPE_CHECKING:
-    from workbench.runner import Session
+    from workbench.runtime.runner import Session
 
 __all__ = ["KINDS", "Mode", "Validation", "ValidationKind"]
 

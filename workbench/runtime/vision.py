@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from workbench.geometry import wrap_angle
-from workbench.world import BallState, RobotState, Team
+from workbench.model.geometry import wrap_angle
+from workbench.model.world import BallState, RobotState, Team
 
 _OURS = Team.OURS  # an Enum member read from its class is a slow lookup (Python 3.11)
 

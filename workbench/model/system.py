@@ -10,8 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from workbench.field import FieldGeometry
-from workbench.params import ParamsError, Problem, build_params, node_mapping, param, read_yaml_mapping
+from workbench.config.params import ParamsError, Problem, build_params, node_mapping, param, read_yaml_mapping
+from workbench.model.field import FieldGeometry
 
 __all__ = ["BallConstants", "LoopConstants", "RobotConstants", "SystemParams", "load_system"]
 

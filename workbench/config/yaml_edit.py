@@ -17,7 +17,7 @@ from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap
 from ruamel.yaml.error import YAMLError
 
-from workbench.params import atomic_write_text
+from workbench.config.params import atomic_write_text
 
 __all__ = ["YamlEditError", "apply_values", "set_value", "set_values"]
 

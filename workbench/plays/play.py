@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from workbench.params import ParamsError, Problem, node_mapping, read_yaml_node
-from workbench.validation import ARG_TYPES, KINDS, Mode, Validation
+from workbench.config.params import ParamsError, Problem, node_mapping, read_yaml_node
+from workbench.plays.validation import ARG_TYPES, KINDS, Mode, Validation
 
 __all__ = ["Behaviour", "Play", "load_play"]
 

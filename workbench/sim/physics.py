@@ -16,7 +16,7 @@ How the pieces are modelled, and why:
   substep's travel (16.7 mm at 180 Hz) into a wall before anything stops it. Robots therefore
   collide with walls and each other through a *hull*, the robot polygon grown by a margin
   larger than a substep's travel, and its contacts are made speculative in a pre-solve
-  callback (see :mod:`workbench.speculative`, compiled C with a Python fallback): a contact
+  callback (see :mod:`workbench.sim.speculative`, compiled C with a Python fallback): a contact
   the robot cannot reach this substep is ignored, and one it can reach lets it close exactly
   the real gap. The ball collides with an exact *skin* instead.
 - Ground friction on the ball is a ``PivotJoint`` to the static body with ``max_bias = 0``
@@ -44,12 +44,12 @@ from typing import Any
 import pymunk
 
 # Private pymunk names: the per-frame loop calls Chipmunk's body functions directly, and hands
-# body pointers to the C code (workbench/native.c).
+# body pointers to the C code (workbench/sim/native.c).
 from pymunk._chipmunk_cffi import ffi, lib
 
-from workbench import native, speculative
-from workbench.system import SystemParams
-from workbench.world import BallState, RobotCommand, RobotKey, RobotState, Team
+from workbench.model.system import SystemParams
+from workbench.model.world import BallState, RobotCommand, RobotKey, RobotState, Team
+from workbench.sim import native, speculative
 
 __all__ = ["Simulator"]
 
@@ -677,7 +677,7 @@ class Simulator:
         """:meth:`step` with every robot's command given as arrays (compiled code only).
 
         ``drive_commands``: the address of an array of forward, left, omega (doubles) for every
-        robot, in the order added (:class:`workbench.motion.MotionBatch` writes it); ``actions``: (robot index,
+        robot, in the order added (:class:`workbench.runtime.motion.MotionBatch` writes it); ``actions``: (robot index,
         dribble, kick speed, chip) of the robots whose dribbler is on or who kick, in that
         order. The same world as :meth:`step` with the same commands, bit for bit.
         """

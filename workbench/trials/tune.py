@@ -46,7 +46,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from workbench.batch import (
+from workbench.config.params import ParamsError, ParamSpec, atomic_write_text, build_params, read_yaml_mapping
+from workbench.plays.play import Play
+from workbench.runtime.vision import VisionPreset
+from workbench.trials.batch import (
     Batch,
     BatchStopped,
     TrialPool,
@@ -56,9 +59,7 @@ from workbench.batch import (
     reproduce_command,
     summarize,
 )
-from workbench.params import ParamsError, ParamSpec, atomic_write_text, build_params, read_yaml_mapping
-from workbench.play import Play
-from workbench.sweep import (
+from workbench.trials.sweep import (
     PALETTE,
     Series,
     SweepError,
@@ -67,7 +68,6 @@ from workbench.sweep import (
     short_names,
     svg_plot,
 )
-from workbench.vision import VisionPreset
 from workbench.workspace import Workspace
 
 __all__ = [
@@ -552,8 +552,8 @@ class Tuner:
 def _set_values_text(text: str, values: Mapping[str, Any], *, file: str) -> str:
     """``text`` with top-level keys set, comments and order kept (the UI's yaml_edit, or ruamel here)."""
     try:
-        from workbench.yaml_edit import YamlEditError
-        from workbench.yaml_edit import apply_values as edit
+        from workbench.config.yaml_edit import YamlEditError
+        from workbench.config.yaml_edit import apply_values as edit
     except ImportError:  # pragma: no cover - yaml_edit is the normal path
         from ruamel.yaml import YAML
         from ruamel.yaml.error import YAMLError

@@ -1,8 +1,8 @@
 """The simulator's hot paths in C: ``native.c``, compiled on first use, with Python beside it.
 
-``native.c`` holds the speculative contact pre-solve (:mod:`workbench.speculative`), the
-once-a-frame reading and driving of every robot (:mod:`workbench.physics`) and every robot's
-motion control (:class:`workbench.motion.MotionBatch`). It is compiled
+``native.c`` holds the speculative contact pre-solve (:mod:`workbench.sim.speculative`), the
+once-a-frame reading and driving of every robot (:mod:`workbench.sim.physics`) and every robot's
+motion control (:class:`workbench.runtime.motion.MotionBatch`). It is compiled
 with the machine's C compiler into a cache folder (``$XDG_CACHE_HOME/skill-workbench``, else
 ``~/.cache/skill-workbench``, else the temp folder), once per source, flags and machine, and
 loaded with ctypes. It needs no Chipmunk header and links against nothing: it calls Chipmunk
@@ -103,7 +103,7 @@ def _compile(source: bytes) -> Path:
 
 def _check(dll: ctypes.CDLL) -> None:
     """Refuse a library whose structs do not match pymunk's or this module's."""
-    from workbench.speculative import Speculation
+    from workbench.sim.speculative import Speculation
 
     dll.speculative_sizes.restype = ctypes.c_int
     dll.speculative_sizes.argtypes = [ctypes.c_int]
@@ -114,7 +114,7 @@ def _check(dll: ctypes.CDLL) -> None:
         raise OSError("the Speculation struct differs between native.c and speculative.py")
     if dll.body_api_size() != ctypes.sizeof(BodyApi):
         raise OSError("the BodyApi struct differs between native.c and native.py")
-    from workbench.motion import MotionLimits
+    from workbench.runtime.motion import MotionLimits
 
     dll.motion_limits_size.restype = ctypes.c_int
     if dll.motion_limits_size() != ctypes.sizeof(MotionLimits):

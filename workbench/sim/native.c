@@ -1,11 +1,11 @@
-/* The simulator's hot paths in C (loaded by workbench/native.py, Python versions beside them).
+/* The simulator's hot paths in C (loaded by workbench/sim/native.py, Python versions beside them).
  *
- * - speculative_pre_solve: the speculative robot contact of workbench/speculative.py. Chipmunk
+ * - speculative_pre_solve: the speculative robot contact of workbench/sim/speculative.py. Chipmunk
  *   calls it for every hull contact in every substep; in Python that cost 10-12 us a call and
  *   dominated crowded scenes.
  * - robots_read / robots_drive: read every robot's state and set every robot's drive, once a
- *   frame (workbench/physics.py: Simulator.robots and Simulator.step).
- * - motion_control: every robot's motion control in one call a frame (workbench/motion.py:
+ *   frame (workbench/sim/physics.py: Simulator.robots and Simulator.step).
+ * - motion_control: every robot's motion control in one call a frame (workbench/runtime/motion.py:
  *   MotionController.control, batched by MotionBatch).
  *
  * Each does the same arithmetic, in the same order, as its Python version, so the two give

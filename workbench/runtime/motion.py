@@ -14,11 +14,11 @@ import struct
 from collections import deque
 from collections.abc import Sequence
 
-from workbench.destination import Destination
-from workbench.geometry import TAU
-from workbench.system import RobotConstants
-from workbench.vision import RobotObservation
-from workbench.world import RobotCommand
+from workbench.model.destination import Destination
+from workbench.model.geometry import TAU
+from workbench.model.system import RobotConstants
+from workbench.model.world import RobotCommand
+from workbench.runtime.vision import RobotObservation
 
 __all__ = ["MotionBatch", "MotionController", "time_to_distance", "time_to_reach"]
 
@@ -156,11 +156,11 @@ class MotionLimits(ctypes.Structure):
 class MotionBatch:
     """Motion control of every robot of a session, once a frame, in one call.
 
-    With the compiled library (``library``: :func:`workbench.native.library`), C runs
+    With the compiled library (``library``: :func:`workbench.sim.native.library`), C runs
     :meth:`MotionController.control` for all robots at once (the same operations in the same
     order: bit-identical commands) and writes their drive commands to ``out`` (forward, left,
     omega per robot, in ``keys`` order; at ``out_address``), which the simulator reads directly
-    (:meth:`workbench.physics.Simulator.step_driven`). Each frame: :meth:`pack` each robot's
+    (:meth:`workbench.sim.physics.Simulator.step_driven`). Each frame: :meth:`pack` each robot's
     observed pose and Destination, then :meth:`run`. Without the library, ``controllers``
     (one :class:`MotionController` a robot) do the work.
     """

@@ -7,7 +7,7 @@ pre-solve (see :func:`_python_pre_solve` for what it does) that makes it specula
 
 That pre-solve runs for every hull contact in every substep: in Python it cost 10-12 us a call
 and dominated crowded scenes (1.2 of 1.7 ms a frame with 12 robots around the ball). The same
-arithmetic is ``speculative_pre_solve`` in ``native.c`` (see :mod:`workbench.native`), handed
+arithmetic is ``speculative_pre_solve`` in ``native.c`` (see :mod:`workbench.sim.native`), handed
 to Chipmunk as the handler's C function, so Python is never entered; the Python version runs
 only where the C one cannot be built.
 """
@@ -23,7 +23,7 @@ import pymunk
 # pymunk's public ContactPointSet setter cannot do (it copies point 0 into every point).
 from pymunk._chipmunk_cffi import ffi, lib
 
-from workbench import native
+from workbench.sim import native
 
 __all__ = ["Speculation", "install"]
 

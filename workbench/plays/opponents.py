@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import math
 
-from workbench.destination import Destination
-from workbench.play import Behaviour, RobotSetup
-from workbench.system import SystemParams
-from workbench.world import BallState, RobotState
+from workbench.model.destination import Destination
+from workbench.model.system import SystemParams
+from workbench.model.world import BallState, RobotState
+from workbench.plays.play import Behaviour, RobotSetup
 
 __all__ = ["Opponent"]
 

@@ -1,0 +1,2 @@
+"""Parameters and their files: the typed params schema and loader, the comment-keeping YAML
+editor, and the file watcher that reports edits."""

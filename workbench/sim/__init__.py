@@ -1,0 +1,1 @@
+"""The simulator: 2D physics with the ball's height beside it, and its compiled hot paths."""
