@@ -290,10 +290,9 @@ class Session:
                 except Exception:
                     self._stop(a.robot_id, a.skill, "execute")
         for robot_id, skill_set in self.skill_sets.items():
-            if skill_set.ran:  # nothing to evaluate or update otherwise
-                failed = skill_set.evaluate_and_update()
-                if failed is not None:
-                    self._stop(robot_id, failed, None)
+            failed = skill_set.evaluate_skills() + skill_set.update_skills()
+            if failed:
+                self._stop(robot_id, failed[0], None)
         if self.motion.native:
             self._drive_natively(frame, time_s)
         else:
@@ -310,8 +309,7 @@ class Session:
             sim.step(commands)
         self._snapshot()
         for skill_set in self.skill_sets.values():
-            if skill_set.ran or skill_set.last_ran:
-                skill_set.reset_skills()
+            skill_set.reset_skills()
         self.frame_number = frame_number + 1
         self._judge()
         for listener in self._frame_listeners:

@@ -73,7 +73,7 @@ class SkillSet:
         self.skills: dict[str, Skill] = {}
         self.ran: list[Skill] = []  # run() appends; reset_skills() moves it to last_ran
         self.last_ran: tuple[str, ...] = ()
-        self._last_ran_skills: list[Skill] | None = None  # the list last_ran was named from
+        self._last_ran_skills: list[Skill] = []  # the skills that ran last frame
         # The ball seen from this robot, (vision frame, ahead, left): Skill.has_ball's, shared
         # by the robot's skills and computed afresh whenever vision has a new frame.
         self.ball_view: tuple[Any, float, float] = (None, 0.0, 0.0)
@@ -99,37 +99,18 @@ class SkillSet:
         return self.ran
 
     def evaluate_skills(self) -> list[Skill]:
-        """Call ``evaluate`` on every skill that ran this frame; keep result and frustration.
+        """Call ``evaluate`` on every skill that ran this frame, in the order they ran; keep
+        each result (``last_evaluation``) and how long it has been frustrated.
 
-        Returns the skills whose evaluate raised (they are reported, and the caller stops them).
+        A skill that did not run this frame has nothing to evaluate. Returns the skills whose
+        ``evaluate`` raised: they are reported here, and the frame loop stops their robot.
         """
-        return self._evaluate(self.ran_this_frame()) or []
-
-    def update_skills(self) -> list[Skill]:
-        """Call ``update`` on every skill that ran this frame; returns those that raised."""
-        return self._update(self.ran_this_frame()) or []
-
-    def evaluate_and_update(self) -> Skill | None:
-        """``evaluate_skills`` then ``update_skills``, as the frame loop runs them (every frame,
-        every robot: no lists made unless something raises): the first skill that raised (an
-        evaluate before an update), or None."""
-        ran = self.ran
-        failed = self._evaluate(ran)
-        failed_update = self._update(ran)
-        first = failed or failed_update
-        return first[0] if first else None
-
-    def _evaluate(self, skills: list[Skill]) -> list[Skill] | None:
-        """``evaluate`` each skill, keeping its result and frustration; those that raised, or None."""
-        failed = None
-        for skill in skills:
+        failed: list[Skill] = []
+        for skill in self.ran:
             try:
-                ok = skill.evaluate()
-                if ok is not True and ok is not False:
-                    ok = bool(ok)
+                ok = bool(skill.evaluate())
             except Exception:
-                self._failed(skill, "evaluate")
-                failed = [*(failed or ()), skill]
+                failed.append(self._failed(skill, "evaluate"))
                 continue
             skill.last_evaluation = ok
             if ok:
@@ -138,15 +119,15 @@ class SkillSet:
                 skill.frustrated_since_s = skill.frame.time_s
         return failed
 
-    def _update(self, skills: list[Skill]) -> list[Skill] | None:
-        """``update`` each skill; those that raised, or None."""
-        failed = None
-        for skill in skills:
+    def update_skills(self) -> list[Skill]:
+        """Call ``update`` on every skill that ran this frame, after ``evaluate_skills``, in
+        the order they ran. Returns the skills whose ``update`` raised (reported here)."""
+        failed: list[Skill] = []
+        for skill in self.ran:
             try:
                 skill.update()
             except Exception:
-                self._failed(skill, "update")
-                failed = [*(failed or ()), skill]
+                failed.append(self._failed(skill, "update"))
         return failed
 
     def load_skill_params(self, source: ParamSource, names: Iterable[str] | None = None) -> list[Problem]:
@@ -159,15 +140,20 @@ class SkillSet:
         return problems
 
     def reset_skills(self) -> None:
-        """Let every skill run again next frame."""
+        """After the frame: ``reset_skill`` on every skill that ran, so each may run again next
+        frame; and ``uninitialize`` every skill that ran last frame but not this one.
+
+        The second part is what a composite skill would otherwise do by hand: a lower-level
+        skill it stopped running starts afresh (``initialize``, its timer reset) the next time
+        it runs. ``last_ran`` names this frame's skills, in the order they ran.
+        """
         ran = self.ran
-        if not ran:
-            self.last_ran, self._last_ran_skills = (), None
-            return
         for skill in ran:
-            skill.has_been_run = False
-        if ran != self._last_ran_skills:  # else the same skills as the frame before: same names
-            self.last_ran = tuple([skill.get_name() for skill in ran])
+            skill.reset_skill()
+        for skill in self._last_ran_skills:
+            if skill not in ran:
+                skill.uninitialize()
+        self.last_ran = tuple(skill.get_name() for skill in ran)
         self._last_ran_skills = ran
         self.ran = []
 
