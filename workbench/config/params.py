@@ -12,7 +12,9 @@ from __future__ import annotations
 import dataclasses
 import enum
 import functools
+import math
 import os
+import stat
 import tempfile
 import typing
 from dataclasses import dataclass, field
@@ -31,10 +33,20 @@ __all__ = [
     "load_params_file",
     "param",
     "param_specs",
+    "read_text_file",
     "read_yaml_mapping",
     "read_yaml_node",
     "unit_of",
 ]
+
+# Bounds on what an input file may be: params and plays are a few kilobytes; a megabyte, or
+# ten thousand values after aliases are expanded, is a mistake or an attack (an alias bomb).
+MAX_FILE_BYTES = 1_000_000
+MAX_YAML_VALUES = 10_000
+# Integers beyond 2^53 are not exact as floats; nothing a skill or a play counts comes close.
+MAX_INT = 2**53
+_TAG = "tag:yaml.org,2002:"
+_PLAIN_TAGS = frozenset(_TAG + t for t in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
 
 # Suffix of a field name -> the unit it means. Longest suffix wins.
 _UNITS = {
@@ -116,13 +128,18 @@ class ParamSpec:
             return value
         if kind is int:
             if isinstance(value, bool) or not isinstance(value, int):
-                raise ValueError(f"got {value!r}, expected {self.expected()}")
+                raise ValueError(f"got {_shown(value)}, expected {self.expected()}")
+            if not -MAX_INT <= value <= MAX_INT:
+                raise ValueError(f"got {_shown(value)}, expected {self.expected()} within ±2^53")
         elif kind is float:
             if isinstance(value, bool) or not isinstance(value, int | float):
-                raise ValueError(f"got {value!r}, expected {self.expected()}")
+                raise ValueError(f"got {_shown(value)}, expected {self.expected()}")
+            if isinstance(value, int) and not -MAX_INT <= value <= MAX_INT:
+                raise ValueError(f"got {_shown(value)}, expected {self.expected()} within ±2^53")
             value = float(value)
-            if value != value:  # NaN passes every bound check below
-                raise ValueError(f"got NaN, expected {self.expected()}")
+            if not math.isfinite(value):  # NaN passes every bound check below; inf is no setting
+                shown = "NaN" if value != value else repr(value)
+                raise ValueError(f"got {shown}, expected a finite number: {self.expected()}")
         elif kind is str:
             if not isinstance(value, str):
                 raise ValueError(f"got {value!r}, expected {self.expected()}")
@@ -184,25 +201,96 @@ def _node_value(node: yaml.Node) -> Any:
     return _LineLoader("").construct_object(node, deep=True)
 
 
+def _shown(value: Any) -> str:
+    """``repr(value)``, cut short: a 400-digit number or a long string reads as its start."""
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def read_text_file(path: Path, *, limit_bytes: int = MAX_FILE_BYTES) -> str:
+    """The UTF-8 text of a regular file of at most ``limit_bytes``; ParamsError (file, line, why)
+    for anything else: missing, a dangling link, a directory, a FIFO or device (never opened,
+    so never waited on), too big, not UTF-8."""
+    name = str(path)
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        why = "dangling symbolic link" if os.path.islink(path) else "file not found"
+        raise ParamsError([Problem(name, why)]) from None
+    except OSError as exc:
+        raise ParamsError([Problem(name, f"cannot read: {exc.strerror}")]) from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a directory" if stat.S_ISDIR(info.st_mode) else "a FIFO" if stat.S_ISFIFO(info.st_mode) else "special"
+        raise ParamsError([Problem(name, f"not a regular file ({kind}), expected a YAML text file")])
+    too_big = f"the file is larger than {limit_bytes} bytes, the limit for a params or play file"
+    if info.st_size > limit_bytes:
+        raise ParamsError([Problem(name, too_big)])
+    try:
+        with open(path, "rb") as stream:
+            data = stream.read(limit_bytes + 1)
+    except OSError as exc:
+        raise ParamsError([Problem(name, f"cannot read: {exc.strerror}")]) from None
+    if len(data) > limit_bytes:  # it grew since the stat
+        raise ParamsError([Problem(name, too_big)])
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ParamsError([Problem(name, f"not UTF-8 text (byte 0x{data[exc.start]:02x}), expected a YAML text "
+                                         "file saved as UTF-8", line=line)]) from None
+    return text.removeprefix("\ufeff")  # a UTF-8 byte-order mark is not content
+
+
 def read_yaml_node(path: Path, *, text: str | None = None) -> yaml.Node | None:
     """The composed root node of a YAML file (None if empty), with line marks.
 
-    Raises ParamsError for a missing or unreadable file and for a syntax error.
+    Only plain YAML: no tags (``!foo``, ``!!python/...``), no merge keys (``<<``), at most
+    :data:`MAX_YAML_VALUES` values with aliases expanded. Raises ParamsError (file, line, what
+    was expected) for a file :func:`read_text_file` refuses, a syntax error, a character YAML
+    does not allow, or any of those.
     """
     name = str(path)
     if text is None:
-        try:
-            text = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise ParamsError([Problem(name, "file not found")]) from None
-        except OSError as exc:
-            raise ParamsError([Problem(name, f"cannot read: {exc.strerror}")]) from None
+        text = read_text_file(path)
     try:
-        return yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark
         line = mark.line + 1 if mark else None
         raise ParamsError([Problem(name, f"YAML syntax error: {exc.problem}", line=line)]) from None
+    except yaml.reader.ReaderError as exc:  # a control character, a lone surrogate...
+        line = text[: exc.position].count("\n") + 1
+        why = f"character {exc.character!r} is not allowed in YAML text"
+        raise ParamsError([Problem(name, why, line=line)]) from None
+    except yaml.YAMLError as exc:
+        raise ParamsError([Problem(name, f"YAML error: {exc}")]) from None
+    if root is not None:
+        _check_plain(root, name)
+    return root
+
+
+def _check_plain(root: yaml.Node, file: str) -> None:
+    """ParamsError unless the tree holds only plain YAML values, at most MAX_YAML_VALUES of them."""
+    budget = MAX_YAML_VALUES
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        budget -= 1
+        line = node.start_mark.line + 1
+        if budget < 0:
+            raise ParamsError([Problem(file, f"more than {MAX_YAML_VALUES} values with aliases expanded "
+                                             "(an alias bomb?), expected a small file", line=line)])
+        if node.tag == _TAG + "merge":
+            raise ParamsError([Problem(file, "merge keys (<<) are not supported: write the keys out", line=line)])
+        if node.tag not in _PLAIN_TAGS:
+            raise ParamsError([Problem(file, f"tag {node.tag!r} is not supported, expected plain YAML values",
+                                       line=line)])
+        if isinstance(node, yaml.MappingNode):
+            for k_node, v_node in node.value:
+                stack.append(v_node)
+                stack.append(k_node)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
 
 
 def read_yaml_mapping(path: Path, *, text: str | None = None) -> dict[str, tuple[Any, yaml.Node]]:
@@ -223,7 +311,12 @@ def node_mapping(node: yaml.Node, *, file: str, key: str | None = None) -> dict[
     out: dict[str, tuple[Any, yaml.Node]] = {}
     problems = []
     for k_node, v_node in node.value:
-        k = _node_value(k_node)
+        if not isinstance(k_node, yaml.ScalarNode) or k_node.tag != _TAG + "str":
+            shown = k_node.value if isinstance(k_node, yaml.ScalarNode) else "a list or mapping"
+            problems.append(Problem(file, f"key {_shown(shown)} is not a name, expected a word as the key",
+                                    key=key, line=k_node.start_mark.line + 1))
+            continue
+        k = k_node.value
         full = f"{key}.{k}" if key else str(k)
         if k in out:
             problems.append(Problem(file, "duplicate key", key=full, line=k_node.start_mark.line + 1))
@@ -289,10 +382,30 @@ def params_to_dict(params: Any) -> dict[str, Any]:
     return out
 
 
+def _umask() -> int:
+    """The process's umask, read without setting it (``os.umask`` would, for every thread)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    return 0o022
+
+
 def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file and a rename: never half-written."""
+    """Write ``text`` to ``path`` through a temporary file and a rename: never half-written.
+
+    The file keeps its permissions (a new one gets the umask's, as ``open`` would give it), and
+    the temporary file is removed whatever goes wrong.
+    """
+    try:
+        mode = stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        mode = 0o666 & ~_umask()
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.chmod(tmp, mode)
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
             fh.flush()

@@ -87,6 +87,21 @@ class Play:
     validations: tuple[Validation, ...]
 
 
+# A skill play tests one skill for seconds; an hour of simulated time is a typo (and, with a
+# validation that never holds, a run that seems to hang).
+MAX_TIMEOUT_S = 3600.0
+
+
+def _finite(value: Any) -> float | None:
+    """``value`` as a finite float, or None (not a number, a bool, NaN, infinite, beyond ±2^53)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    if isinstance(value, int) and not -(2**53) <= value <= 2**53:
+        return None
+    got = float(value)
+    return got if math.isfinite(got) else None
+
+
 class _Reader:
     """Walks YAML nodes, collecting every problem with its key and line."""
 
@@ -114,20 +129,31 @@ class _Reader:
             self.fail(f"{key}.{k}" if key else k, "missing key", node)
         return m
 
+    def unknown_skill(self, name: str, known: set[str] | None) -> str:
+        """What to say of a skill name the workspace's skills do not have: its file may be there
+        and fail to import (a syntax error), which is not the same as no such skill."""
+        if (Path(self.file).parent.parent / "skills" / f"{name}.py").is_file():
+            return f"skills/{name}.py does not load (its error: `workbench check`)"
+        return f"no skill {name!r} in skills/" + (f" (known: {', '.join(sorted(known))})" if known else "")
+
     def number(self, value: Any, node: yaml.Node, key: str, *, lo: float = -math.inf) -> float | None:
-        if isinstance(value, bool) or not isinstance(value, int | float) or not lo <= value < math.inf:
-            self.fail(key, f"got {value!r}, expected a number" + (f" >= {lo}" if lo > -math.inf else ""), node)
+        """A finite number (at least ``lo``), else None and a problem naming ``key`` and its line."""
+        got = _finite(value)
+        if got is None or got < lo:
+            shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
+            self.fail(key, f"got {shown}, expected a number" + (f" >= {lo}" if lo > -math.inf else "") + ", finite",
+                      node)
             return None
-        return float(value)
+        return got
 
     def scalar(self, value: Any, node: yaml.Node, key: str) -> Scalar:
         """A number or a [lo, hi] range."""
         if isinstance(value, list):
-            if len(value) == 2 and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
-                lo, hi = float(value[0]), float(value[1])
-                if lo <= hi:
-                    return Scalar(lo, hi)
-            self.fail(key, f"got {value!r}, expected a number or a range [lo, hi] with lo <= hi", node)
+            ends = [_finite(v) for v in value]
+            if len(ends) == 2 and ends[0] is not None and ends[1] is not None and ends[0] <= ends[1]:
+                return Scalar(ends[0], ends[1])
+            self.fail(key, f"got {value!r}, expected a number or a range [lo, hi] with lo <= hi (finite numbers)",
+                      node)
             return Scalar(0.0, 0.0)
         v = self.number(value, node, key)
         return Scalar(v or 0.0, v or 0.0)
@@ -168,7 +194,7 @@ def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:
     if skill is not None and not isinstance(skill, str):
         r.fail("skill", f"got {skill!r}, expected a skill name", skill_node)
     elif skill_names is not None and skill is not None and skill not in skill_names:
-        r.fail("skill", f"no skill {skill!r} in skills/ (known: {', '.join(sorted(skill_names))})", skill_node)
+        r.fail("skill", r.unknown_skill(skill, skill_names), skill_node)
     division, division_node = get("division")
     if division is not None and division not in ("A", "B"):
         r.fail("division", f"got {division!r}, expected A or B", division_node)
@@ -176,6 +202,9 @@ def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:
     timeout_s = 0.0
     if timeout_node is not None:
         timeout_s = r.number(timeout_value, timeout_node, "timeout_s", lo=0.01) or 0.0
+        if timeout_s > MAX_TIMEOUT_S:
+            r.fail("timeout_s", f"got {timeout_s:g}, expected at most {MAX_TIMEOUT_S:g} s (a skill play is short)",
+                   timeout_node)
 
     ball = _ball(r, *get("ball")) if "ball" in m else None
     ours = _robots(r, *get("ours"), "ours", skill_names) if "ours" in m else ()
@@ -248,7 +277,7 @@ def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set
             if skill is not None and (
                 not isinstance(skill, str) or (skill_names is not None and skill not in skill_names)
             ):
-                r.fail(f"{key}.skill", f"no skill {skill!r} in skills/", skill_node)
+                r.fail(f"{key}.skill", r.unknown_skill(skill, None), skill_node)
             args, args_node = m.get("args", ({}, None))
             if not isinstance(args, dict):
                 r.fail(f"{key}.args", f"got {args!r}, expected a mapping of the skill's arguments", args_node)
@@ -304,7 +333,7 @@ def _params(r: _Reader, value: Any, node: yaml.Node, skill_names: set[str] | Non
     if skill_names is not None:
         for name in value:
             if name not in skill_names:
-                r.fail(f"params.{name}", f"no skill {name!r} in skills/", node)
+                r.fail(f"params.{name}", r.unknown_skill(name, None), node)
     return {str(k): dict(v) for k, v in value.items()}
 
 
