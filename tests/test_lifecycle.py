@@ -35,17 +35,23 @@ class Logged(Skill):
         self.note("update")
 """
 
-PARENT = HOOKS.replace("class Logged", "class Parent") + '''
+PARENT = (
+    HOOKS.replace("class Logged", "class Parent")
+    + """
     def execute(self):
         self.note("execute")
         if self.frame.frame_number < 3:  # runs its child for frames 0-2, then no more
             self.skill_set.get_skill("child").run()
-'''
+"""
+)
 
-CHILD = HOOKS.replace("class Logged", "class Child") + '''
+CHILD = (
+    HOOKS.replace("class Logged", "class Child")
+    + """
     def execute(self):
         self.note("execute")
-'''
+"""
+)
 
 PLAY = """
 skill: parent
@@ -76,18 +82,37 @@ def test_the_hooks_of_a_frame_run_in_the_seeds_order(session: Session) -> None:
 
     def end_of_frame(s: Session) -> None:  # after physics and reset_skills
         skills = skill_set.skills
-        after.append((s.frame_number - 1, {n: k.has_been_run for n, k in skills.items()},
-                      {n: k.initialized for n, k in skills.items()}, skill_set.last_ran))
+        after.append(
+            (
+                s.frame_number - 1,
+                {n: k.has_been_run for n, k in skills.items()},
+                {n: k.initialized for n, k in skills.items()},
+                skill_set.last_ran,
+            )
+        )
 
     session.add_frame_listener(end_of_frame)
     for _ in range(5):
         session.step()
 
-    frame0 = [(0, "parent", "initialize"), (0, "parent", "execute"), (0, "child", "initialize"),
-              (0, "child", "execute"), (0, "parent", "evaluate"), (0, "child", "evaluate"),
-              (0, "parent", "update"), (0, "child", "update")]
-    with_child = [("parent", "execute"), ("child", "execute"), ("parent", "evaluate"), ("child", "evaluate"),
-                  ("parent", "update"), ("child", "update")]
+    frame0 = [
+        (0, "parent", "initialize"),
+        (0, "parent", "execute"),
+        (0, "child", "initialize"),
+        (0, "child", "execute"),
+        (0, "parent", "evaluate"),
+        (0, "child", "evaluate"),
+        (0, "parent", "update"),
+        (0, "child", "update"),
+    ]
+    with_child = [
+        ("parent", "execute"),
+        ("child", "execute"),
+        ("parent", "evaluate"),
+        ("child", "evaluate"),
+        ("parent", "update"),
+        ("child", "update"),
+    ]
     alone = [("parent", "execute"), ("parent", "evaluate"), ("parent", "update")]
     expected = frame0 + [(f, *h) for f in (1, 2) for h in with_child] + [(f, *h) for f in (3, 4) for h in alone]
     assert log == expected

@@ -94,7 +94,7 @@ def test_a_non_numeric_param_is_refused(copied_repo_workspace: Path) -> None:
             "both swept",
         ),
         ((), "give at least one --param"),
-        (("--param", "intercept_ball.lead_time_s=0.1:0.3:3", "--trials", "0"), "--trials must be at least 1"),
+        (("--param", "intercept_ball.lead_time_s=0.1:0.3:3", "--trials", "0"), "--trials: got 0, expected an"),
         (("--param", "intercept_ball.lead_time_s=0.1:0.3:3", "--workers", "0"), "--workers must be at least 1"),
         (("--param", "intercept_ball.lead_time_s=0.1:0.3:3", "--cluster", "tcp://127.0.0.1:1"), "cannot reach"),
     ],

@@ -62,8 +62,8 @@ def outcome(result: TuneResult) -> list[tuple[dict, dict, float]]:
 @pytest.mark.parametrize(
     ("args", "expect"),
     [
-        (("--params", PARAMS, "--budget", "0"), "--budget must be at least 1"),
-        (("--params", PARAMS, "--trials", "0"), "--trials must be at least 1"),
+        (("--params", PARAMS, "--budget", "0"), "--budget: got 0, expected an integer from 1"),
+        (("--params", PARAMS, "--trials", "0"), "--trials: got 0, expected an integer from 1"),
         (("--params", "move_to_ball.nope"), "has no param 'nope'"),
         (("--params", "nosuch.x_m"), "no skill 'nosuch'"),
         (("--params", "move_to_ball.clearance_m,move_to_ball.clearance_m"), "twice"),

@@ -9,6 +9,7 @@ import argparse
 import json
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -61,7 +62,8 @@ def load_named_play(ws: Workspace, name: str) -> Play:
     try:
         return load_play(ws.play_file(name), skill_names=set(catalog.classes))
     except ParamsError as exc:
-        raise UsageError(f"play {name!r} is not usable: {exc}") from None
+        broken = [str(p) for p in catalog.problems if any(Path(p.file).stem in q.message for q in exc.problems)]
+        raise UsageError("\n".join([f"play {name!r} is not usable: {exc}", *broken])) from None
 
 
 def parse_sets(ws: Workspace, items: list[str]) -> dict[str, dict[str, Any]]:
@@ -111,8 +113,6 @@ def cmd_run(args: argparse.Namespace) -> int:
     ws = open_workspace(args.workspace)
     if args.all == bool(args.play):
         raise UsageError("give a PLAY or --all (not both)")
-    if args.trials < 1:
-        raise UsageError(f"--trials must be at least 1, got {args.trials}")
     check_pool_args(args)
     names = ws.play_names() if args.all else [args.play]
     plays = [load_named_play(ws, n) for n in names]
@@ -231,8 +231,6 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     )
 
     ws = open_workspace(args.workspace)
-    if args.trials < 1:
-        raise UsageError(f"--trials must be at least 1, got {args.trials}")
     check_pool_args(args)
     play = load_named_play(ws, args.play)
     base = parse_sets(ws, args.set or [])
@@ -503,7 +501,7 @@ def server_token(args: argparse.Namespace) -> str | None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="workbench", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="workbench", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command")
 
     def common(p: argparse.ArgumentParser) -> None:
@@ -521,10 +519,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("serve", help="start the browser workbench (the default command)")
     common(p)
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: the page writes files)")
-    p.add_argument("--port", type=int, default=8080)
+    p.add_argument("--port", type=PORT, default=8080)
     token_options(p)
     p.add_argument("--play", help="play preselected (default: the first)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=SEED, default=0)
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.set_defaults(func=cmd_serve)
 
@@ -532,8 +530,8 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("play", nargs="?", help="the play to run")
     p.add_argument("--all", action="store_true", help="run every play")
-    p.add_argument("--trials", type=int, default=1)
-    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i")
+    p.add_argument("--trials", type=TRIALS, default=1)
+    p.add_argument("--seed", type=SEED, default=0, help="trial i uses seed SEED + i")
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="override a param (repeatable)")
     p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
@@ -546,7 +544,7 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("file", help="a recording written by run --record or the browser")
     p.add_argument("--host", default="127.0.0.1", help="address to bind for the browser view")
-    p.add_argument("--port", type=int, default=8080)
+    p.add_argument("--port", type=PORT, default=8080)
     token_options(p)
     p.add_argument("--summary", action="store_true", help="print the summary, never open the browser view")
     p.set_defaults(func=cmd_replay)
@@ -555,8 +553,8 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("play", help="the play to run")
     p.add_argument("--param", action="append", metavar="SKILL.PARAM=LO:HI:STEPS", help="a swept param (repeatable)")
-    p.add_argument("--trials", type=int, default=10, help="trials per cell, on the same seeds in every cell")
-    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i")
+    p.add_argument("--trials", type=TRIALS, default=10, help="trials per cell, on the same seeds in every cell")
+    p.add_argument("--seed", type=SEED, default=0, help="trial i uses seed SEED + i")
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="fix a param in every cell")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -568,9 +566,10 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("play", help="the play to run")
     p.add_argument("--params", action="append", metavar="SKILL.PARAM[,SKILL.PARAM...]", help="the params to tune")
-    p.add_argument("--budget", type=int, default=20, help="candidates to score (the study's total, when resumed)")
-    p.add_argument("--trials", type=int, default=10, help="trials per candidate, on the same seeds for every one")
-    p.add_argument("--seed", type=int, default=0, help="trial i uses seed SEED + i; also seeds the sampler")
+    p.add_argument("--budget", type=bounded_int(1, 100_000), default=20,
+                   help="candidates to score (the study's total, when resumed)")
+    p.add_argument("--trials", type=TRIALS, default=10, help="trials per candidate, on the same seeds for every one")
+    p.add_argument("--seed", type=SEED, default=0, help="trial i uses seed SEED + i; also seeds the sampler")
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
     p.add_argument("--set", action="append", metavar="SKILL.PARAM=VALUE", help="fix a param for every candidate")
     p.add_argument("--sampler", choices=["tpe", "cmaes"], default="tpe", help="Optuna sampler (default: tpe)")
@@ -596,6 +595,33 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", help="snake_case name: the file stem everywhere")
     p.set_defaults(func=cmd_new_skill)
     return parser
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with a bad option reported in one line (exit status 2) like every other bad input."""
+
+    def error(self, message: str) -> NoReturn:
+        fail(f"{self.prog}: {message} (see --help)")
+
+
+def bounded_int(lo: int, hi: int) -> Callable[[str], int]:
+    """An argparse type: an integer in [lo, hi], else a message naming the bounds."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"got {text[:40]!r}, expected an integer") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"got {text[:40]}, expected an integer from {lo} to {hi}")
+        return value
+
+    return parse
+
+
+SEED = bounded_int(0, 2**63 - 1)  # numpy's generators take any non-negative seed; 63 bits is plenty
+TRIALS = bounded_int(1, 1_000_000)
+PORT = bounded_int(1, 65535)
 
 
 def fail(message: str) -> NoReturn:

@@ -28,14 +28,14 @@ from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup
 from workbench.plays.validation import Mode
 from workbench.runtime.motion import MotionBatch, MotionController
-from workbench.runtime.skill import Event, EventKind, Skill, Strategy
+from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
 from workbench.sim import native
 from workbench.sim.physics import Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
+__all__ = ["Outcome", "Session", "SkillError", "TrialResult", "run_trials"]
 
 _ALWAYS = Mode.ALWAYS  # an Enum member read from its class is a slow lookup (Python 3.11)
 
@@ -47,12 +47,40 @@ class Outcome(enum.Enum):
 
 
 @dataclass(frozen=True, slots=True)
+class SkillError:
+    """The first skill that raised in a run: which, on which robot, when, and what it raised."""
+
+    skill: str
+    robot_id: int
+    hook: str  # execute, evaluate or update
+    frame: int
+    time_s: float
+    exception: str  # the exception's last traceback line, e.g. "ZeroDivisionError: on purpose"
+    traceback: str
+
+    def line(self) -> str:
+        """One line for a terminal: ``skill.hook() on robot N raised Type: message at T s (frame F)``."""
+        return (f"{self.skill}.{self.hook}() on robot {self.robot_id} raised {self.exception} "
+                f"at {self.time_s:.2f} s (frame {self.frame})")
+
+    def to_json(self) -> dict[str, Any]:
+        return {"skill": self.skill, "robot_id": self.robot_id, "hook": self.hook, "frame": self.frame,
+                "time_s": self.time_s, "exception": self.exception, "traceback": self.traceback}
+
+
+@dataclass(frozen=True, slots=True)
 class TrialResult:
     seed: int
     outcome: Outcome
     time_s: float
     frames: int
     reason: str
+    error: SkillError | None = None  # the first skill error of the run, if any
+
+    def to_json(self) -> dict[str, Any]:
+        """The trial as ``run --json`` prints it."""
+        return {"seed": self.seed, "outcome": self.outcome.value, "time_s": self.time_s, "frames": self.frames,
+                "reason": self.reason, "error": None if self.error is None else self.error.to_json()}
 
 
 @dataclass(slots=True)
@@ -127,6 +155,7 @@ class Session:
             merged.setdefault(skill, {}).update(values)
         self.params = ParamSource(workspace.params_dir, merged)
         self.events: deque[Event] = deque(maxlen=500)
+        self.first_error: SkillError | None = None  # the first skill that raised in this run
         self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
         self._frame_listeners: list[Callable[[Session], None]] = []
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
@@ -139,6 +168,7 @@ class Session:
         """Rebuild the world from the play (same seed unless given). ParamsError if unusable."""
         if seed is not None:
             self.seed = seed
+        self.first_error = None
         system = self.system
         setup = draw_setup(self.play, np.random.default_rng(self.seed))
         self.sim = Simulator(system)
@@ -287,7 +317,7 @@ class Session:
             if not a.stopped:
                 try:
                     a.skill.run()
-                except Exception:
+                except SKILL_FAILURES:
                     self._stop(a.robot_id, a.skill, "execute")
         for robot_id, skill_set in self.skill_sets.items():
             failed = skill_set.evaluate_skills() + skill_set.update_skills()
@@ -353,7 +383,8 @@ class Session:
             self.step()
         if self.outcome is None:
             self.outcome, self.reason = Outcome.TIMEOUT, "stopped before the play ended"
-        return TrialResult(self.seed, self.outcome, round(self.time_s, 6), self.frame_number, self.reason)
+        return TrialResult(self.seed, self.outcome, round(self.time_s, 6), self.frame_number, self.reason,
+                           self.first_error)
 
     # ----- changes between frames ----------------------------------------------------------
 
@@ -463,6 +494,12 @@ class Session:
         return robot_list
 
     def _report(self, event: Event) -> None:
+        if event.kind is EventKind.SKILL_ERROR and self.first_error is None and event.robot_id is not None:
+            trace = event.traceback or ""
+            lines = [line for line in trace.strip().splitlines() if line.strip()]
+            hook = event.message.partition("(")[0].rpartition(".")[2] or "execute"
+            self.first_error = SkillError(event.skill or "?", event.robot_id, hook, self.frame_number,
+                                          round(event.time_s, 6), lines[-1] if lines else "?", trace)
         self.events.append(event)
         for listener in self._listeners:
             listener(event)
@@ -523,7 +560,8 @@ class Session:
                     break
             else:  # every assigned skill was stopped
                 errors = [a.skill.get_name() for a in self.assignments.values()]
-                self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised"
+                first = f": {self.first_error.line()}" if self.first_error is not None else ""
+                self.outcome, self.reason = Outcome.FAILURE, f"skill error: {', '.join(errors)} raised{first}"
                 return
         if t >= self.play.timeout_s - 1e-9:
             pending = [
@@ -561,10 +599,7 @@ class RunSummary:
             "success_rate": self.successes / n if n else 0.0,
             "median_time_s": self.median_time_s(),
             "outcomes": {o.value: sum(r.outcome is o for r in self.results) for o in Outcome},
-            "trials_detail": [
-                {"seed": r.seed, "outcome": r.outcome.value, "time_s": r.time_s, "frames": r.frames, "reason": r.reason}
-                for r in self.results
-            ],
+            "trials_detail": [r.to_json() for r in self.results],
             "params": self.params,
         }
 

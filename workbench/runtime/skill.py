@@ -31,7 +31,12 @@ if TYPE_CHECKING:
 
 _cos, _sin = math.cos, math.sin
 
-__all__ = ["DebugDraw", "Event", "EventKind", "Skill", "Strategy", "VisionTimer"]
+__all__ = ["SKILL_FAILURES", "DebugDraw", "Event", "EventKind", "Skill", "Strategy", "VisionTimer"]
+
+# What a skill's hook may raise and be stopped for (reported, its robot held still, the run
+# going on): any error, and ``sys.exit()``, since a skill must never end the process. Ctrl-C
+# (KeyboardInterrupt) still stops the process.
+SKILL_FAILURES = (Exception, SystemExit)
 
 
 class EventKind(enum.Enum):
@@ -230,7 +235,7 @@ class Skill:
             self.initialized = True
         try:
             self.execute()
-        except Exception:
+        except SKILL_FAILURES:
             if self.last_error is None:  # the innermost skill that raised keeps its own trace
                 self.last_error = traceback.format_exc()
             raise

@@ -10,7 +10,7 @@ from typing import Any
 from workbench.config.params import ParamsError, Problem, load_params_file
 from workbench.model.destination import Destination
 from workbench.model.system import SystemParams
-from workbench.runtime.skill import DebugDraw, Event, EventKind, Skill, Strategy
+from workbench.runtime.skill import SKILL_FAILURES, DebugDraw, Event, EventKind, Skill, Strategy
 from workbench.runtime.vision import VisionModule
 
 __all__ = ["ParamSource", "SkillSet"]
@@ -109,7 +109,7 @@ class SkillSet:
         for skill in self.ran:
             try:
                 ok = bool(skill.evaluate())
-            except Exception:
+            except SKILL_FAILURES:
                 failed.append(self._failed(skill, "evaluate"))
                 continue
             skill.last_evaluation = ok
@@ -126,7 +126,7 @@ class SkillSet:
         for skill in self.ran:
             try:
                 skill.update()
-            except Exception:
+            except SKILL_FAILURES:
                 failed.append(self._failed(skill, "update"))
         return failed
 

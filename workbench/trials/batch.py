@@ -139,11 +139,7 @@ class TrialRecord:
     def to_json(self) -> dict[str, Any]:
         r = self.result
         return {
-            "seed": r.seed,
-            "outcome": r.outcome.value,
-            "time_s": r.time_s,
-            "frames": r.frames,
-            "reason": r.reason,
+            **r.to_json(),
             "params_hash": self.params_hash,
             "params": self.params,
         }

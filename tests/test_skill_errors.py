@@ -1,0 +1,72 @@
+"""A skill that raises is reported in full (issue 17): exception, message, traceback, frame and
+robot, in the run's result, its JSON and its one-line reason; ``sys.exit()`` in a skill is such
+an error too, never the end of the process."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from workbench.cli import main
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
+
+RAISER = """
+import sys
+from workbench.api import Skill
+
+class Raiser(Skill):
+    def execute(self):
+        me = self.me
+        self.command.set_pose(me.x, me.y, 0.0)
+        if self.timer.elapsed_s() > 0.1:
+            {what}
+"""
+
+PLAY = """
+skill: raiser
+timeout_s: 2.0
+ball: {position: [0.0, 0.0]}
+ours:
+  - {id: 3, position: [-2.0, 1.0], heading_deg: 0, skill: raiser}
+validations:
+  - eventually: robot_near_point
+    robot: 3
+    point: [4.0, 2.5]
+    distance_m: 0.01
+"""
+
+
+@pytest.mark.parametrize(("what", "exception"), [
+    ('raise ZeroDivisionError("on purpose")', "ZeroDivisionError: on purpose"),
+    ("sys.exit(3)", "SystemExit: 3"),
+])
+def test_the_first_skill_error_is_in_the_result(workspace_factory, what: str, exception: str) -> None:
+    ws = workspace_factory({"skills/raiser.py": RAISER.format(what=what), "plays/raise.yaml": PLAY})
+    session = Session(ws, load_play(ws.play_file("raise"), skill_names=set(ws.skills().classes)), seed=1)
+    result = session.run_to_end()
+    assert result.outcome is Outcome.FAILURE
+    error = result.error
+    assert error is not None
+    assert (error.skill, error.robot_id, error.hook, error.exception) == ("raiser", 3, "execute", exception)
+    assert error.frame == 7 and error.time_s == round(7 / 60, 6)  # the first frame past 0.1 s
+    assert "raiser.py" in error.traceback and exception.split(":")[0] in error.traceback
+    assert f"raised {exception} at 0.12 s (frame 7)" in result.reason
+    session.reset(2)
+    assert session.first_error is None  # a new trial starts clean
+
+
+def test_run_json_carries_the_error_with_its_traceback(workspace_factory, capsys) -> None:
+    ws = workspace_factory({"skills/raiser.py": RAISER.format(what='raise KeyError("gone")'),
+                            "plays/raise.yaml": PLAY})
+    code = main(["run", "raise", "--json", "--workspace", str(ws.root)])
+    data = json.loads(capsys.readouterr().out)
+    (trial,) = data["trials_detail"]
+    assert code in (0, 1) and trial["outcome"] == "failure"
+    assert trial["error"]["exception"] == "KeyError: 'gone'" and trial["error"]["robot_id"] == 3
+    assert "Traceback" in trial["error"]["traceback"]
+    capsys.readouterr()
+    main(["run", "raise", "--workspace", str(ws.root)])
+    out = capsys.readouterr().out
+    assert "KeyError: 'gone'" in out
