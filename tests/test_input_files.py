@@ -224,3 +224,21 @@ def test_a_bad_option_is_one_line_and_exit_2(argv: list[str], says: str, capsys:
         main(argv)
     err = capsys.readouterr().err
     assert exited.value.code == 2 and says in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.parametrize(("argv", "says"), [
+    (["serve", "--host", "999.1.1.1"], "not an address or a name this machine can resolve"),
+    (["serve", "--host", "10.255.254.253"], "not an address of this machine"),
+    (["sweep", "intercept_ball", "--param", "intercept_ball.lead_time_s=0.1:0.3:2", "--report", "/proc/r.html"],
+     "cannot write in /proc"),
+    (["tune", "intercept_ball", "--params", "intercept_ball.lead_time_s", "--report", "/nonexistent/t.html"],
+     "the folder /nonexistent does not exist"),
+])
+def test_a_bad_host_or_report_path_fails_before_any_work(argv: list[str], says: str,
+                                                         capsys: pytest.CaptureFixture[str]) -> None:
+    from workbench.cli import main
+
+    with pytest.raises(SystemExit) as exited:
+        main(argv)
+    err = capsys.readouterr().err
+    assert exited.value.code == 2 and says in err and len(err.strip().splitlines()) == 1, err

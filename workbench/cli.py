@@ -8,7 +8,9 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import socket
 import sys
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, NoReturn
@@ -87,6 +89,35 @@ def parse_sets(ws: Workspace, items: list[str]) -> dict[str, dict[str, Any]]:
             raise UsageError(f"bad --set {item!r}: {exc}") from None
         out.setdefault(skill, {})[key] = value.value if hasattr(value, "value") else value
     return out
+
+
+def check_writable(path: Path, option: str) -> None:
+    """Fail now, before any work, if ``path`` cannot be written (its folder missing or read-only)."""
+    folder = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise UsageError(f"{option} {path}: is a folder, expected a file name")
+    if not folder.is_dir():
+        raise UsageError(f"{option} {path}: the folder {folder} does not exist")
+    try:  # the way the report will be written (a temporary file beside it), tried now
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=f".{path.name}.", suffix=".probe"):
+            pass
+    except OSError as exc:
+        raise UsageError(f"{option} {path}: cannot write in {folder} ({exc.strerror})") from None
+
+
+def check_host(host: str) -> None:
+    """Fail now on a ``--host`` that is not an address of this machine (not 'port in use' later)."""
+    try:
+        infos = socket.getaddrinfo(host, None, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError):
+        raise UsageError(f"--host {host[:60]!r}: not an address or a name this machine can resolve") from None
+    family, _, _, _, address = infos[0]
+    with socket.socket(family, socket.SOCK_STREAM) as probe:
+        try:
+            probe.bind((address[0], 0))
+        except OSError as exc:
+            raise UsageError(f"--host {host}: cannot listen there ({exc.strerror}): not an address of this "
+                             "machine") from None
 
 
 def check_pool_args(args: argparse.Namespace) -> None:
@@ -213,6 +244,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         serve_replay = getattr(server, "serve_replay", None)
         if serve_replay is not None:
             extra: dict[str, Any] = {"workspace": ws} if accepts_keyword(serve_replay, "workspace") else {}
+            check_host(args.host)
             if accepts_keyword(serve_replay, "token"):
                 extra["token"] = server_token(args)
             return serve_replay(recording, host=args.host, port=args.port, **extra)
@@ -243,6 +275,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     except ParamsError as exc:
         raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
+    if args.report:
+        check_writable(Path(args.report), "--report")
     with open_pool(ws, args, trials=(cells + 1) * args.trials) as pool:
         progress = Progress((cells + 1) * args.trials, f"sweep {play.name}", enabled=False if args.json else None)
         try:
@@ -312,6 +346,7 @@ def cmd_tune(args: argparse.Namespace) -> int:
         raise UsageError(f"play {play.name!r} cannot start: {exc}") from None
     names = {p.key: p.spec.name for p in params}
     report = Path(args.report or f"tune-{play.name}.html")
+    check_writable(report, "--report")
     talk = not args.json
     progress = Progress((args.budget + 1) * args.trials, f"tune {play.name}", enabled=False if args.json else None)
 
@@ -477,6 +512,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     play = args.play or names[0]
     if play not in names:
         raise UsageError(f"unknown play {play!r}; plays: {', '.join(names)}")
+    check_host(args.host)
     return serve(ws, host=args.host, port=args.port, token=server_token(args), play=play, seed=args.seed,
                  vision=VisionPreset(args.vision))
 
