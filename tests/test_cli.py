@@ -73,7 +73,7 @@ def test_run_all_gives_a_list_with_every_play() -> None:
         (("run", "move_to_ball", "--set", "move_to_ball.approach_speed_mps=99"), "out of bounds"),
         (("run", "move_to_ball", "--set", "garbage"), "expected SKILL.PARAM=VALUE"),
         (("run", "move_to_ball", "--workspace", "/nonexistent"), "is not a workspace"),
-        (("run", "move_to_ball", "--trials", "0"), "--trials must be at least 1"),
+        (("run", "move_to_ball", "--trials", "0"), "--trials: got 0, expected an integer from 1"),
     ],
 )
 def test_bad_input_exits_2_with_one_clear_line(args: tuple[str, ...], expect: str) -> None:

@@ -70,3 +70,19 @@ def test_run_json_carries_the_error_with_its_traceback(workspace_factory, capsys
     main(["run", "raise", "--workspace", str(ws.root)])
     out = capsys.readouterr().out
     assert "KeyError: 'gone'" in out
+
+
+def test_a_skill_that_never_returns_is_stopped_and_the_run_goes_on(workspace_factory) -> None:
+    ws = workspace_factory({"skills/raiser.py": RAISER.format(what="while True: pass"), "plays/raise.yaml": PLAY})
+    session = Session(ws, load_play(ws.play_file("raise"), skill_names=set(ws.skills().classes)), seed=1)
+    session.skill_budget.seconds = 0.3  # the default (2 s) made short for the test
+    result = session.run_to_end()  # returns: the stuck skill is stopped, not the process
+    assert result.outcome is Outcome.FAILURE and result.error is not None
+    assert "SkillOverrun: " in result.error.exception and result.error.frame == 7
+    assert "wall-clock budget" in result.reason
+    # The budget is disarmed between frames: a later run of a fine play is not hit by it.
+    session.reset(2)
+    session.skill_budget.seconds = 0.3
+    for _ in range(3):
+        session.step()
+    assert session.first_error is None

@@ -31,6 +31,7 @@ from workbench.runtime.motion import MotionBatch, MotionController
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
+from workbench.runtime.watchdog import Budget
 from workbench.sim import native
 from workbench.sim.physics import Simulator
 from workbench.workspace import SkillCatalog, Workspace
@@ -38,6 +39,9 @@ from workbench.workspace import SkillCatalog, Workspace
 __all__ = ["Outcome", "Session", "SkillError", "TrialResult", "run_trials"]
 
 _ALWAYS = Mode.ALWAYS  # an Enum member read from its class is a slow lookup (Python 3.11)
+
+
+SKILL_BUDGET_S = 2.0
 
 
 class Outcome(enum.Enum):
@@ -156,6 +160,9 @@ class Session:
         self.params = ParamSource(workspace.params_dir, merged)
         self.events: deque[Event] = deque(maxlen=500)
         self.first_error: SkillError | None = None  # the first skill that raised in this run
+        # Wall-clock seconds a frame's skills may take before the one running is stopped (a
+        # frame takes well under a millisecond; a skill past this never returns).
+        self.skill_budget = Budget(SKILL_BUDGET_S)
         self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
         self._frame_listeners: list[Callable[[Session], None]] = []
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
@@ -313,16 +320,21 @@ class Session:
             frame = vision.observe(frame_number, time_s, self.ball, self.robot_list)
         for debug in self._debug_draws:
             debug.clear()
-        for a in self.assignments.values():
-            if not a.stopped:
-                try:
-                    a.skill.run()
-                except SKILL_FAILURES:
-                    self._stop(a.robot_id, a.skill, "execute")
-        for robot_id, skill_set in self.skill_sets.items():
-            failed = skill_set.evaluate_skills() + skill_set.update_skills()
-            if failed:
-                self._stop(robot_id, failed[0], None)
+        budget = self.skill_budget
+        budget.arm()  # a skill that never returns is stopped, not the run (see watchdog.py)
+        try:
+            for a in self.assignments.values():
+                if not a.stopped:
+                    try:
+                        a.skill.run()
+                    except SKILL_FAILURES:
+                        self._stop(a.robot_id, a.skill, "execute")
+            for robot_id, skill_set in self.skill_sets.items():
+                failed = skill_set.evaluate_skills() + skill_set.update_skills()
+                if failed:
+                    self._stop(robot_id, failed[0], None)
+        finally:
+            budget.disarm()
         if self.motion.native:
             self._drive_natively(frame, time_s)
         else:

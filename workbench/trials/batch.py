@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import collections
 import concurrent.futures as cf
+import ctypes
 import hashlib
 import json
 import math
@@ -357,8 +358,13 @@ def _probe() -> str:
 
 
 def _ignore_sigint() -> None:
-    # Ctrl-C is the parent's to handle: it cancels what is queued and reports what finished.
+    """A local worker's start: Ctrl-C is the parent's to handle (it cancels what is queued and
+    reports what finished), and the worker dies with its parent, even a parent killed with -9
+    (Linux's PR_SET_PDEATHSIG; elsewhere the pool's own shutdown is all there is)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        pr_set_pdeathsig = 1
+        ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, signal.SIGKILL)
 
 
 # ----- the parent side ---------------------------------------------------------------------

@@ -1,0 +1,106 @@
+"""A watchdog for skills that never return: a budget of wall-clock time for a frame's skill hooks.
+
+A skill stuck in a loop would hold its thread forever: a headless run hangs (and Ctrl-C cannot
+reach a worker), the live page freezes and ignores Pause. The frame loop arms a :class:`Budget`
+around the skills' part of every frame (``run``, ``evaluate``, ``update``); one daemon thread
+watches every armed budget and, when one runs out, raises :class:`SkillOverrun` inside the
+thread that armed it (CPython's ``PyThreadState_SetAsyncExc``: delivered at the next bytecode,
+so a loop in Python stops; code inside a C call stops when the call returns). The frame loop
+catches it like any error of the skill: the robot is stopped, the error reported, the run goes
+on. Arming and disarming cost two clock reads and a lock a frame; the watcher wakes ten times a
+second.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import functools
+import os
+import threading
+import time
+import weakref
+
+__all__ = ["Budget", "SkillOverrun"]
+
+_POLL_S = 0.1
+
+
+class SkillOverrun(Exception):
+    """A frame's skills ran longer than their wall-clock budget (a skill that never returns?)."""
+
+    def __init__(self, *args: object) -> None:  # raised as a class, by the watcher: no arguments
+        said = args or ("the frame's skills ran past their wall-clock budget: a skill that never returns?",)
+        super().__init__(*said)
+
+
+class Budget:
+    """Wall-clock seconds the skills of one frame may take, on the thread that arms it."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds = seconds
+        self._thread_id = 0
+        self._deadline = 0.0  # 0: not armed
+        self._fired = False
+        self._watched = False
+        self._lock = threading.Lock()
+
+    def arm(self) -> None:
+        """Start the clock for this thread (call before the frame's skill hooks)."""
+        self._thread_id = threading.get_ident()
+        self._fired = False
+        self._deadline = time.monotonic() + self.seconds
+        if not self._watched:
+            _watcher().watch(self)
+            self._watched = True
+
+    def disarm(self) -> None:
+        """Stop the clock (after the hooks); a SkillOverrun fired but not yet delivered is taken back."""
+        with self._lock:
+            self._deadline = 0.0
+            if self._fired:
+                _set_async_exc(self._thread_id, None)
+                self._fired = False
+
+    def _expire(self, now: float) -> None:
+        with self._lock:
+            if self._deadline and now >= self._deadline and not self._fired:
+                self._fired = True
+                self._deadline = 0.0
+                _set_async_exc(self._thread_id, SkillOverrun)
+
+
+def _set_async_exc(thread_id: int, exc: type[BaseException] | None) -> None:
+    ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(thread_id), ctypes.py_object(exc) if exc else None)
+
+
+class _Watcher:
+    """The one daemon thread that expires budgets (those of dropped sessions are forgotten)."""
+
+    def __init__(self) -> None:
+        self._budgets: weakref.WeakSet[Budget] = weakref.WeakSet()
+        self._lock = threading.Lock()
+        threading.Thread(target=self._run, name="workbench-skill-watchdog", daemon=True).start()
+
+    def watch(self, budget: Budget) -> None:
+        with self._lock:
+            self._budgets.add(budget)
+
+    def _run(self) -> None:
+        while True:
+            time.sleep(_POLL_S)
+            now = time.monotonic()
+            with self._lock:
+                budgets = list(self._budgets)
+            for budget in budgets:
+                if budget._deadline:
+                    budget._expire(now)
+            del budgets
+
+
+@functools.cache
+def _watcher() -> _Watcher:
+    return _Watcher()
+
+
+# A forked worker inherits the parent's watcher but not its thread: it starts its own.
+os.register_at_fork(after_in_child=_watcher.cache_clear)
