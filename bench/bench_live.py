@@ -86,11 +86,11 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, max(0, math.ceil(q * len(ordered)) - 1))]
 
 
-def make_workspace(root: Path, *, timeout_s: float = 100000, extra: dict[str, str] | None = None) -> Path:
+def make_workspace(root: Path, *, timeout_s: float = 3600, extra: dict[str, str] | None = None) -> Path:
     """A copy of the repo's skills/, params/, plays/ in ``root``, plus the 12-robot bench play."""
     for sub in ("skills", "params", "plays"):
         shutil.copytree(REPO / sub, root / sub, ignore=shutil.ignore_patterns("__pycache__"))
-    text = play_text(12, 0, "B").replace("timeout_s: 100000", f"timeout_s: {timeout_s:g}")
+    text = play_text(12, 0, "B").replace("timeout_s: 3600", f"timeout_s: {timeout_s:g}")
     (root / "plays" / f"{BENCH_PLAY}.yaml").write_text(text)
     for rel, content in (extra or {}).items():
         (root / rel).write_text(content)

@@ -40,7 +40,7 @@ def play_text(ours: int, theirs: int, division: str) -> str:
     lines = [
         "skill: move_to_ball",
         f"division: {division}",
-        "timeout_s: 100000",
+        "timeout_s: 3600",
         "ball: {position: [0.5, 0.3], speed_mps: 1.5, direction_deg: 160}",
         "ours:",
     ]
@@ -63,7 +63,7 @@ def play_text(ours: int, theirs: int, division: str) -> str:
 
 GAME_6V6 = """
 skill: acquire_possession
-timeout_s: 100000
+timeout_s: 3600
 ball: {position: [0.5, 0.3], speed_mps: 1.5, direction_deg: 160}
 ours:
   - {id: 0, position: [-4.2, 0.0], heading_deg: 0, skill: shot_block}
