@@ -211,12 +211,15 @@ def test_a_play_timeout_of_days_is_refused(tmp_path: Path) -> None:
         load_play(path)
 
 
-@pytest.mark.parametrize(("argv", "says"), [
-    (["run", "move_to_ball", "--seed", "-1"], "--seed: got -1, expected an integer from 0"),
-    (["run", "move_to_ball", "--trials", str(10**12)], "--trials: got 1000000000000, expected an integer from 1"),
-    (["serve", "--port", "99999"], "--port: got 99999, expected an integer from 1 to 65535"),
-    (["run", "move_to_ball", "--bogus"], "unrecognized arguments: --bogus"),
-])
+@pytest.mark.parametrize(
+    ("argv", "says"),
+    [
+        (["run", "move_to_ball", "--seed", "-1"], "--seed: got -1, expected an integer from 0"),
+        (["run", "move_to_ball", "--trials", str(10**12)], "--trials: got 1000000000000, expected an integer from 1"),
+        (["serve", "--port", "99999"], "--port: got 99999, expected an integer from 1 to 65535"),
+        (["run", "move_to_ball", "--bogus"], "unrecognized arguments: --bogus"),
+    ],
+)
 def test_a_bad_option_is_one_line_and_exit_2(argv: list[str], says: str, capsys: pytest.CaptureFixture[str]) -> None:
     from workbench.cli import main
 
@@ -226,19 +229,51 @@ def test_a_bad_option_is_one_line_and_exit_2(argv: list[str], says: str, capsys:
     assert exited.value.code == 2 and says in err and len(err.strip().splitlines()) == 1, err
 
 
-@pytest.mark.parametrize(("argv", "says"), [
-    (["serve", "--host", "999.1.1.1"], "not an address or a name this machine can resolve"),
-    (["serve", "--host", "10.255.254.253"], "not an address of this machine"),
-    (["sweep", "intercept_ball", "--param", "intercept_ball.lead_time_s=0.1:0.3:2", "--report", "/proc/r.html"],
-     "cannot write in /proc"),
-    (["tune", "intercept_ball", "--params", "intercept_ball.lead_time_s", "--report", "/nonexistent/t.html"],
-     "the folder /nonexistent does not exist"),
-])
-def test_a_bad_host_or_report_path_fails_before_any_work(argv: list[str], says: str,
-                                                         capsys: pytest.CaptureFixture[str]) -> None:
+@pytest.mark.parametrize(
+    ("argv", "says"),
+    [
+        (["serve", "--host", "999.1.1.1"], "not an address or a name this machine can resolve"),
+        (["serve", "--host", "10.255.254.253"], "not an address of this machine"),
+        (
+            ["sweep", "intercept_ball", "--param", "intercept_ball.lead_time_s=0.1:0.3:2", "--report", "/proc/r.html"],
+            "cannot write in /proc",
+        ),
+        (
+            ["tune", "intercept_ball", "--params", "intercept_ball.lead_time_s", "--report", "/nonexistent/t.html"],
+            "the folder /nonexistent does not exist",
+        ),
+    ],
+)
+def test_a_bad_host_or_report_path_fails_before_any_work(
+    argv: list[str], says: str, capsys: pytest.CaptureFixture[str]
+) -> None:
     from workbench.cli import main
 
     with pytest.raises(SystemExit) as exited:
         main(argv)
     err = capsys.readouterr().err
     assert exited.value.code == 2 and says in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_play_that_puts_a_robot_outside_the_walls_cannot_start(workspace_factory) -> None:
+    from workbench.runtime.runner import Session
+
+    still = "from workbench.api import Skill\n\nclass Still(Skill):\n    def execute(self):\n        pass\n"
+    far = PLAY.replace("[-1.0, 0.0]", "[[-1.0, 50.0], 0.0]")
+    ws = workspace_factory({"skills/still.py": still, "plays/p.yaml": far, "plays/ok.yaml": PLAY})
+    with pytest.raises(ParamsError) as info:
+        Session(ws, load_play(ws.play_file("p")), seed=1)
+    (problem,) = info.value.problems
+    assert problem.key == "ours[0].position" and "outside the walls of division B" in problem.message
+    Session(ws, load_play(ws.play_file("ok")), seed=1)  # the same play inside the field starts
+
+
+def test_output_to_a_full_device_is_one_line_not_a_traceback() -> None:
+    with open("/dev/full", "w") as full:
+        done = subprocess.run(
+            [sys.executable, "-m", "workbench.cli", "list"], stdout=full, stderr=subprocess.PIPE, text=True, timeout=120
+        )
+    assert (
+        done.returncode == 1
+        and done.stderr.strip() == "workbench: error: cannot write the output: No space left on device"
+    )

@@ -38,10 +38,13 @@ validations:
 """
 
 
-@pytest.mark.parametrize(("what", "exception"), [
-    ('raise ZeroDivisionError("on purpose")', "ZeroDivisionError: on purpose"),
-    ("sys.exit(3)", "SystemExit: 3"),
-])
+@pytest.mark.parametrize(
+    ("what", "exception"),
+    [
+        ('raise ZeroDivisionError("on purpose")', "ZeroDivisionError: on purpose"),
+        ("sys.exit(3)", "SystemExit: 3"),
+    ],
+)
 def test_the_first_skill_error_is_in_the_result(workspace_factory, what: str, exception: str) -> None:
     ws = workspace_factory({"skills/raiser.py": RAISER.format(what=what), "plays/raise.yaml": PLAY})
     session = Session(ws, load_play(ws.play_file("raise"), skill_names=set(ws.skills().classes)), seed=1)
@@ -58,8 +61,7 @@ def test_the_first_skill_error_is_in_the_result(workspace_factory, what: str, ex
 
 
 def test_run_json_carries_the_error_with_its_traceback(workspace_factory, capsys) -> None:
-    ws = workspace_factory({"skills/raiser.py": RAISER.format(what='raise KeyError("gone")'),
-                            "plays/raise.yaml": PLAY})
+    ws = workspace_factory({"skills/raiser.py": RAISER.format(what='raise KeyError("gone")'), "plays/raise.yaml": PLAY})
     code = main(["run", "raise", "--json", "--workspace", str(ws.root)])
     data = json.loads(capsys.readouterr().out)
     (trial,) = data["trials_detail"]
@@ -86,3 +88,26 @@ def test_a_skill_that_never_returns_is_stopped_and_the_run_goes_on(workspace_fac
     for _ in range(3):
         session.step()
     assert session.first_error is None
+
+
+@pytest.mark.parametrize(
+    ("source", "says", "line"),
+    [
+        ("while True:\n    pass\n", "took longer than", (1, 2)),  # the loop's line, where it was stopped
+        ("import sys\nsys.exit(4)\n", "SystemExit: 4", 2),
+        ("x = 1\ndef oops(:\n", "SyntaxError: invalid syntax", 2),
+        ("x = 1\nraise RuntimeError('at import')\n", "RuntimeError: at import", 2),
+    ],
+)
+def test_a_skill_file_that_fails_to_import_is_one_problem_and_does_not_hang(
+    workspace_factory, monkeypatch, source: str, says: str, line: int | tuple[int, ...]
+) -> None:
+    import workbench.workspace as workspace
+
+    monkeypatch.setattr(workspace, "IMPORT_BUDGET_S", 0.5)  # the default (10 s) made short for the test
+    ws = workspace_factory({"skills/bad.py": source, "skills/raiser.py": RAISER.format(what="pass")})
+    catalog = ws.skills()
+    assert "raiser" in catalog.classes and "bad" not in catalog.classes  # the others load
+    (problem,) = [p for p in catalog.problems if p.file.endswith("bad.py")]
+    assert says in problem.message and problem.line in (line if isinstance(line, tuple) else (line,)), problem
+    assert "importlib" not in problem.message

@@ -6,7 +6,9 @@ Exit status: 0 fine, 1 ``check`` found problems, 2 bad usage or bad input (one c
 from __future__ import annotations
 
 import argparse
+import errno
 import json
+import os
 import re
 import socket
 import sys
@@ -672,11 +674,22 @@ def main(argv: list[str] | None = None) -> int:
         argv = ["serve", *argv]
     args = parser.parse_args(argv)
     try:
-        return args.func(args)
+        code = args.func(args)
+        sys.stdout.flush()  # here, where a full disk or a closed pipe can still be reported
+        return code
     except UsageError as exc:
         fail(str(exc))
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `workbench list | head`: the reader has gone; nothing to say
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - so the exit's own flush cannot fail again
+        return 141
+    except OSError as exc:
+        if exc.errno not in (errno.ENOSPC, errno.EIO, errno.EDQUOT):
+            raise
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115
+        print(f"workbench: error: cannot write the output: {exc.strerror}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

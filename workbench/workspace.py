@@ -15,7 +15,8 @@ from pathlib import Path
 
 from workbench.config.params import ParamsError, Problem
 from workbench.model.system import SYSTEM_FILE, SystemParams, load_system
-from workbench.runtime.skill import Skill
+from workbench.runtime.skill import SKILL_FAILURES, Skill
+from workbench.runtime.watchdog import Budget, SkillOverrun
 
 __all__ = ["SkillCatalog", "UnknownPlayError", "Workspace", "WorkspaceError"]
 
@@ -24,6 +25,33 @@ RESERVED_NAMES = {"system"}
 
 class WorkspaceError(Exception):
     """The workspace itself cannot be used (missing folders)."""
+
+
+# Wall-clock seconds a skill file may take to import (a skill file defines classes: milliseconds).
+IMPORT_BUDGET_S = 10.0
+
+
+def _error_line(exc: BaseException, path: Path) -> int | None:
+    """The line of ``path`` where the import failed: a syntax error's, else the deepest frame in the file."""
+    if isinstance(exc, SyntaxError) and exc.filename == str(path):
+        return exc.lineno
+    line = None
+    for frame in traceback.extract_tb(exc.__traceback__):
+        if frame.filename == str(path):
+            line = frame.lineno
+    return line
+
+
+def _import_failure(exc: BaseException) -> str:
+    """What went wrong importing a skill file, without importlib's own frames."""
+    if isinstance(exc, SkillOverrun):
+        return f"importing it took longer than {IMPORT_BUDGET_S:g} s (an endless loop at import time?)"
+    if isinstance(exc, SyntaxError):
+        shown = (exc.text or "").strip()
+        return f"failed to import: {type(exc).__name__}: {exc.msg}" + (f": {shown}" if shown else "")
+    frames = [f for f in traceback.extract_tb(exc.__traceback__) if "importlib" not in f.filename]
+    trace = "".join(traceback.format_list(frames)) + "".join(traceback.format_exception_only(exc))
+    return f"failed to import:\n{trace.rstrip()}"
 
 
 class UnknownPlayError(FileNotFoundError):
@@ -92,17 +120,21 @@ class Workspace:
             # One module per file version: a second Workspace on the same folder must see the same
             # classes (enums in params are resolved in the module, and must be the module's own).
             if module is None or getattr(module, "__workbench_stamp__", None) != stamp:
+                budget = Budget(IMPORT_BUDGET_S)
                 try:
                     spec = importlib.util.spec_from_file_location(module_name, path)
                     assert spec is not None and spec.loader is not None
                     module = importlib.util.module_from_spec(spec)
                     module.__workbench_stamp__ = stamp  # type: ignore[attr-defined]
                     sys.modules[module_name] = module
-                    spec.loader.exec_module(module)
-                except Exception:
+                    budget.arm()  # an endless loop at import time must not hang every command
+                    try:
+                        spec.loader.exec_module(module)
+                    finally:
+                        budget.disarm()
+                except SKILL_FAILURES as exc:
                     sys.modules.pop(module_name, None)
-                    tb = traceback.format_exc(limit=-3)
-                    catalog.problems.append(Problem(str(path), f"failed to import:\n{tb}"))
+                    catalog.problems.append(Problem(str(path), _import_failure(exc), line=_error_line(exc, path)))
                     continue
             found = [
                 obj

@@ -17,6 +17,7 @@ import numpy as np
 import yaml
 
 from workbench.config.params import ParamsError, Problem, node_mapping, read_yaml_node
+from workbench.model.system import SystemParams
 from workbench.plays.validation import ARG_TYPES, KINDS, Mode, Validation
 
 __all__ = ["Behaviour", "Play", "load_play"]
@@ -167,6 +168,24 @@ class _Reader:
         if not ranges and (x.lo != x.hi or y.lo != y.hi):
             self.fail(key, "expected fixed numbers here, not ranges", node)
         return (x, y)
+
+
+def placement_problems(play: Play, system: SystemParams) -> list[Problem]:
+    """Where the play puts the ball or a robot (any value of its ranges) outside the walls of
+    ``system``'s field: a problem per key. The walls depend on the division, so this is checked
+    when a play meets its field, not when it is read."""
+    field = system.field
+    limit_x, limit_y = field.wall_x_m, field.wall_y_m  # centres: a ball set against a wall is fine
+    problems = []
+    places = [("ball.position", play.ball.x, play.ball.y)]
+    for team, robots in (("ours", play.ours), ("theirs", play.theirs)):
+        places += [(f"{team}[{i}].position", r.x, r.y) for i, r in enumerate(robots)]
+    for key, x, y in places:
+        if max(abs(x.lo), abs(x.hi)) > limit_x or max(abs(y.lo), abs(y.hi)) > limit_y:
+            shown = f"x {x.lo:g}..{x.hi:g}, y {y.lo:g}..{y.hi:g}"
+            problems.append(Problem(str(play.file), f"{shown} is outside the walls of division {system.division}: "
+                                    f"expected |x| <= {limit_x:g} and |y| <= {limit_y:g}", key=key))
+    return problems
 
 
 def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:

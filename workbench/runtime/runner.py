@@ -25,7 +25,7 @@ from workbench.config.params import ParamsError, Problem, params_to_dict
 from workbench.model.destination import Destination
 from workbench.model.world import BallState, RobotCommand, RobotKey, RobotState, Team
 from workbench.plays.opponents import Opponent
-from workbench.plays.play import Play, RobotSetup
+from workbench.plays.play import Play, RobotSetup, placement_problems
 from workbench.plays.validation import Mode
 from workbench.runtime.motion import MotionBatch, MotionController
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
@@ -167,6 +167,8 @@ class Session:
         self._frame_listeners: list[Callable[[Session], None]] = []
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
         self.seed = seed
+        if misplaced := placement_problems(play, self.system):
+            raise ParamsError(misplaced)
         self.reset(seed)
 
     # ----- building ------------------------------------------------------------------------
