@@ -277,3 +277,18 @@ def test_output_to_a_full_device_is_one_line_not_a_traceback() -> None:
         done.returncode == 1
         and done.stderr.strip() == "workbench: error: cannot write the output: No space left on device"
     )
+
+
+def test_a_save_removes_the_temporary_files_of_killed_saves(tmp_path: Path) -> None:
+    from workbench.config.params import atomic_write_text
+
+    path = tmp_path / "small.yaml"
+    path.write_text(GOOD)
+    stale, fresh, other = (tmp_path / ".small.yaml.abc123.tmp", tmp_path / ".small.yaml.def456.tmp",
+                           tmp_path / ".other.yaml.abc123.tmp")
+    for f in (stale, fresh, other):
+        f.write_text("half")
+    os.utime(stale, (0, 0))
+    os.utime(other, (0, 0))
+    atomic_write_text(path, GOOD)
+    assert not stale.exists() and fresh.exists() and other.exists()  # only this file's, only old ones

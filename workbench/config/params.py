@@ -9,13 +9,16 @@ no silent defaults.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import enum
 import functools
+import glob
 import math
 import os
 import stat
 import tempfile
+import time
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -393,6 +396,19 @@ def _umask() -> int:
     return 0o022
 
 
+_STALE_S = 60.0
+
+
+def _remove_stale_temporaries(path: Path) -> None:
+    """Remove the temporary files of earlier saves of ``path`` that were killed mid-write (older
+    than a minute: a save in progress takes milliseconds)."""
+    now = time.time()
+    for tmp in path.parent.glob(f".{glob.escape(path.name)}.*.tmp"):
+        with contextlib.suppress(OSError):
+            if now - tmp.stat().st_mtime > _STALE_S:
+                tmp.unlink()
+
+
 def atomic_write_text(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file and a rename: never half-written.
 
@@ -403,6 +419,7 @@ def atomic_write_text(path: Path, text: str) -> None:
         mode = stat.S_IMODE(os.stat(path).st_mode)
     except FileNotFoundError:
         mode = 0o666 & ~_umask()
+    _remove_stale_temporaries(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         os.chmod(tmp, mode)
