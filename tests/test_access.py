@@ -222,3 +222,113 @@ def test_token_options_are_checked(capsys) -> None:
             main(argv)
         assert exited.value.code == 2
         assert said in capsys.readouterr().err
+
+
+CAMERA = {
+    "type": "ViewerCameraMessage",
+    "wxyz": [1.0, 0.0, 0.0, 0.0],
+    "position": [0.0, 0.0, 5.0],
+    "fov": 1.0,
+    "near": 0.01,
+    "far": 100.0,
+    "image_height": 600,
+    "image_width": 800,
+    "look_at": [0.0, 0.0, 0.0],
+    "up_direction": [0.0, 0.0, 1.0],
+}
+
+
+def open_page(port: int):  # noqa: ANN201 - a websockets connection
+    """A page as viser's client is one: connected, scene received, camera reported (viser counts
+    a client from its first camera message)."""
+    import msgspec
+
+    ws = connect(
+        f"ws://127.0.0.1:{port}",
+        origin=f"http://127.0.0.1:{port}",  # type: ignore[arg-type]
+        subprotocols=[f"viser-v{viser.__version__}"],
+        open_timeout=5,
+    )  # type: ignore[list-item]
+    ws.recv(timeout=5)
+    ws.send(msgspec.msgpack.encode(CAMERA))
+    return ws
+
+
+def until(pred, what: str, bound_s: float = 5.0) -> None:  # noqa: ANN001
+    import time
+
+    deadline = time.monotonic() + bound_s
+    while not pred():
+        assert time.monotonic() < deadline, f"not within {bound_s} s: {what}"
+        time.sleep(0.01)  # polling interval of a bounded wait
+
+
+@pytest.mark.parametrize("value", [1e20, -1e30, float("inf"), float("nan")])
+def test_a_number_no_page_could_be_sent_is_refused_and_new_pages_still_connect(loopback, value: float) -> None:
+    """A Seed of 1e20 typed in the page used to close every later connection (1011): viser stored
+    the int and could no longer serialize its state for a new page."""
+    import msgspec
+
+    server, port, _ = loopback
+    seed = server.gui.add_number("Seed", initial_value=3, step=1)
+    good = server.gui.add_number("Other", initial_value=1, step=1)
+    page = open_page(port)
+    until(lambda: server.get_clients(), "the page counted as connected")
+    for handle, sent in ((seed, value), (good, 7)):
+        page.send(
+            msgspec.msgpack.encode({"type": "GuiUpdateMessage", "uuid": handle._impl.uuid, "updates": {"value": sent}})
+        )
+    until(lambda: good.value == 7, "the good update applied")  # sent after the bad one: both were handled
+    assert seed.value == 3
+    page.close()
+    assert len(first_message(port, origin=f"http://127.0.0.1:{port}")) > 0  # a new page gets the state
+
+
+def test_an_upload_over_the_limit_is_refused_before_it_is_buffered(loopback) -> None:
+    import msgspec
+
+    from workbench.ui.access import MAX_UPLOAD_BYTES
+
+    server, port, _ = loopback
+    button = server.gui.add_upload_button("Open recording")
+    uploads = server.gui._current_file_upload_states
+    page = open_page(port)
+    until(lambda: server.get_clients(), "the page counted as connected")
+    start = {
+        "type": "FileTransferStartUpload",
+        "source_component_uuid": button._impl.uuid,
+        "transfer_uuid": "big",
+        "filename": "huge.mcap",
+        "mime_type": "application/octet-stream",
+        "part_count": 400,
+        "size_bytes": MAX_UPLOAD_BYTES + 1,
+    }
+    page.send(msgspec.msgpack.encode(start))
+    liar = {**start, "transfer_uuid": "liar", "size_bytes": 10, "part_count": 2}
+    page.send(msgspec.msgpack.encode(liar))
+    until(lambda: "liar" in uploads, "the small upload started")
+    part = {
+        "type": "FileTransferPart",
+        "source_component_uuid": button._impl.uuid,
+        "transfer_uuid": "liar",
+        "part_index": 0,
+        "content": b"x" * 1_000_000,
+    }  # more than it announced
+    page.send(msgspec.msgpack.encode(part))
+    page.send(msgspec.msgpack.encode({**part, "transfer_uuid": "big"}))
+    fine = server.gui.add_number("Probe", initial_value=0, step=1)
+    page.send(msgspec.msgpack.encode({"type": "GuiUpdateMessage", "uuid": fine._impl.uuid, "updates": {"value": 1}}))
+    until(lambda: fine.value == 1, "the messages after the parts handled")
+    assert "big" not in uploads and uploads["liar"]["transferred_bytes"] == 0
+    page.close()
+
+
+def test_contract_viser_dispatches_inbound_messages_through_its_handler_table(loopback) -> None:
+    """The inbound filter wraps viser's handlers in ``_incoming_handlers``: it must hold them."""
+    from viser import _messages
+
+    server, _, _ = loopback
+    handlers = server._websock_server._incoming_handlers
+    for kind in (_messages.GuiUpdateMessage, _messages.FileTransferStartUpload, _messages.FileTransferPart):
+        assert handlers.get(kind), kind
+        assert all(h.__qualname__.startswith("_guarded.") for h in handlers[kind])

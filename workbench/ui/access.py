@@ -27,7 +27,9 @@ rather than serve unchecked (and ``tests/test_access.py`` fails on the upgrade).
 from __future__ import annotations
 
 import hmac
+import inspect
 import ipaddress
+import math
 import secrets
 import sys
 import threading
@@ -40,9 +42,10 @@ from urllib.parse import parse_qs, urlsplit
 
 import viser
 import websockets.asyncio.server as ws_server
+from viser import _messages
 from websockets.http11 import Request, Response
 
-__all__ = ["Access", "AccessError", "is_loopback", "new_token", "start_viser"]
+__all__ = ["MAX_UPLOAD_BYTES", "Access", "AccessError", "InboundFilter", "is_loopback", "new_token", "start_viser"]
 
 _LOOPBACK_NAMES = ("127.0.0.1", "localhost", "[::1]")
 _WILDCARD_HOSTS = ("0.0.0.0", "::", "")
@@ -144,11 +147,103 @@ class Access:
         self.log(f"workbench: refused a connection: {reason} (further ones like it are not logged)")
 
 
+# A recording of the live history (two minutes, 12 robots) is about 11 MB: a hundred is generous.
+MAX_UPLOAD_BYTES = 100_000_000
+# Beyond int64 a value no longer serializes for the next page that connects (viser's msgpack):
+# one such number, typed in a field, used to close every later connection.
+_MAX_NUMBER = 2.0**63
+
+
+class InboundFilter:
+    """What a page may send, checked before viser handles it (wrapping viser's own handlers).
+
+    - A GUI update carrying a number that is not finite or beyond int64 is dropped: viser would
+      store it, send it to every other page, and fail to send its state to any new one.
+    - An upload larger than :data:`MAX_UPLOAD_BYTES` (as declared, or as its parts add up) is
+      refused, with a notification to the page, instead of being buffered in memory.
+    """
+
+    def __init__(self, server: viser.ViserServer, *, max_upload_bytes: int = MAX_UPLOAD_BYTES) -> None:
+        self.server = server
+        self.max_upload_bytes = max_upload_bytes
+        self._uploads: dict[str, tuple[int, int]] = {}  # transfer -> (declared bytes, received bytes)
+        self._lock = threading.Lock()
+        handlers = server._websock_server._incoming_handlers  # viser's dispatch table (test_access checks)
+        for kind, check in (
+            (_messages.GuiUpdateMessage, self._update_ok),
+            (_messages.FileTransferStartUpload, self._upload_start_ok),
+            (_messages.FileTransferPart, self._upload_part_ok),
+        ):
+            if kind not in handlers:
+                raise AccessError(
+                    f"viser {viser.__version__} has no handler for {kind.__name__}: the inbound "
+                    "filter cannot be installed"
+                )
+            handlers[kind] = [_guarded(handler, check) for handler in handlers[kind]]
+
+    def _update_ok(self, client_id: int, message: Any) -> bool:
+        for value in message.updates.values():
+            number = isinstance(value, int | float) and not isinstance(value, bool)
+            if number and (not math.isfinite(value) or abs(value) >= _MAX_NUMBER):
+                self._tell(client_id, "Value refused", f"{value!r} is not a number the workbench can hold")
+                return False
+        return True
+
+    def _upload_start_ok(self, client_id: int, message: Any) -> bool:
+        if 0 <= message.size_bytes <= self.max_upload_bytes and message.part_count >= 0:
+            with self._lock:
+                self._uploads[message.transfer_uuid] = (int(message.size_bytes), 0)
+            return True
+        self._tell(
+            client_id,
+            "Upload refused",
+            f"{message.filename[:60]!r} is {message.size_bytes / 1e6:.0f} MB; the limit is "
+            f"{self.max_upload_bytes / 1e6:.0f} MB",
+        )
+        return False
+
+    def _upload_part_ok(self, client_id: int, message: Any) -> bool:
+        with self._lock:
+            declared, received = self._uploads.get(message.transfer_uuid, (0, 0))
+            received += len(message.content)
+            if received > declared:  # more than announced (or an unknown transfer): not buffered
+                self._uploads.pop(message.transfer_uuid, None)
+                return False
+            if received == declared:
+                self._uploads.pop(message.transfer_uuid, None)
+            else:
+                self._uploads[message.transfer_uuid] = (declared, received)
+        return True
+
+    def _tell(self, client_id: int, title: str, body: str) -> None:
+        client = self.server.get_clients().get(client_id)
+        if client is not None:
+            client.add_notification(title, body, auto_close_seconds=10.0, color="red")
+
+
+def _guarded(handler: Callable[..., Any], ok: Callable[[int, Any], bool]) -> Callable[..., Any]:
+    """``handler``, called only for messages ``ok`` accepts (async if ``handler`` is: viser awaits those)."""
+    if inspect.iscoroutinefunction(handler):
+
+        async def checked_async(client_id: int, message: Any) -> None:
+            if ok(client_id, message):
+                await handler(client_id, message)
+
+        return checked_async
+
+    def checked(client_id: int, message: Any) -> None:
+        if ok(client_id, message):
+            handler(client_id, message)
+
+    return checked
+
+
 _START_LOCK = threading.Lock()
 
 
 def start_viser(access: Access, *, port: int, label: str) -> viser.ViserServer:
-    """A started viser server on ``access.host:port`` whose every request goes through ``access``.
+    """A started viser server on ``access.host:port`` whose every request goes through ``access``,
+    and whose every inbound GUI update and upload goes through an :class:`InboundFilter`.
 
     Raises :class:`AccessError` (after stopping the server) if viser did not start its
     websocket server through ``websockets.asyncio.server.serve``, where the check is put.
@@ -167,6 +262,12 @@ def start_viser(access: Access, *, port: int, label: str) -> viser.ViserServer:
             server = viser.ViserServer(host=access.host, port=port, label=label, verbose=False)
         finally:
             ws_server.serve = original  # type: ignore[misc]
+    if installed:
+        try:
+            InboundFilter(server)
+        except AccessError:
+            server.stop()
+            raise
     if not installed:
         server.stop()
         raise AccessError(
