@@ -28,7 +28,6 @@ from workbench.plays.play import Play
 from workbench.runtime.vision import VisionPreset
 from workbench.trials.batch import (
     Batch,
-    BatchSummary,
     TrialPool,
     TrialRecord,
     reproduce_command,
@@ -574,8 +573,3 @@ def sweep_report_html(result: SweepResult) -> str:
 
 def write_sweep_report(result: SweepResult, path: Path) -> None:
     atomic_write_text(path, sweep_report_html(result))
-
-
-def summary_of(result: SweepResult, cell: Cell) -> BatchSummary:
-    """A cell as a BatchSummary (what ``workbench run`` with its --set would print)."""
-    return BatchSummary.of(result.play, result.seed, result.vision, cell.records)

@@ -115,10 +115,6 @@ class DrawOptions:
 # ----- geometry helpers ------------------------------------------------------------------
 
 
-def _yaw(heading: float) -> tuple[float, float, float, float]:
-    return (math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2))
-
-
 def _yaws(headings: np.ndarray) -> np.ndarray:
     out = np.zeros((len(headings), 4), dtype=np.float32)
     out[:, 0] = np.cos(headings / 2)
