@@ -1,14 +1,12 @@
-"""Saving a value into a params file keeps the humans' comments, key order and layout."""
+"""Setting values in a params text keeps the humans' comments, key order and layout."""
 
 from __future__ import annotations
 
 import enum
-import os
-from pathlib import Path
 
 import pytest
 
-from workbench.config.yaml_edit import YamlEditError, set_value, set_values
+from workbench.config.yaml_edit import YamlEditError, apply_values
 
 TEXT = """\
 # kick: hit the ball.
@@ -26,16 +24,8 @@ class Mode(enum.Enum):
     CHIP = "chip"
 
 
-@pytest.fixture
-def path(tmp_path: Path) -> Path:
-    p = tmp_path / "kick.yaml"
-    p.write_text(TEXT)
-    return p
-
-
-def test_one_value_changes_nothing_else_does(path: Path) -> None:
-    set_value(path, "speed_mps", 4.5)
-    old, new = TEXT.splitlines(), path.read_text().splitlines()
+def test_one_value_changes_nothing_else_does() -> None:
+    old, new = TEXT.splitlines(), apply_values(TEXT, {"speed_mps": 4.5}).splitlines()
     assert len(old) == len(new)
     changed = [(a, b) for a, b in zip(old, new, strict=True) if a != b]
     assert changed == [
@@ -46,9 +36,8 @@ def test_one_value_changes_nothing_else_does(path: Path) -> None:
     ]
 
 
-def test_types_and_float_noise(path: Path) -> None:
-    text = set_values(path, {"speed_mps": 0.1 + 0.2, "aim_tolerance_deg": 7, "chip": True, "mode": Mode.CHIP})
-    assert text == path.read_text()
+def test_types_and_float_noise() -> None:
+    text = apply_values(TEXT, {"speed_mps": 0.1 + 0.2, "aim_tolerance_deg": 7, "chip": True, "mode": Mode.CHIP})
     assert "speed_mps: 0.3 " in text
     assert "aim_tolerance_deg: 7 " in text
     assert "chip: true " in text
@@ -56,22 +45,18 @@ def test_types_and_float_noise(path: Path) -> None:
     assert "# chip instead of a flat kick" in text
 
 
-def test_missing_key_is_added_at_the_end(path: Path) -> None:
-    set_value(path, "new_key_m", 0.5)
-    lines = path.read_text().splitlines()
+def test_missing_key_is_added_at_the_end() -> None:
+    lines = apply_values(TEXT, {"new_key_m": 0.5}).splitlines()
     assert lines[-1] == "new_key_m: 0.5"
     assert lines[0] == "# kick: hit the ball."
 
 
-def test_atomic_no_temp_left_and_inode_replaced(path: Path) -> None:
-    before = os.stat(path).st_ino
-    set_value(path, "speed_mps", 1.0)
-    assert os.stat(path).st_ino != before  # a rename, not an in-place write
-    assert sorted(p.name for p in path.parent.iterdir()) == ["kick.yaml"]
+def test_empty_text_becomes_a_mapping() -> None:
+    assert apply_values("", {"speed_mps": 1.0, "chip": False}) == "speed_mps: 1.0\nchip: false\n"
 
 
-def test_broken_file_is_refused_and_left_alone(path: Path) -> None:
-    path.write_text("speed_mps: [1.0\n")
-    with pytest.raises(YamlEditError, match="does not parse"):
-        set_value(path, "speed_mps", 2.0)
-    assert path.read_text() == "speed_mps: [1.0\n"
+@pytest.mark.parametrize(("text", "why"), [("speed_mps: [1.0\n", "does not parse"), ("- 1\n- 2\n", "not a mapping")])
+def test_a_text_that_is_not_a_mapping_is_refused(text: str, why: str) -> None:
+    with pytest.raises(YamlEditError, match=why) as err:
+        apply_values(text, {"speed_mps": 2.0}, file="params/kick.yaml")
+    assert str(err.value).startswith("params/kick.yaml: ")

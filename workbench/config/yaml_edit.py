@@ -1,8 +1,9 @@
-"""Change values in a YAML file the way a human would: comments, key order and layout kept.
+"""Change values in a YAML text the way a human would: comments, key order and layout kept.
 
-The browser's params panel saves through here. ruamel.yaml's round-trip mode keeps the
-humans' comments (PyYAML drops them on dump); the write is atomic (temp file + rename) so a
-watcher or a running skill never reads a half-written file.
+Text in, text out: the file (where it is, its atomic write, conflicts, undo) is
+:class:`workbench.config.editor.ParamsEditor`'s, which the Params panel and ``tune --apply``
+edit through. ruamel.yaml's round-trip mode keeps the humans' comments (PyYAML drops them on
+dump).
 """
 
 from __future__ import annotations
@@ -10,16 +11,13 @@ from __future__ import annotations
 import enum
 import io
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap
 from ruamel.yaml.error import YAMLError
 
-from workbench.config.params import atomic_write_text
-
-__all__ = ["YamlEditError", "apply_values", "set_value", "set_values"]
+__all__ = ["YamlEditError", "apply_values"]
 
 
 class YamlEditError(Exception):
@@ -60,14 +58,3 @@ def apply_values(text: str, values: Mapping[str, Any], *, file: str = "<text>") 
     y.dump(data, out)
     return out.getvalue()
 
-
-def set_values(path: Path, values: Mapping[str, Any]) -> str:
-    """Set top-level keys of the YAML file at ``path``, atomically; returns the new text."""
-    text = apply_values(path.read_text(encoding="utf-8"), values, file=str(path))
-    atomic_write_text(path, text)
-    return text
-
-
-def set_value(path: Path, key: str, value: Any) -> str:
-    """Set one top-level key of the YAML file at ``path``, atomically; returns the new text."""
-    return set_values(path, {key: value})

@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import enum
 import html
-import io
 import math
 import warnings
 from collections.abc import Callable, Mapping, Sequence
@@ -46,7 +45,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from workbench.config.params import ParamsError, ParamSpec, atomic_write_text, build_params, read_yaml_mapping
+from workbench.config.editor import EditConflict, ParamsEditor
+from workbench.config.params import ParamsError, ParamSpec, atomic_write_text
+from workbench.config.yaml_edit import YamlEditError
 from workbench.plays.play import Play
 from workbench.runtime.vision import VisionPreset
 from workbench.trials.batch import (
@@ -197,10 +198,6 @@ class Candidate:
             "params_hash": self.params_hash,
             **self.stats,
         }
-
-
-def _rank(c: Candidate) -> tuple[float, int]:
-    return (-c.score, c.number)
 
 
 @dataclass(slots=True)
@@ -549,38 +546,12 @@ class Tuner:
 # ----- applying the best values ------------------------------------------------------------
 
 
-def _set_values_text(text: str, values: Mapping[str, Any], *, file: str) -> str:
-    """``text`` with top-level keys set, comments and order kept (the UI's yaml_edit, or ruamel here)."""
-    try:
-        from workbench.config.yaml_edit import YamlEditError
-        from workbench.config.yaml_edit import apply_values as edit
-    except ImportError:  # pragma: no cover - yaml_edit is the normal path
-        from ruamel.yaml import YAML
-        from ruamel.yaml.error import YAMLError
-
-        y = YAML(typ="rt")
-        y.preserve_quotes = True
-        y.width = 4096  # never re-wrap a comment
-        try:
-            data = y.load(text)
-        except YAMLError as exc:
-            raise TuneError(f"{file}: cannot edit, the file does not parse: {exc}") from None
-        for k, v in values.items():
-            data[k] = v
-        out = io.StringIO()
-        y.dump(data, out)
-        return out.getvalue()
-    try:
-        return edit(text, values, file=file)
-    except YamlEditError as exc:
-        raise TuneError(str(exc)) from None
-
-
 def apply_values(workspace: Workspace, values: Mapping[str, int | float]) -> list[Path]:
     """Write ``SKILL.PARAM -> value`` into the skills' params files; the files written.
 
-    Each file is edited keeping its comments and key order, validated against the skill's
-    Params, then replaced atomically (a watcher or a running session never sees half a file).
+    The edit is the Params panel's (:class:`~workbench.config.editor.ParamsEditor`): each file
+    keeps its comments, key order and mode, the result is validated against the skill's Params,
+    and it is replaced atomically (a watcher or a running session never sees half a file).
     Nothing is written unless every file validates.
     """
     by_skill: dict[str, dict[str, Any]] = {}
@@ -588,21 +559,28 @@ def apply_values(workspace: Workspace, values: Mapping[str, int | float]) -> lis
         skill, _, name = key.partition(".")
         by_skill.setdefault(skill, {})[name] = value
     catalog = workspace.skills()
-    texts: list[tuple[Path, str]] = []
-    for skill, vals in by_skill.items():
+    schemas: dict[str, type] = {}
+    for skill in by_skill:
         cls = catalog.classes.get(skill)
         if cls is None or cls.Params is None:
             raise TuneError(f"no skill {skill!r} with params in {workspace.skills_dir}")
-        path = workspace.params_dir / f"{skill}.yaml"
+        schemas[skill] = cls.Params
+    editor = ParamsEditor(workspace.params_dir, schemas)
+    edits = []
+    for skill, vals in by_skill.items():
+        path = editor.path(skill)
+        if editor.known(skill) is None:
+            raise TuneError(f"cannot apply to {path}: the file is missing or unreadable")
         try:
-            new = _set_values_text(path.read_text(encoding="utf-8"), vals, file=str(path))
-            build_params(cls.Params, dict(read_yaml_mapping(path, text=new)), file=str(path))
-        except (OSError, ParamsError) as exc:
+            edit = editor.prepare(skill, vals)
+        except (ValueError, YamlEditError, EditConflict) as exc:
             raise TuneError(f"cannot apply to {path}: {exc}") from None
-        texts.append((path, new))
-    for path, new in texts:
-        atomic_write_text(path, new)
-    return [p for p, _ in texts]
+        if edit.problems:
+            raise TuneError(f"cannot apply to {path}: {ParamsError(list(edit.problems))}")
+        edits.append(edit)
+    for edit in edits:
+        editor.commit(edit)
+    return [edit.path for edit in edits]
 
 
 def play_overrides(play: Play, params: Sequence[TunedParam]) -> list[str]:

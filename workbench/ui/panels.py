@@ -17,7 +17,6 @@ import math
 import queue
 import statistics
 import threading
-import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -28,16 +27,9 @@ import numpy as np
 import viser
 import viser.uplot
 
-from workbench.config.params import (
-    ParamsError,
-    ParamSpec,
-    Problem,
-    atomic_write_text,
-    load_params_file,
-    param_specs,
-    params_to_dict,
-)
-from workbench.config.yaml_edit import YamlEditError, apply_values
+from workbench.config.editor import EditConflict, ParamsEditor
+from workbench.config.params import ParamsError, ParamSpec, Problem, load_params_file, params_to_dict
+from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import Team
 from workbench.recording import MarkerKind
 from workbench.runtime.skill import Event, Skill
@@ -601,13 +593,6 @@ def frame_row(frame: Any) -> dict[str, float]:
 # ----- the params panel ------------------------------------------------------------------
 
 
-def _read(path: Path) -> str | None:
-    try:
-        return path.read_text(encoding="utf-8")
-    except OSError:
-        return None
-
-
 def _skill_in_use(session: Session, name: str) -> dict[str, Any] | None:
     """``session.params_in_use().get(name)`` without building every other skill's values."""
     for skill_set in session.skill_sets.values():
@@ -644,23 +629,18 @@ class _SkillParams:
     note_md: Any = None
     in_use: dict[str, Any] = field(default_factory=dict)
     baseline: dict[str, Any] = field(default_factory=dict)  # the file's values when last loaded from disk
-    known_text: str | None = None  # the file's text as last loaded (or written by us)
     errors: list[Problem] = field(default_factory=list)
     overridden: set[str] = field(default_factory=set)
     conflict: dict[str, Any] | None = None  # pending edit while the conflict dialog is open
 
 
-@dataclass(slots=True)
-class _UndoEntry:
-    skill: str
-    key: str
-    old: Any
-    new: Any
-    at: float
-
-
 class ParamsPanel:
-    """One folder per skill, generated from its Params dataclass; edits saved to its YAML file."""
+    """One folder per skill, generated from its Params dataclass; edits saved to its YAML file.
+
+    The widgets, the values in use and the play's overrides are the panel's; the files, the
+    conflict check and the undo history are its :class:`~workbench.config.editor.ParamsEditor`'s
+    (``self.editor``), called under the panel's lock.
+    """
 
     def __init__(self, server: viser.ViserServer, hooks: Hooks, catalog: SkillCatalog, params_dir: Path,
                  *, on_param_change: Callable[[], None] | None = None,
@@ -672,7 +652,8 @@ class ParamsPanel:
         self.on_edit = on_edit or (lambda file, key, old, new: None)
         self._lock = threading.RLock()
         self._ops: queue.SimpleQueue[Callable[[], None] | None] = queue.SimpleQueue()
-        self._undo: list[_UndoEntry] = []
+        schemas = {name: cls.Params for name, cls in catalog.classes.items() if cls.Params is not None}
+        self.editor = ParamsEditor(params_dir, schemas)
         self.skills: dict[str, _SkillParams] = {}
         gui = server.gui
         self.reload_button = gui.add_button("Reload params", hint="load_skill_params on every robot's SkillSet")
@@ -681,11 +662,10 @@ class ParamsPanel:
         for name, cls in sorted(catalog.classes.items()):
             if cls.Params is None:
                 continue
-            specs = {s.name: s for s in param_specs(cls.Params)}
-            st = _SkillParams(name, cls, params_dir / f"{name}.yaml", specs)
+            specs = self.editor.specs(name)
+            st = _SkillParams(name, cls, self.editor.path(name), specs)
             st.in_use = self._file_values(st)
             st.baseline = dict(st.in_use)
-            st.known_text = _read(st.path)
             st.folder = gui.add_folder(name, expand_by_default=False)
             with st.folder:
                 st.error_md = gui.add_markdown("", visible=False)
@@ -767,14 +747,14 @@ class ParamsPanel:
         play_skill = session.play.skill if session is not None else None
         with self._lock:
             for name, st in self.skills.items():
-                st.known_text = _read(st.path)
+                self.editor.loaded(name, self.editor.read(name))
                 st.errors = []
                 if session is not None and name not in in_use:
                     try:  # a skill the play does not assign may start with its file in error
                         session.params.load(name, st.cls.Params)
                     except ParamsError as exc:
                         st.errors = exc.problems
-                        st.known_text = None  # nothing of it was loaded: a browser edit asks first
+                        self.editor.loaded(name, None)  # nothing of it was loaded: a browser edit asks first
                 st.overridden = set(session.params.overrides.get(name, {})) if session is not None else set()
                 st.in_use = dict(in_use.get(name) or self._file_values(st))
                 st.baseline = {k: v for k, v in st.in_use.items() if k not in st.overridden}
@@ -800,7 +780,7 @@ class ParamsPanel:
         """The Reload params button: ``reload_params()`` on every SkillSet."""
         changed = False
         with self._lock:  # no browser edit writes between reading the files and recording them
-            texts = {name: _read(st.path) for name, st in self.skills.items()}
+            texts = {name: self.editor.read(name) for name in self.skills}
             problems = session.reload_params()
             by_skill: dict[str, list[Problem]] = {}
             for p in problems:
@@ -808,7 +788,7 @@ class ParamsPanel:
             in_use = session.params_in_use()
             for name, st in self.skills.items():
                 if name not in by_skill:
-                    st.known_text = texts[name]
+                    self.editor.loaded(name, texts[name])
                 changed |= bool(self._after_load(st, in_use.get(name), by_skill.get(name, []), external=True))
         if changed:
             self.on_param_change()
@@ -827,20 +807,20 @@ class ParamsPanel:
         if st is None or session is None:
             return
         with self._lock:  # read and compare with no browser edit writing in between
-            text = _read(st.path)
-            if text is not None and text == st.known_text and not st.errors:
+            text = self.editor.read(skill)
+            if text is not None and text == self.editor.known(skill) and not st.errors:
                 return  # our own save, already applied (or a touch without a change)
             self._reload(session, skill, external=True)
 
     def _reload(self, session: Session, skill: str, *, external: bool) -> None:
         st = self.skills[skill]
         with self._lock:  # no browser edit writes between reading the file and recording it
-            text = _read(st.path)
+            text = self.editor.read(skill)
             problems = session.reload_params([skill])
             mine = [p for p in problems if Path(p.file).stem == skill] or problems
             values = _skill_in_use(session, skill)
             if not mine:
-                st.known_text = text
+                self.editor.loaded(skill, text)
             diff = self._after_load(st, values, mine, external=external)
         if mine:
             self._notify_problems(mine)
@@ -907,11 +887,11 @@ class ParamsPanel:
             lines.append("⚠ Files in error: " + ", ".join(f"**{self._rel(st.path)}**" for st in bad))
         else:
             lines.append("All params files load.")
-        if self._undo:
-            u = self._undo[-1]
+        u = self.editor.last_step
+        if u is not None:
             lines.append(f"Last edit: `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}")
         self.status.content = "\n\n".join(lines)
-        self.undo_button.disabled = not self._undo
+        self.undo_button.disabled = u is None
 
     def _rel(self, path: Path) -> str:
         return f"params/{path.name}"
@@ -936,24 +916,13 @@ class ParamsPanel:
             except Exception as exc:  # keep the worker alive; say what went wrong
                 self.hooks.notify("Params edit failed", f"{type(exc).__name__}: {exc}", kind="error")
 
-    def _coerce(self, st: _SkillParams, key: str, raw: Any) -> Any:
-        spec = st.specs[key]
-        if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum) and isinstance(raw, str):
-            # The dropdown shows str(value): map it back (an enum's values need not be strings).
-            raw = next((m.value for m in spec.type if str(m.value) == raw), raw)
-        if spec.type is int and isinstance(raw, float):
-            raw = int(round(raw))
-        if spec.type is float and isinstance(raw, int) and not isinstance(raw, bool):
-            raw = float(raw)
-        if spec.type is float and isinstance(raw, float):
-            raw = float(f"{raw:.12g}")
-        return _plain(spec.coerce(raw))
-
     def _edit(self, skill: str, raw: dict[str, Any], client: Any, *, undoable: bool = True,
               force: bool = False) -> None:
+        """Apply a browser edit: play-overridden keys to the session only, the others to the file (then reloaded)."""
         st = self.skills[skill]
+        editor = self.editor
         try:
-            values = {k: self._coerce(st, k, v) for k, v in raw.items()}
+            values = {k: editor.coerce(skill, k, v) for k, v in raw.items()}
         except ValueError as exc:
             self.hooks.notify(f"{skill}: value refused", str(exc), kind="error", client=client)
             with self._lock:
@@ -969,36 +938,20 @@ class ParamsPanel:
             if session_only:
                 self.hooks.submit(lambda s: self._apply_overrides(s, skill, session_only))
             if to_file:
-                disk = _read(st.path)
-                if not force and disk != st.known_text:
-                    self._open_conflict(st, to_file, client, disk)
-                    return
-                base = st.known_text if force else disk
-                if base is None and disk is not None:  # never loaded (in error from the start): edit the disk's text
-                    base = disk
-                if base is None:  # no file to edit: write every value the skill runs on
-                    base, to_write = "", {**{k: v for k, v in st.in_use.items() if k not in st.overridden}, **to_file}
-                else:
-                    to_write = to_file
+                fill = {k: v for k, v in st.in_use.items() if k not in st.overridden}
                 try:
-                    text = apply_values(base, to_write, file=self._rel(st.path))
+                    editor.write(skill, to_file, force=force, fill=fill)
+                except EditConflict as conflict:
+                    self._open_conflict(st, to_file, client, conflict)
+                    return
                 except YamlEditError as exc:
                     self.hooks.notify("Cannot save", str(exc), kind="error", client=client)
                     return
-                atomic_write_text(st.path, text)
-                st.known_text = text
                 st.in_use.update(to_file)  # shown at once; the reload confirms it next frame
             for k, v in values.items():
                 self.on_edit(str(st.path), k, old[k], v)  # the recording's param-change marker
             if undoable:
-                now = time.monotonic()
-                for k, v in values.items():
-                    last = self._undo[-1] if self._undo else None
-                    if last is not None and (last.skill, last.key) == (skill, k) and now - last.at < 1.5:
-                        last.new, last.at = v, now  # one slider drag = one undo step
-                    else:
-                        self._undo.append(_UndoEntry(skill, k, old[k], v, now))
-                del self._undo[:-200]
+                editor.note(skill, old, values)
         if to_file:
             self.hooks.submit(lambda s: self._reload(s, skill, external=False))
 
@@ -1008,9 +961,9 @@ class ParamsPanel:
 
     def _undo_last(self, client: Any) -> None:
         with self._lock:
-            if not self._undo:
-                return
-            entry = self._undo.pop()
+            entry = self.editor.take_undo()
+        if entry is None:
+            return
         self._edit(entry.skill, {entry.key: entry.old}, client, undoable=False)
         self.hooks.notify("Undone", f"{entry.skill}.{entry.key} back to {_fmt(entry.old)}", kind="info", client=client)
 
@@ -1023,7 +976,7 @@ class ParamsPanel:
             return
         self._edit(skill, values, client)
 
-    def _open_conflict(self, st: _SkillParams, values: dict[str, Any], client: Any, disk: str | None) -> None:
+    def _open_conflict(self, st: _SkillParams, values: dict[str, Any], client: Any, conflict: EditConflict) -> None:
         """The file changed on disk since we loaded it: never overwrite silently; ask."""
         if st.conflict is not None:
             st.conflict.update(values)
@@ -1031,11 +984,8 @@ class ParamsPanel:
             return
         st.conflict = dict(values)
         self._show(st)
-        if st.known_text is None:
-            what = "is missing" if disk is None else "did not load"
-        else:
-            what = "was deleted" if disk is None else "changed on disk"
-        if st.errors and disk is not None:
+        what = conflict.what
+        if st.errors and conflict.disk is not None:
             what += " and is in error"
         target = client if client is not None else next(iter(self.server.get_clients().values()), None)
         if target is None:
