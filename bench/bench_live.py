@@ -278,6 +278,7 @@ def ms_stats(values_s: list[float]) -> dict[str, float]:
 
 
 def run(seconds: float, *, with_browser: bool, browser_nice: int | None = None) -> list[dict[str, Any]]:
+    from workbench.ui.commands import Start
     from workbench.ui.server import Workbench, freeze_startup_objects
     from workbench.workspace import Workspace
 
@@ -294,7 +295,7 @@ def run(seconds: float, *, with_browser: bool, browser_nice: int | None = None) 
                     if browser_nice is not None:
                         renice_children(browser_nice)
                 plotted = pick_plot_series(app)
-                app.command("start")
+                app.command(Start())
                 wait_for(lambda: app.session.frame_number > 60, "running")
                 app.session.add_frame_listener(timer.on_frame)
                 load0 = load_average()

@@ -41,6 +41,7 @@ def rss_mb(pid: int) -> float:
 
 def child(workspace: Path, port: int) -> None:
     """The server process: the Workbench, started again whenever its play ends."""
+    from workbench.ui.commands import Start
     from workbench.ui.server import Workbench, freeze_startup_objects
     from workbench.workspace import Workspace
 
@@ -50,7 +51,7 @@ def child(workspace: Path, port: int) -> None:
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     pick_plot_series(app)
-    app.command("start")
+    app.command(Start())
     print(f"URL {app.url}", flush=True)
     runs = 0
     ended: object = None
@@ -59,7 +60,7 @@ def child(workspace: Path, port: int) -> None:
         if s is not None and s.outcome is not None and not app.running and s is not ended:
             ended = s
             runs += 1
-            app.command("start")  # a new run of the play (the recorder starts over)
+            app.command(Start())  # a new run of the play (the recorder starts over)
     print(f"RUNS {runs}", flush=True)
     app.stop()
 

@@ -142,6 +142,7 @@ def stats_ms(values_s: list[float]) -> dict[str, float]:
 def run(edits: int, *, with_browser: bool, seed: int = 1) -> dict[str, Any]:
     from bench_sim import play_text
 
+    from workbench.ui.commands import Start
     from workbench.ui.server import Workbench, freeze_startup_objects
     from workbench.workspace import Workspace
 
@@ -170,7 +171,7 @@ def run(edits: int, *, with_browser: bool, seed: int = 1) -> dict[str, Any]:
                 probe.wrap_step(session)
                 probe.wrap_watcher(app.watcher)
                 session.add_frame_listener(probe.on_frame)
-                app.command("start")
+                app.command(Start())
                 wait_for(lambda: session.frame_number > 60, "running")
                 load0 = load_average()
                 for i in range(edits):

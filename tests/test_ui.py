@@ -6,9 +6,11 @@ loop runs. Waits are on conditions, with a bound.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import socket
 import time
+import typing
 from collections.abc import Callable, Iterator
 
 import numpy as np
@@ -18,6 +20,8 @@ import viser
 from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
+from workbench.runtime.vision import VisionPreset
+from workbench.ui.commands import Command, NewSeed, Pause, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.panels import skill_state_markdown
 from workbench.ui.scene import FieldScene, digit_segments
 from workbench.ui.server import Workbench, port_is_free, serve
@@ -145,7 +149,7 @@ def test_browser_edit_saves_with_comments_and_applies(app: Workbench, ws: Worksp
 
 def test_disk_edit_reloads_within_a_frame_of_the_event(app: Workbench, ws: Workspace) -> None:
     path = ws.params_dir / "go.yaml"
-    app.command("start")
+    app.command(Start())
     wait_for(lambda: app.session.frame_number > 2, "running")
     t0 = time.perf_counter()
     path.write_text(PARAMS.replace("speed_mps: 1.0", "speed_mps: 1.7"))
@@ -160,7 +164,7 @@ def test_disk_edit_reloads_within_a_frame_of_the_event(app: Workbench, ws: Works
 
 def test_bad_file_keeps_old_values_and_the_loop_running(app: Workbench, ws: Workspace) -> None:
     path = ws.params_dir / "go.yaml"
-    app.command("start")
+    app.command(Start())
     wait_for(lambda: app.session.frame_number > 2, "running")
     path.write_text(PARAMS.replace("speed_mps: 1.0", "speed_mps: 9.0"))
     st = app.params.skills["go"]
@@ -191,24 +195,34 @@ def test_browser_edit_never_silently_overwrites_a_disk_change(app: Workbench, ws
 
 
 def test_run_commands_outcome_and_tally(app: Workbench) -> None:
-    app.command("play", name="go_short")
+    app.command(SelectPlay("go_short"))
     wait_for(lambda: app.session.play.name == "go_short", "the play switched")
-    app.command("speed", factor=float("inf"))
-    app.command("start")
+    app.command(SetSpeed(float("inf")))
+    app.command(Start())
     wait_for(lambda: "TIMEOUT at" in app.controls.outcome.content, "the run ended, its outcome shown")
     assert app.controls.tallies["go_short"].runs == 1 and not app.running
-    app.command("start")  # after an end: a new run with the same seed
+    app.command(Start())  # after an end: a new run with the same seed
     wait_for(lambda: app.controls.tallies["go_short"].runs == 2, "the second run ended")
-    app.command("new_seed")
+    app.command(NewSeed())
     wait_for(lambda: app.session.seed == 1 and app.session.frame_number == 0, "a new seed")
-    app.command("step")
+    app.command(Step())
     wait_for(lambda: app.session.frame_number == 1, "one step")
-    app.command("vision", preset="realistic")
+    app.command(SetVision(VisionPreset.REALISTIC))
     wait_for(lambda: app.session.vision_preset.value == "realistic" and app.session.frame_number == 0, "realistic")
 
 
+def test_commands_are_frozen_values_each_run_by_its_own_handler(app: Workbench) -> None:
+    kinds = typing.get_args(Command)
+    assert set(kinds) == set(app._handlers)  # a new command without a handler fails here, not in the loop
+    assert all(dataclasses.is_dataclass(k) and k.__dataclass_params__.frozen for k in kinds)  # type: ignore[attr-defined]
+    with pytest.raises(TypeError, match="not a workbench command"):
+        app.command("start")  # type: ignore[arg-type]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        SetSpeed(2.0).factor = 3.0  # type: ignore[misc]
+
+
 def test_state_table(app: Workbench) -> None:
-    app.command("step")
+    app.command(Step())
     wait_for(lambda: app.session.frame_number == 1, "one step")
     md = skill_state_markdown(app.session)
     assert "**Robot 0**" in md and "| | go |" in md
@@ -269,10 +283,10 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
     from workbench.recording import load_recording
     from workbench.ui.server import ReplayServer
 
-    app.command("speed", factor=4.0)
-    app.command("start")
+    app.command(SetSpeed(4.0))
+    app.command(Start())
     wait_for(lambda: app.session.frame_number > 60 or app.session.outcome is not None, "the run goes on")
-    app.command("pause")
+    app.command(Pause())
     wait_for(lambda: not app.running, "paused")
     live_timer = _timer(skill_state_markdown(app.session))
     # Scrub back: the skill panel shows the recorded frame, with an earlier timer.
@@ -297,7 +311,7 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
     me = app.session.robots[next(iter(frame.robots))]
     was = next(iter(frame.robots.values()))
     assert abs(me.x - was.x) < 1e-6 and abs(me.y - was.y) < 1e-6 and app.session.frame_number == 0
-    app.command("step")
+    app.command(Step())
     wait_for(lambda: app.session.frame_number == 1, "the new run steps")
     assert app.recorder.session is app.session  # and is recorded
 
@@ -339,10 +353,10 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
 
 
 def test_plot_shows_the_recorded_values_before_the_scrubbed_frame(app: Workbench) -> None:
-    app.command("speed", factor=4.0)
-    app.command("start")
+    app.command(SetSpeed(4.0))
+    app.command(Start())
     wait_for(lambda: app.session.frame_number > 60 or app.session.outcome is not None, "the run goes on")
-    app.command("pause")
+    app.command(Pause())
     wait_for(lambda: not app.running, "paused")
     timer = next(k for k in app.plot.known if k.endswith(" timer s"))
     app.plot.pickers[0].value = timer
@@ -360,13 +374,13 @@ def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
     from workbench.recording import MarkerKind
     from workbench.ui.timeline import marker_strip
 
-    app.command("step")
+    app.command(Step())
     wait_for(lambda: app.session.frame_number == 1, "one step")
     app.params._edit("go", {"speed_mps": 2.5}, None)
     wait_for(lambda: speed_in_use(app) == 2.5, "the edit in use")
-    app.command("step")
+    app.command(Step())
     wait_for(lambda: app.session.frame_number == 2, "a second step")
-    app.command("pause")
+    app.command(Pause())
     wait_for(lambda: app.timeline.history is None and len(app.recorder) == 2, "recorded")
     h = app.recorder.take()
     marks = h.markers(MarkerKind.PARAM_CHANGE)
@@ -386,7 +400,7 @@ def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, w
     assert app.notes[-1][0] == "Cannot tune" and "nope" in app.notes[-1][1]
     assert tune.apply_best() == [] and app.notes[-1][0] == "Nothing to apply"
 
-    app.command("play", name="go")
+    app.command(SelectPlay("go"))
     wait_for(lambda: app.session.play.name == "go", "the tuned play")
     tune.params.value = "go.speed_mps"
     tune.budget.value = 3
@@ -491,7 +505,7 @@ def test_every_panel_refreshes_while_running(workspace_factory) -> None:
     app = Workbench(ws, port=free_port(), play="go").start()
     try:
         app.plot.pickers[0].value = "ball speed m/s"
-        app.command("start")
+        app.command(Start())
         wait_for(lambda: app.session.frame_number > 30, "running")
         wait_for(lambda: "**running**" in app.controls.status.content, "the status")
         wait_for(lambda: "Robot 0" in app.state.table.content, "the state table")
@@ -575,8 +589,8 @@ def test_panels_refresh_at_any_speed(workspace_factory, speed: float) -> None:
     app = Workbench(ws, port=free_port(), play="go").start()
     try:
         app.plot.pickers[0].value = "r0 go timer s"
-        app.command("speed", factor=speed)
-        app.command("start")
+        app.command(SetSpeed(speed))
+        app.command(Start())
         wait_for(lambda: app.session.frame_number > 5, "running")
         for _ in range(3):  # three refreshes, each later than the frame it follows
             frame = app.session.frame_number

@@ -1,7 +1,8 @@
 """The browser's control panel: run controls, live skill state, a plot, and the params panel.
 
 Threads (see ``workbench.ui.server``): viser runs GUI callbacks on its own threads; they never
-touch the Session. They send commands to the live loop (:meth:`Hooks.command`) or submit a
+touch the Session. They send commands to the live loop (:meth:`Hooks.command`, one
+:mod:`workbench.ui.commands` dataclass each) or submit a
 change that runs at the next frame boundary (:meth:`Hooks.submit`). Every ``update_*`` /
 ``attach`` method here is called by the live loop thread, between frames, and only reads.
 
@@ -33,6 +34,8 @@ from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import Team
 from workbench.recording import MarkerKind
 from workbench.runtime.skill import Event, Skill
+from workbench.runtime.vision import VisionPreset
+from workbench.ui.commands import Command, NewSeed, Pause, Reset, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.viser_writes import set_markdown, set_prop
 
 if TYPE_CHECKING:
@@ -67,8 +70,8 @@ SPEEDS: dict[str, float] = {
 class Hooks(Protocol):
     """What the panels ask of the server (callable from any thread)."""
 
-    def command(self, name: str, /, **args: Any) -> None:
-        """Queue a run command for the live loop: start, pause, step, reset, new_seed, play, vision, speed."""
+    def command(self, command: Command, /) -> None:
+        """Queue a run command (:mod:`workbench.ui.commands`) for the live loop."""
 
     def submit(self, change: Callable[[Session], None]) -> None:
         """Run ``change(session)`` on the live loop thread at the next frame boundary."""
@@ -147,7 +150,7 @@ class ControlsPanel:
         self.seed = gui.add_number("Seed", initial_value=seed, step=1, hint="Reset draws the play's ranges from it")
         self.speed = gui.add_dropdown("Speed", options=list(SPEEDS), initial_value="1x",
                                       hint="real-time factor (60 vision frames a second at 1x)")
-        self.vision = gui.add_dropdown("Vision", options=["perfect", "realistic"], initial_value=vision,
+        self.vision = gui.add_dropdown("Vision", options=[p.value for p in VisionPreset], initial_value=vision,
                                        hint="realistic: noise, 35 ms delay, dropped frames; changing it resets")
         self.status = gui.add_markdown("starting…")
         self.outcome = gui.add_markdown("")
@@ -155,28 +158,33 @@ class ControlsPanel:
         self.tally = gui.add_markdown("")
         self.tallies: dict[str, Tally] = {}
 
+        buttons: dict[str, Command] = {"Start": Start(), "Pause": Pause(), "Step": Step(), "Reset": Reset(),
+                                       "New seed": NewSeed()}
+        presets = {p.value: p for p in VisionPreset}
+
         @self.play.on_update
         def _(event: viser.GuiEvent) -> None:
-            if event.client is not None:
-                hooks.command("play", name=self.play.value, client=event.client)
+            if event.client is not None:  # the loop checks the name: it comes from the page as it is
+                hooks.command(SelectPlay(str(self.play.value), client=event.client))
 
-        @self.run_buttons.on_click
-        def _(event: viser.GuiEvent) -> None:
-            hooks.command(str(event.target.value).lower())
+        def on_button(event: viser.GuiEvent) -> None:
+            command = buttons.get(str(event.target.value))
+            if command is not None:
+                hooks.command(command)
 
-        @self.reset_buttons.on_click
-        def _(event: viser.GuiEvent) -> None:
-            hooks.command("reset" if event.target.value == "Reset" else "new_seed")
+        self.run_buttons.on_click(on_button)
+        self.reset_buttons.on_click(on_button)
 
         @self.speed.on_update
         def _(event: viser.GuiEvent) -> None:
             if event.client is not None:
-                hooks.command("speed", factor=SPEEDS.get(self.speed.value, 1.0))
+                hooks.command(SetSpeed(SPEEDS.get(self.speed.value, 1.0)))
 
         @self.vision.on_update
         def _(event: viser.GuiEvent) -> None:
-            if event.client is not None:
-                hooks.command("vision", preset=self.vision.value)
+            preset = presets.get(str(self.vision.value))
+            if event.client is not None and preset is not None:
+                hooks.command(SetVision(preset))
 
     def set_plays(self, names: list[str], current: str) -> None:
         options = tuple(names) if names else ("(no plays)",)

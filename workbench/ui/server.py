@@ -7,7 +7,8 @@ Threads:
   second) and refreshes the panels (10 times a second, one of five parts a frame); what one
   pass sends goes to the browsers in one flush (``server.atomic()``); between passes it
   collects young garbage (:func:`collect_between_frames`);
-- viser's callback threads turn clicks into loop commands (:meth:`Workbench.command`) or
+- viser's callback threads turn clicks into loop commands (:meth:`Workbench.command`: one
+  :mod:`workbench.ui.commands` dataclass each, run by the loop's handler for its type) or
   submitted changes (:meth:`Workbench.submit` -> ``Session.submit``): they never touch the
   Session themselves;
 - the watcher thread reports changed files; a params change becomes a submitted reload, so it
@@ -43,6 +44,19 @@ from workbench.runtime.runner import Session
 from workbench.runtime.skill import Event, EventKind
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.access import Access, AccessError, start_viser
+from workbench.ui.commands import (
+    Command,
+    NewSeed,
+    Pause,
+    PlaysChanged,
+    Reset,
+    RunFromHere,
+    SelectPlay,
+    SetSpeed,
+    SetVision,
+    Start,
+    Step,
+)
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
 from workbench.ui.scene import FieldScene
 from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
@@ -118,7 +132,13 @@ class Workbench:
         self.session: Session | None = None
         self.running = False
         self.speed = 1.0
-        self._commands: queue.SimpleQueue[tuple[str, dict[str, Any]]] = queue.SimpleQueue()
+        self._commands: queue.SimpleQueue[Command] = queue.SimpleQueue()
+        # The live loop's handler for each command type (see _run_commands).
+        self._handlers: dict[type, Callable[[Any], None]] = {
+            Start: self._start, Pause: self._pause, Step: self._step, Reset: self._reset, NewSeed: self._new_seed,
+            SelectPlay: self._select_play, SetVision: self._set_vision, SetSpeed: self._set_speed,
+            PlaysChanged: self._plays_changed, RunFromHere: self._install_run_from_here,
+        }
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._dirty = True
@@ -182,8 +202,11 @@ class Workbench:
 
     # ----- what the panels and the scene call (any thread) ---------------------------------
 
-    def command(self, name: str, /, **args: Any) -> None:
-        self._commands.put((name, args))
+    def command(self, command: Command, /) -> None:
+        """Queue ``command`` for the live loop (run between frames, in the order sent)."""
+        if type(command) not in self._handlers:
+            raise TypeError(f"not a workbench command: {command!r}")
+        self._commands.put(command)
         self._wake.set()
 
     def submit(self, change: Callable[[Session], None]) -> None:
@@ -321,7 +344,7 @@ class Workbench:
                     "to the live run", client=client)
 
     def _run_from_here(self, history: History, index: int) -> None:
-        self.command("run_from_here", history=history, index=index)
+        self.command(RunFromHere(history, index))
 
     def _save_recording(self, history: History, client: Any) -> None:
         meta = history.meta
@@ -418,8 +441,7 @@ class Workbench:
         if frame is None:  # left the timeline in the meantime
             self._dirty = True
             return False
-        with self.timeline._lock:
-            h, i = self.timeline.history, self.timeline.index
+        h, i = self.timeline.cursor()
         if h is not None and i is not None:
             self.plot.show_history(h, i)  # the recorded values before the frame under the cursor
         if changed:
@@ -482,73 +504,92 @@ class Workbench:
         self._dirty = True
 
     def _run_commands(self) -> None:
+        """Run the queued commands, in the order sent, each by the handler for its type."""
         while True:
             try:
-                name, args = self._commands.get_nowait()
+                command = self._commands.get_nowait()
             except queue.Empty:
                 return
-            s = self.session
-            if name in ("start", "step", "reset", "new_seed", "play", "vision"):
-                self.timeline.leave()
-            if name == "run_from_here":
-                self.running = False
-                try:
-                    new = run_from_here(args["history"], args["index"], self.ws, catalog=self.catalog)
-                except (RecordingError, ParamsError) as exc:
-                    self.notify("Cannot run from here", str(exc), kind="error")
-                    continue
-                self._install(new)
-                self.notify("Run from here", f"a new run of {new.play.name} from the chosen frame: press Start")
-            elif name == "start":
-                ended = s is None or s.outcome is not None
-                if ended and not self._rebuild(self.play_name, int(self.controls.seed.value)):
-                    continue
-                self.running = True
-                self._anchor()
-            elif name == "pause":
-                self.running = False
-            elif name == "step":
-                self.running = False
-                if s is not None and s.outcome is None:
-                    s.step()
-                    self.plot.sample(s)
-                    self._dirty = True
-                    if s.outcome is not None:
-                        self.running = True  # so the loop records the end like any other
-            elif name == "reset":
-                self.running = False
-                self._rebuild(self.play_name, int(self.controls.seed.value))
-            elif name == "new_seed":
-                self.running = False
-                seed = int(self.controls.seed.value) + 1
-                self.controls.seed.value = seed
-                self._rebuild(self.play_name, seed)
-            elif name == "play":
-                if args["name"] not in self.ws.play_names():  # only the offered plays, never a path
-                    self.notify("Cannot start the play", f"{str(args['name'])[:60]!r} is not one of the plays "
-                                "offered", kind="error", client=args.get("client"))
-                    self.controls.set_plays(self.ws.play_names(), self.play_name)
-                    continue
-                self.running = False
-                if not self._rebuild(args["name"], int(self.controls.seed.value)):
-                    self.controls.set_plays(self.ws.play_names(), self.play_name)
-            elif name == "vision":
-                self.vision = VisionPreset(args["preset"])
-                was_running = self.running
-                if self._rebuild(self.play_name, self.seed):
-                    self.running = was_running
-            elif name == "speed":
-                self.speed = float(args["factor"])
-                self._anchor()
-            elif name == "plays_changed":
-                known = set(self.controls.play.options)
-                self.controls.set_plays(self.ws.play_names(), self.play_name)
-                if args["exists"] and args["name"] not in known:
-                    self.notify(f"New play: {args['name']}", f"plays/{args['name']}.yaml is in the Play list")
-                elif args["name"] == self.play_name:
-                    what = "changed" if args["exists"] else "was deleted"
-                    self.notify(f"plays/{args['name']}.yaml {what}", "Reset or Start to run the new version"
-                                if args["exists"] else "the loaded version keeps running", kind="info")
+            self._handlers[type(command)](command)
+
+    # One handler per command type (the live loop, between frames).
+
+    def _start(self, _: Start) -> None:
+        self.timeline.leave()
+        s = self.session
+        ended = s is None or s.outcome is not None
+        if ended and not self._rebuild(self.play_name, int(self.controls.seed.value)):
+            return
+        self.running = True
+        self._anchor()
+
+    def _pause(self, _: Pause) -> None:
+        self.running = False
+
+    def _step(self, _: Step) -> None:
+        self.timeline.leave()
+        self.running = False
+        s = self.session
+        if s is not None and s.outcome is None:
+            s.step()
+            self.plot.sample(s)
+            self._dirty = True
+            if s.outcome is not None:
+                self.running = True  # so the loop records the end like any other
+
+    def _reset(self, _: Reset) -> None:
+        self.timeline.leave()
+        self.running = False
+        self._rebuild(self.play_name, int(self.controls.seed.value))
+
+    def _new_seed(self, _: NewSeed) -> None:
+        self.timeline.leave()
+        self.running = False
+        seed = int(self.controls.seed.value) + 1
+        self.controls.seed.value = seed
+        self._rebuild(self.play_name, seed)
+
+    def _select_play(self, c: SelectPlay) -> None:
+        if c.name not in self.ws.play_names():  # only the offered plays, never a path
+            self.notify("Cannot start the play", f"{str(c.name)[:60]!r} is not one of the plays offered",
+                        kind="error", client=c.client)
+            self.controls.set_plays(self.ws.play_names(), self.play_name)
+            return
+        self.timeline.leave()
+        self.running = False
+        if not self._rebuild(c.name, int(self.controls.seed.value)):
+            self.controls.set_plays(self.ws.play_names(), self.play_name)
+
+    def _set_vision(self, c: SetVision) -> None:
+        self.timeline.leave()
+        self.vision = c.preset
+        was_running = self.running
+        if self._rebuild(self.play_name, self.seed):
+            self.running = was_running
+
+    def _set_speed(self, c: SetSpeed) -> None:
+        self.speed = float(c.factor)
+        self._anchor()
+
+    def _plays_changed(self, c: PlaysChanged) -> None:
+        known = set(self.controls.play.options)
+        self.controls.set_plays(self.ws.play_names(), self.play_name)
+        if c.exists and c.name not in known:
+            self.notify(f"New play: {c.name}", f"plays/{c.name}.yaml is in the Play list")
+        elif c.name == self.play_name:
+            what = "changed" if c.exists else "was deleted"
+            self.notify(f"plays/{c.name}.yaml {what}", "Reset or Start to run the new version"
+                        if c.exists else "the loaded version keeps running", kind="info")
+
+    def _install_run_from_here(self, c: RunFromHere) -> None:
+        self.running = False
+        try:
+            new = run_from_here(c.history, c.index, self.ws, catalog=self.catalog)
+        except (RecordingError, ParamsError) as exc:
+            self.notify("Cannot run from here", str(exc), kind="error")
+            return
+        self._install(new)
+        self.notify("Run from here", f"a new run of {new.play.name} from the chosen frame: press Start")
 
     def _refresh_panels(self, s: Session | None, parts: range = _PANEL_PARTS) -> None:
         """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 to 3 the skill
@@ -595,9 +636,9 @@ class Workbench:
     def _on_file_change(self, change: FileChange) -> None:
         """From the watcher thread: hand everything to the loop."""
         if change.kind == "plays":
-            self.command("plays_changed", name=change.name, exists=change.exists)
+            self.command(PlaysChanged(change.name, change.exists))
         elif self.session is None:  # nothing runs (a file was bad at start): try again
-            self.command("reset")
+            self.command(Reset())
         elif change.name in self.params.skills:
             self.submit(lambda s, name=change.name: self.params.on_disk_change(s, name))
         elif change.name == "system":

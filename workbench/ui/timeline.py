@@ -320,6 +320,11 @@ class TimelinePanel:
     def scrubbing(self) -> bool:
         return self.index is not None
 
+    def cursor(self) -> tuple[History | None, int | None]:
+        """(the history scrubbed, the index under the cursor), read together; (None, None) when live."""
+        with self._lock:
+            return self.history, self.index
+
     def tick(self) -> tuple[FrameRecord | None, bool]:
         """(the frame under the cursor or None, whether it changed since the last tick)."""
         with self._lock:
