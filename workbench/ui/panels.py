@@ -815,8 +815,7 @@ class ParamsPanel:
         if st is None or session is None:
             return
         with self._lock:  # read and compare with no browser edit writing in between
-            text = self.editor.read(skill)
-            if text is not None and text == self.editor.known(skill) and not st.errors:
+            if self.editor.known(skill) is not None and not self.editor.changed_on_disk(skill) and not st.errors:
                 return  # our own save, already applied (or a touch without a change)
             self._reload(session, skill, external=True)
 
