@@ -99,7 +99,7 @@ def _loop(build: Callable[[Simulator], list[RobotKey]], frames: int) -> tuple[fl
     for _ in range(frames):
         commands = _go_to(sim, keys, previous, sim.time_s, system)
         t0 = time.perf_counter()
-        sim.step(commands)
+        sim.step(sim.set_commands(commands))
         in_step_s += time.perf_counter() - t0
     return time.perf_counter() - start, in_step_s, frames * system.loop.frame_dt_s
 
@@ -129,7 +129,7 @@ def run_wall_push(frames: int, repeats: int = 3) -> None:
             commands[(Team.OURS, i)] = RobotCommand(forward_mps=3.0, left_mps=0.3)
         start = time.perf_counter()
         for _ in range(frames):
-            sim.step(commands)
+            sim.step(sim.set_commands(commands))
         best_s = min(best_s, time.perf_counter() - start)
     simulated = frames * system.loop.frame_dt_s
     print(f"{'6 robots pushing a wall':30s} step alone {frames / best_s:7.0f} frames/s (x{simulated / best_s:5.1f})")

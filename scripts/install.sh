@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Make .venv (if missing) and install the workbench into it, editable.
-# `install.sh test` adds the test extras. Uses uv when it can (seconds), pip otherwise.
+# `install.sh test` adds the test extras. Uses uv when it can (seconds), pip otherwise. The install
+# compiles the simulator's C code: it needs a C compiler (cc/gcc, or CC) and Python's headers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 extras=""; [ "${1:-}" = "test" ] && extras="[test]"
@@ -15,6 +16,12 @@ else
   [ -x .venv/bin/python ] || python3 -m venv .venv
   .venv/bin/pip install -q -e ".${extras}"
 fi
-# Build the simulator's C hot paths now (workbench/sim/native.c, cached per machine) rather than at
-# the first run; without a C compiler the workbench says so and runs its Python versions.
-.venv/bin/python -c "from workbench.sim import native; native.library()"
+# The install built the simulator's C code (workbench/sim/native.c, through setup.py) beside the
+# sources, or stopped saying why; check that this Python loads it.
+.venv/bin/python -c "
+import sys
+try:
+    import workbench.sim.native
+except ImportError as exc:
+    sys.exit(f'install.sh: {exc}')
+"

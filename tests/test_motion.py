@@ -1,4 +1,4 @@
-"""Motion control in C (MotionBatch) against the Python controllers: the same numbers, bit for bit."""
+"""Motion control (MotionBatch, C in workbench/sim/native.c) and the trajectory estimates."""
 
 from __future__ import annotations
 
@@ -12,27 +12,24 @@ from helpers import REPO
 from workbench.model.system import load_system
 from workbench.model.world import RobotState, Team
 from workbench.plays.play import load_play
-from workbench.runtime.motion import time_to_distance, time_to_reach
+from workbench.runtime.motion import MotionBatch, time_to_distance, time_to_reach
 from workbench.runtime.runner import Session
-from workbench.runtime.vision import VisionPreset
 from workbench.sim import native
+from workbench.sim.physics import Simulator
 from workbench.workspace import Workspace
 
-needs_compiler = pytest.mark.skipif(
-    native.library() is None, reason="no compiled code (no C compiler, or WORKBENCH_PURE_PYTHON): Python motion only"
-)
-
-# Plays where robots of both teams kick, chip, dribble, push each other and get pushed.
-PLAYS = ["simple_kick", "dribble_point", "chip_kick", "strip_ball", "turn_and_kick_pressure", "shot_block_rolling"]
+SYSTEM = load_system(REPO / "params" / "system.yaml")
+LIMITS = SYSTEM.robot
+DT = SYSTEM.loop.frame_dt_s
 
 
 def bits(x: float) -> int:
     return struct.unpack("<q", struct.pack("<d", x))[0]
 
 
-@needs_compiler
 def test_the_c_hypot_is_pythons_hypot_bit_for_bit() -> None:
-    hypot = native.library().python_hypot
+    # Motion control measures distances as the skills do (math.hypot), rounding for rounding.
+    hypot = native.lib.python_hypot
     rng = random.Random(3)
     special = [0.0, -0.0, 5e-324, 2.2250738585072014e-308, 1e-300, 1.0, 3.0, 4.0, 1e300, 1.7976931348623157e308]
     pairs = [(a, b) for a in special for b in special]
@@ -46,51 +43,105 @@ def test_the_c_hypot_is_pythons_hypot_bit_for_bit() -> None:
     assert not [p for p in wrong if not all(math.isnan(v) for v in (hypot(*p), math.hypot(*p)))]
 
 
-def world_log(play_name: str, vision: VisionPreset, *, batch: bool, frames: int = 400) -> list[tuple[float, ...]]:
-    session = Session(Workspace(REPO), load_play(REPO / "plays" / f"{play_name}.yaml"), seed=2, vision=vision)
-    if not batch:
-        session.motion.native = False  # the per-robot Python controllers and Simulator.step
-    out: list[tuple[float, ...]] = []
-    for frame in range(frames):
-        if frame == 150:  # moved by hand mid-play: the controller starts from rest
-            key = session.sim.robot_keys()[0]
-            session.move_robot(key, 0.5, -0.5, 1.0)
-        session.step()
-        b = session.sim.ball()
-        out.append((b.x, b.y, b.z, b.vx, b.vy, b.vz))
-        out.extend((r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in session.sim.robots())
-        if session.outcome is not None:
-            break
+def drive_to(
+    x: float, y: float, rotation: float, *, latency_frames: int, frames: int, seen_late_frames: int | None = None
+) -> list[tuple[float, ...]]:
+    """One robot from rest at the origin driven by MotionBatch towards a pose, seen without
+    noise but ``seen_late_frames`` late (default: the delay the controller predicts across,
+    ``latency_frames``): (x, y, heading, commanded vx, vy, w) after each frame."""
+    late = latency_frames if seen_late_frames is None else seen_late_frames
+    sim = Simulator(SYSTEM)
+    sim.set_ball(0.0, -2.5)
+    sim.add_robot(Team.OURS, 0, 0.0, 0.0, 0.0)
+    key = (Team.OURS, 0)
+    motion = MotionBatch([key], LIMITS, latency_frames=latency_frames, dt=DT, out=sim.drive_commands)
+    seen = [sim.robot(key)] * (late + 1)
+    out = []
+    for _ in range(frames):
+        o = seen[0]
+        motion.pack(motion.inputs, motion.offsets[0], o.x, o.y, o.heading, x, y, rotation, 0.0)
+        motion.run()
+        sim.step()
+        r = sim.robot(key)
+        seen = [*seen[1:], r]
+        out.append((r.x, r.y, r.heading, *motion.velocity(key)))
     return out
 
 
-@needs_compiler
-@pytest.mark.parametrize("vision", [VisionPreset.PERFECT, VisionPreset.REALISTIC])
-@pytest.mark.parametrize("play_name", PLAYS)
-def test_batched_c_motion_control_drives_as_the_python_controllers(play_name: str, vision: VisionPreset) -> None:
-    batched = world_log(play_name, vision, batch=True)
-    assert len(batched) > 50
-    assert batched == world_log(play_name, vision, batch=False)
+@pytest.mark.parametrize("latency_frames", [0, 2])
+def test_motion_control_arrives_within_the_limits_and_stops(latency_frames: int) -> None:
+    log = drive_to(1.2, -0.4, 1.5, latency_frames=latency_frames, frames=240)
+    assert len(log) == 240
+    previous = (0.0, 0.0, 0.0)
+    for *_, vx, vy, w in log:
+        assert math.hypot(vx, vy) <= LIMITS.max_speed_mps + 1e-9
+        assert math.hypot(vx - previous[0], vy - previous[1]) <= LIMITS.max_acceleration_mps2 * DT + 1e-9
+        assert abs(w) <= LIMITS.max_angular_speed_radps + 1e-9
+        assert abs(w - previous[2]) <= LIMITS.max_angular_acceleration_radps2 * DT + 1e-9
+        previous = (vx, vy, w)
+    x, y, heading, vx, vy, w = log[-1]
+    assert math.hypot(x - 1.2, y + 0.4) < 0.005 and abs(heading - 1.5) < 0.01
+    assert math.hypot(vx, vy) < 1e-3 and abs(w) < 1e-2
+    assert overshoot_m(log, 1.2, -0.4) < 0.03
 
 
-@needs_compiler
-def test_a_restored_velocity_is_where_the_c_controller_continues_from() -> None:
-    sessions = []
-    for batch in (True, False):
-        s = Session(Workspace(REPO), load_play(REPO / "plays" / "mark.yaml"))
-        if not batch:
-            s.motion.native = False
-        s.run_to_end(max_frames=30)
-        robots = s.sim.robots()
-        s.reset()
-        s.restore_world(
-            s.sim.ball(), [RobotState(r.team, r.robot_id, r.x, r.y, r.heading, 1.0, -0.5, 2.0) for r in robots]
-        )
-        key = (Team.OURS, robots[0].robot_id)
-        assert s.motion.velocity(key) == (1.0, -0.5, 2.0)
-        s.run_to_end(max_frames=60)
-        sessions.append([(r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in s.sim.robots()])
-    assert sessions[0] == sessions[1]
+def overshoot_m(log: list[tuple[float, ...]], x: float, y: float) -> float:
+    """How far the robot went past (x, y) along the line from the origin."""
+    d = math.hypot(x, y)
+    return max(((r[0] - x) * x + (r[1] - y) * y) / d for r in log)
+
+
+def test_motion_control_brakes_on_where_the_robot_is_not_where_vision_saw_it() -> None:
+    predicted = drive_to(1.2, -0.4, 1.5, latency_frames=3, frames=240)
+    unpredicted = drive_to(1.2, -0.4, 1.5, latency_frames=0, seen_late_frames=3, frames=240)
+    assert overshoot_m(predicted, 1.2, -0.4) < 0.03 < 0.1 < overshoot_m(unpredicted, 1.2, -0.4)
+
+
+def test_a_destination_speed_limit_caps_the_approach() -> None:
+    sim = Simulator(SYSTEM)
+    sim.add_robot(Team.OURS, 0, 0.0, 0.0, 0.0)
+    key = (Team.OURS, 0)
+    motion = MotionBatch([key], LIMITS, latency_frames=0, dt=DT, out=sim.drive_commands)
+    for _ in range(120):
+        r = sim.robot(key)
+        motion.pack(motion.inputs, motion.offsets[0], r.x, r.y, r.heading, 3.0, 0.0, 0.0, 0.8)
+        motion.run()
+        sim.step()
+        assert math.hypot(*motion.velocity(key)[:2]) <= 0.8 + 1e-12
+    assert motion.velocity(key)[0] == pytest.approx(0.8)
+
+
+def session_log(restored_vx: float, frames: int) -> list[tuple[float, ...]]:
+    s = Session(Workspace(REPO), load_play(REPO / "plays" / "mark.yaml"))
+    s.run_to_end(max_frames=30)
+    robots = s.sim.robots()
+    s.reset()
+    s.restore_world(
+        s.sim.ball(), [RobotState(r.team, r.robot_id, r.x, r.y, r.heading, restored_vx, -0.5, 2.0) for r in robots]
+    )
+    key = (Team.OURS, robots[0].robot_id)
+    assert s.motion.velocity(key) == (restored_vx, -0.5, 2.0)
+    out = []
+    for _ in range(frames):
+        s.step()
+        out.append(s.motion.velocity(key))
+    return out
+
+
+def test_a_restored_velocity_is_where_the_controller_continues_from() -> None:
+    log = session_log(1.0, 3)
+    # The first command is one acceleration step from the restored velocity, not from rest.
+    assert math.hypot(log[0][0] - 1.0, log[0][1] + 0.5) <= LIMITS.max_acceleration_mps2 * DT + 1e-9
+    assert session_log(1.0, 3) == log and session_log(0.0, 3) != log
+
+
+def test_a_robot_moved_by_hand_starts_its_control_from_rest() -> None:
+    s = Session(Workspace(REPO), load_play(REPO / "plays" / "mark.yaml"))
+    s.run_to_end(max_frames=30)
+    key = s.sim.robot_keys()[0]
+    assert s.motion.velocity(key) != (0.0, 0.0, 0.0)
+    s.move_robot(key, 0.5, -0.5, 1.0)
+    assert s.motion.velocity(key) == (0.0, 0.0, 0.0)
 
 
 def test_time_to_reach_is_time_to_distance_along_the_line_or_the_braking_across_it() -> None:

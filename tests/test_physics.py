@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import math
-import os
-import shutil
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 import pymunk
@@ -13,7 +11,6 @@ import pytest
 
 from workbench.model.system import SystemParams, load_system
 from workbench.model.world import RobotCommand, RobotKey, RobotState, Team
-from workbench.sim import native
 from workbench.sim.physics import Simulator, _robot_vertices
 
 SYSTEM = load_system(Path(__file__).parents[1] / "params" / "system.yaml")
@@ -39,10 +36,15 @@ def ball_speed(sim: Simulator) -> float:
     return math.hypot(b.vx, b.vy)
 
 
+def step(sim: Simulator, commands: Mapping[RobotKey, RobotCommand]) -> None:
+    """One frame with these commands (a zero command for every other robot)."""
+    sim.step(sim.set_commands(commands))
+
+
 def run_frames(sim: Simulator, frames: int, commands: dict | None = None) -> Iterator[int]:
     """Step ``frames`` times with fixed commands, yielding after each frame."""
     for i in range(frames):
-        sim.step(commands or {})
+        step(sim, commands or {})
         yield i
 
 
@@ -133,7 +135,7 @@ def test_flat_kick_slides_then_rolls() -> None:
     sim.add_robot(Team.OURS, 0, -3.5, 1.5, 0.0)
     place_ball_in_mouth(sim, US)
     kick_mps = 2.0
-    sim.step({US: RobotCommand(kick_speed_mps=kick_mps)})
+    step(sim, {US: RobotCommand(kick_speed_mps=kick_mps)})
     start_x = sim.ball().x - kick_mps * FRAME_S  # about where it was when kicked
     speeds = [ball_speed(sim)]
     for _ in run_frames(sim, 900):
@@ -158,7 +160,7 @@ def test_kick_is_capped_at_max_kick_speed() -> None:
     sim = make_sim()
     sim.add_robot(Team.OURS, 0, -3.0, 0.0, 0.0)
     place_ball_in_mouth(sim, US)
-    sim.step({US: RobotCommand(kick_speed_mps=12.0)})
+    step(sim, {US: RobotCommand(kick_speed_mps=12.0)})
     assert sim.last_kick == (US, RC.max_kick_speed_mps, False)
     assert RC.max_kick_speed_mps * 0.98 < ball_speed(sim) <= RC.max_kick_speed_mps
     assert sim.ball().vx > 0
@@ -186,7 +188,7 @@ def test_chip_flies_over_a_robot_then_lands_and_rolls() -> None:
     sim.add_robot(Team.OURS, 0, -3.5, 1.0, 0.0)
     sim.add_robot(Team.THEIRS, 0, -2.5, 1.0, math.pi)
     place_ball_in_mouth(sim, US)
-    sim.step({US: RobotCommand(kick_speed_mps=6.5, chip=True)})
+    step(sim, {US: RobotCommand(kick_speed_mps=6.5, chip=True)})
     assert sim.last_kick == (US, 6.5, True)
     height_passing = None
     landed_frame = None
@@ -248,7 +250,7 @@ def test_robot_driven_into_a_wall_never_passes_it(run: tuple[float, ...]) -> Non
     sim.add_robot(Team.OURS, 0, x, y, heading)
     worst = 0.0
     for _ in range(120):
-        sim.step({US: towards(sim.robot(US), vx, vy, turn)})
+        step(sim, {US: towards(sim.robot(US), vx, vy, turn)})
         r = sim.robot(US)
         worst = max(worst, wall_overlap_m(r))
         assert abs(r.x) < FIELD.wall_x_m and abs(r.y) < FIELD.wall_y_m
@@ -276,7 +278,7 @@ def test_robots_driven_into_each_other_never_overlap(push: tuple[float, ...]) ->
     sim.add_robot(Team.THEIRS, 0, their_x, their_y, their_heading)
     worst = 0.0
     for _ in range(120):  # both at full speed at each other for 2 s
-        sim.step({US: towards(sim.robot(US), 3.0, 0.0, turn), THEM: towards(sim.robot(THEM), -3.0, 0.0)})
+        step(sim, {US: towards(sim.robot(US), 3.0, 0.0, turn), THEM: towards(sim.robot(THEM), -3.0, 0.0)})
         worst = max(worst, robot_overlap_m(sim.robot(US), sim.robot(THEM)))
     assert worst < OVERLAP_LIMIT_M
     assert sim.robot(US).x > -0.4  # they did meet
@@ -304,7 +306,7 @@ def test_fast_ball_into_a_wall_stays_in(shot: tuple[float, float, float], speed_
     if speed_mps <= RC.max_kick_speed_mps and abs(x) < FIELD.half_length_m:
         sim.add_robot(Team.OURS, 0, x, y, direction)
         place_ball_in_mouth(sim, US)
-        sim.step({US: RobotCommand(kick_speed_mps=speed_mps)})
+        step(sim, {US: RobotCommand(kick_speed_mps=speed_mps)})
         assert sim.last_kick is not None
     else:
         sim.set_ball(x, y, vx=speed_mps * math.cos(direction), vy=speed_mps * math.sin(direction))
@@ -327,7 +329,7 @@ def test_a_fast_ball_gets_more_substeps_and_moves_at_most_the_travel_in_one(spee
     loop = SYSTEM.loop
     steps: list[float] = []
     sim._ball_body.velocity_func = lambda body, gravity, damping, dt: steps.append(dt)
-    sim.step({})
+    step(sim, {})
     needed = math.ceil(speed_mps * loop.frame_dt_s / loop.max_ball_travel_m)
     assert len(steps) == sim.substeps_last_frame == max(loop.physics_substeps, needed)
     assert sum(steps) == pytest.approx(loop.frame_dt_s)
@@ -360,7 +362,7 @@ def scripted_trial() -> list[tuple[float, ...]]:
         }
         if frame % 50 == 0:
             commands[(Team.THEIRS, 1)] = RobotCommand(forward_mps=2.5)
-        sim.step(commands)
+        step(sim, commands)
         b = sim.ball()
         out.append((sim.time_s, b.x, b.y, b.z, b.vx, b.vy, b.vz))
         out.extend((r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in sim.robots())
@@ -386,19 +388,32 @@ def crowd_trial() -> list[tuple[float, ...]]:
             d = math.hypot(gx - r.x, gy - r.y) or 1.0
             turn = (i - 2.5) * math.cos(frame / 30)
             commands[key] = towards(r, 3.0 * (gx - r.x) / d, 3.0 * (gy - r.y) / d, turn)
-        sim.step(commands)
+        step(sim, commands)
         out.extend((r.x, r.y, r.heading, r.vx, r.vy, r.omega) for r in sim.robots())
     return out
 
 
-def test_compiled_code_matches_the_python_code_bit_for_bit(monkeypatch: pytest.MonkeyPatch) -> None:
-    if shutil.which("cc") is None and shutil.which("gcc") is None:
-        pytest.skip("no C compiler: the Python contacts are the only ones")
-    assert native.backend() == "c"  # with a compiler, the fast path is what runs
-    compiled = crowd_trial(), scripted_trial()
-    monkeypatch.setattr(native, "library", lambda: None)
-    assert native.backend() == "python"
-    assert (crowd_trial(), scripted_trial()) == compiled
+def test_crowded_robots_give_identical_floats_twice() -> None:
+    assert crowd_trial() == crowd_trial()
+
+
+def test_commands_for_an_unknown_robot_are_refused_by_name() -> None:
+    sim = make_sim()
+    sim.add_robot(Team.OURS, 0, 0.0, 0.0, 0.0)
+    with pytest.raises(KeyError, match="THEIRS"):
+        sim.set_commands({THEM: RobotCommand(forward_mps=1.0)})
+
+
+def test_a_robot_without_a_command_brakes_to_a_stop() -> None:
+    sim = make_sim()
+    sim.add_robot(Team.OURS, 0, 0.0, 0.0, 0.0)
+    for _ in run_frames(sim, 30, {US: RobotCommand(forward_mps=2.0)}):
+        pass
+    assert sim.robot(US).vx > 1.5
+    for _ in run_frames(sim, 60):
+        pass
+    r = sim.robot(US)
+    assert abs(r.vx) < 1e-6 and abs(r.vy) < 1e-6 and abs(r.omega) < 1e-6
 
 
 def test_crowded_robots_never_overlap_each_other_or_walls() -> None:
@@ -422,19 +437,19 @@ def test_dribbler_carries_the_ball_accelerating_and_turning() -> None:
     sim = make_sim()
     sim.add_robot(Team.OURS, 0, -1.0, 0.0, 0.0)
     place_ball_in_mouth(sim, US)
-    sim.step({US: RobotCommand(dribble=True)})
+    step(sim, {US: RobotCommand(dribble=True)})
     assert sim.possession() == US
     speed = path = turned = worst = 0.0
     while path < 1.0:  # 3 m/s^2 up to 1.5 m/s, turning 90 degrees at up to 4 rad/s
         speed = min(speed + 3.0 * FRAME_S, 1.5)
         turn = min(4.0, (math.pi / 2 - turned) / FRAME_S)
-        sim.step({US: RobotCommand(forward_mps=speed, angular_radps=turn, dribble=True)})
+        step(sim, {US: RobotCommand(forward_mps=speed, angular_radps=turn, dribble=True)})
         turned += turn * FRAME_S
         path += speed * FRAME_S
         worst = max(worst, mouth_distance_m(sim, US))
     while speed > 0.0:  # and stop at 3 m/s^2
         speed = max(speed - 3.0 * FRAME_S, 0.0)
-        sim.step({US: RobotCommand(forward_mps=speed, dribble=True)})
+        step(sim, {US: RobotCommand(forward_mps=speed, dribble=True)})
         worst = max(worst, mouth_distance_m(sim, US))
     assert sim.robot(US).heading == pytest.approx(math.pi / 2, abs=0.01)
     assert sim.possession() == US
@@ -449,7 +464,7 @@ def test_dribbler_loses_the_ball_when_braking_far_harder() -> None:
     speed = 0.0
     for _ in range(60):
         speed = min(speed + 3.0 * FRAME_S, 2.5)
-        sim.step({US: RobotCommand(forward_mps=speed, dribble=True)})
+        step(sim, {US: RobotCommand(forward_mps=speed, dribble=True)})
     assert sim.possession() == US
     for _ in run_frames(sim, 30, {US: RobotCommand(forward_mps=-3.0, dribble=True)}):
         pass  # full reverse: the robot brakes at its drive limit, far above 3 m/s^2
@@ -533,7 +548,7 @@ def test_possession() -> None:
     assert sim.possession() == THEM
     assert sim.ball_in_mouth(THEM) and not sim.ball_in_mouth(US)
     place_ball_in_mouth(sim, US)
-    sim.step({US: RobotCommand(dribble=True)})
+    step(sim, {US: RobotCommand(dribble=True)})
     assert sim.possession() == US
 
 
@@ -545,20 +560,9 @@ def test_place_robot_teleports_and_stops() -> None:
     sim.place_robot(US, 1.0, -1.0, math.pi / 2)
     r = sim.robot(US)
     assert (r.x, r.y, r.heading, r.vx, r.vy, r.omega) == (1.0, -1.0, math.pi / 2, 0.0, 0.0, 0.0)
-    sim.step({})
+    step(sim, {})
     assert sim.robot(US).x == pytest.approx(1.0, abs=1e-9)
     assert [s.robot_id for s in sim.robots()] == [0] and sim.robot_keys() == [US]
-
-
-def test_without_a_working_compiler_the_python_code_runs_and_says_why(tmp_path: Path) -> None:
-    import subprocess
-    import sys
-
-    env = {**os.environ, "CC": "/bin/false", "XDG_CACHE_HOME": str(tmp_path)}
-    code = "from workbench.sim import native; print(native.backend())"
-    result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
-    assert result.stdout.strip() == "python"
-    assert "pure-Python" in result.stderr and "/bin/false failed" in result.stderr
 
 
 def test_a_dropped_simulator_is_freed_at_once_even_with_the_ball_in_the_air() -> None:
@@ -595,9 +599,9 @@ def test_adds_and_removes_from_a_callback_inside_the_step_wait_until_it_is_over(
         calls.append(dt)
 
     sim._ball_body.velocity_func = callback
-    sim.step({})
+    step(sim, {})
     assert len(calls) == SYSTEM.loop.physics_substeps
     assert extra in sim._space.bodies  # done when the substeps were over
     sim._ball_body.velocity_func = lambda body, gravity, damping, dt: sim._space.remove(extra)
-    sim.step({})
+    step(sim, {})
     assert extra not in sim._space.bodies

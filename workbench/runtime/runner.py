@@ -23,16 +23,15 @@ import numpy as np
 
 from workbench.config.params import ParamsError, Problem, params_to_dict
 from workbench.model.destination import Destination
-from workbench.model.world import BallState, RobotCommand, RobotKey, RobotState, Team
+from workbench.model.world import BallState, RobotKey, RobotState, Team
 from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup
 from workbench.plays.validation import Mode
-from workbench.runtime.motion import MotionBatch, MotionController
+from workbench.runtime.motion import MotionBatch
 from workbench.runtime.skill import Event, EventKind, Skill, Strategy
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
-from workbench.sim import native
-from workbench.sim.physics import Simulator
+from workbench.sim.physics import Action, Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
 __all__ = ["Outcome", "Session", "TrialResult", "run_trials"]
@@ -195,45 +194,32 @@ class Session:
         }
         sim = self.sim
         self._robot_keys = sim.robot_keys()
-        # Motion control: the compiled MotionBatch when it can, else one Python controller a
-        # robot (``controllers``; with the compiled code their state is the batch's, not theirs).
+        # Motion control of every robot in one call, writing straight into the simulator's drive.
         self.motion = MotionBatch(
             self._robot_keys,
             system.robot,
             latency_frames=self.vision.latency_frames,
             dt=self._frame_dt_s,
-            library=native.library() if sim.drives_natively else None,
+            out=sim.drive_commands,
         )
-        self.controllers: dict[RobotKey, MotionController] = self.motion.controllers
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
         self._judged = list(zip(self.play.validations, self.validation_status, strict=True))
-        self._commands: dict[RobotKey, RobotCommand] = {}
-        # The frame loop's per-robot work, looked up once: (key, id, Destination, control).
-        self._our_motion = [
-            ((Team.OURS, rid), rid, dest, self.controllers[(Team.OURS, rid)].control)
-            for rid, dest in self.destinations.items()
-        ]
-        self._their_motion = [
-            ((Team.THEIRS, rid), rid, opponent.decide, self.controllers[(Team.THEIRS, rid)].control)
-            for rid, opponent in self.opponents.items()
-        ]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
-        # The same for the compiled motion control: (input offset, robot index, id, Destination
-        # or opponent's decide, ...).
-        motion = self.motion
-        if motion.native:  # every robot is one of ours or an opponent: all have inputs
-            assert len(self._our_motion) + len(self._their_motion) == len(motion.keys)
-            index = motion.index
-            self._our_inputs = [
-                (motion.offsets[index[key]], index[key], rid, dest) for key, rid, dest, _ in self._our_motion
-            ]
-            self._their_inputs = [
-                (motion.offsets[index[key]], index[key], key, rid, opponent.decide, opponent.needs_holds_ball)
-                for (key, rid, _, _), opponent in zip(self._their_motion, self.opponents.values(), strict=True)
-            ]
+        # The frame loop's per-robot work, looked up once: (input offset, robot index, id,
+        # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
+        index, offsets = self.motion.index, self.motion.offsets
+        ours = [(index[(Team.OURS, rid)], rid, dest) for rid, dest in self.destinations.items()]
+        self._our_inputs = [(offsets[i], i, rid, dest) for i, rid, dest in ours]
+        theirs = [(index[(Team.THEIRS, rid)], rid, opponent) for rid, opponent in self.opponents.items()]
+        self._their_inputs = [
+            (offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
+            for i, rid, opponent in theirs
+        ]
+        # Every robot is one of ours or an opponent: each has a Destination to pack every frame.
+        assert len(self._our_inputs) + len(self._their_inputs) == len(self._robot_keys)
 
     # ----- driving -------------------------------------------------------------------------
 
@@ -273,7 +259,6 @@ class Session:
             self.apply_pending()
         if self.outcome is not None:
             return
-        sim = self.sim
         frame_number = self.frame_number
         time_s = frame_number * self._frame_dt_s
         vision = self.vision
@@ -294,20 +279,7 @@ class Session:
                 failed = skill_set.evaluate_and_update()
                 if failed is not None:
                     self._stop(robot_id, failed, None)
-        if self.motion.native:
-            self._drive_natively(frame, time_s)
-        else:
-            dt = self._frame_dt_s
-            commands = self._commands
-            seen = frame.ours
-            for key, robot_id, dest, control in self._our_motion:
-                commands[key] = control(seen[robot_id], dest, dt)
-            if self._their_motion:
-                ball, robots, seen = self.ball, self.robots, frame.theirs
-                for key, robot_id, decide, control in self._their_motion:
-                    dest = decide(robots[key], ball, holds_ball=sim.ball_in_mouth(key), time_s=time_s)
-                    commands[key] = control(seen[robot_id], dest, dt)
-            sim.step(commands)
+        self._drive(frame, time_s)
         self._snapshot()
         for skill_set in self.skill_sets.values():
             if skill_set.ran or skill_set.last_ran:
@@ -317,13 +289,13 @@ class Session:
         for listener in self._frame_listeners:
             listener(self)
 
-    def _drive_natively(self, frame: VisionFrame, time_s: float) -> None:
-        """Motion control and physics of the frame with the compiled code: every robot's seen
-        pose and Destination packed into one array, one C call for all controllers, the
-        simulator driven from its output. Same commands, bit for bit, as the Python loop."""
+    def _drive(self, frame: VisionFrame, time_s: float) -> None:
+        """Motion control and physics of the frame: every robot's seen pose and Destination
+        packed into one array, one call for all controllers (into the simulator's drive), the
+        dribblers and kicks handed to the simulator as its actions, one physics step."""
         motion = self.motion
         pack, inputs = motion.pack, motion.inputs
-        actions: list[tuple[int, bool, float, bool]] = []
+        actions: list[Action] = []
         seen = frame.ours
         for offset, index, robot_id, dest in self._our_inputs:
             o = seen[robot_id]
@@ -346,7 +318,7 @@ class Session:
             if len(actions) > 1:
                 actions.sort()
         motion.run()
-        self.sim.step_driven(motion.out_address, actions)
+        self.sim.step(actions)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
         """Step until the play has an outcome (the headless runner)."""
@@ -403,7 +375,7 @@ class Session:
         KeyError, naming the robot, for a robot this play does not have.
         """
         robots = list(robots)
-        unknown = [(r.team, r.robot_id) for r in robots if (r.team, r.robot_id) not in self.controllers]
+        unknown = [(r.team, r.robot_id) for r in robots if (r.team, r.robot_id) not in self.motion.index]
         if unknown:
             raise KeyError(f"this play has no robot {', '.join(f'{t.value} {i}' for t, i in unknown)}")
         for r in robots:

@@ -1,47 +1,34 @@
-/* The simulator's hot paths in C (loaded by workbench/sim/native.py, Python versions beside them).
+/* The simulator's hot paths, the one implementation of each (declared in native.h, built at
+ * install by setuptools through cffi: workbench/sim/native_build.py, setup.py).
  *
- * - speculative_pre_solve: the speculative robot contact of workbench/sim/speculative.py. Chipmunk
- *   calls it for every hull contact in every substep; in Python that cost 10-12 us a call and
- *   dominated crowded scenes.
+ * - speculative_pre_solve: the speculative robot contact (workbench/sim/speculative.py says
+ *   what it does). Chipmunk calls it for every hull contact in every substep (Python never
+ *   runs there: in Python it cost 10-12 us a call and dominated crowded scenes).
  * - robots_read / robots_drive: read every robot's state and set every robot's drive, once a
  *   frame (workbench/sim/physics.py: Simulator.robots and Simulator.step).
  * - motion_control: every robot's motion control in one call a frame (workbench/runtime/motion.py:
- *   MotionController.control, batched by MotionBatch).
+ *   MotionBatch).
  *
- * Each does the same arithmetic, in the same order, as its Python version, so the two give
- * bit-identical results: compile without -ffast-math and with -ffp-contract=off.
+ * Compiled without -ffast-math and with -ffp-contract=off (native_build.py): every operation
+ * rounds as written, in the order written (seeded runs are bit-identical: bench/fingerprint.py).
  *
- * The file needs no Chipmunk header and links against nothing: the structs below mirror
- * Chipmunk's public ones (pymunk's cffi definitions, checked at load time by their sizes), and
- * the Chipmunk functions are called through pointers handed over by Python.
+ * It links against nothing: Chipmunk's functions are called through pointers taken from
+ * pymunk's library (workbench/sim/pymunk_edge.py), its structs mirrored in native.h.
  */
 
 #include <float.h>
 #include <math.h>
 
-typedef struct { double x, y; } Vect;
-typedef struct { Vect point_a, point_b; double distance; } ContactPoint;
-typedef struct { int count; Vect normal; ContactPoint points[2]; } ContactPointSet;
+#include "native.h"
 
-typedef struct {
-    double margin_a;   /* hull margin of shape A */
-    double margin_b;   /* hull margin of shape B; 0 for a static wall */
-    double slack_rate; /* the most the relative normal velocity can change a second */
-    ContactPointSet (*get_points)(void *arbiter);
-    void (*set_points)(void *arbiter, ContactPointSet *points);
-    void (*get_bodies)(void *arbiter, void **a, void **b);
-    Vect (*get_velocity)(void *body);
-    double (*get_angular_velocity)(void *body);
-    Vect (*get_position)(void *body);
-    void (*set_process)(void *arbiter, unsigned char process);
-    void (*set_restitution)(void *arbiter, double restitution);
-    double (*get_time_step)(void *space); /* this substep's length (it may change a frame) */
-} Speculation;
-
-int speculative_sizes(int which) {
-    return which == 0 ? (int)sizeof(ContactPointSet) : (int)sizeof(Speculation);
-}
-
+/* Shape A of the handler is a hull grown by margin_a; B is a hull grown by margin_b, or a
+ * static wall (margin_b = 0). For each contact point the real gap is the hull distance plus
+ * the margins. A point that cannot close its gap within this substep, even after the most its
+ * velocity can change (slack_rate times the substep's length), needs nothing: the contact is
+ * skipped. Otherwise the points are moved back to the real surfaces (so Chipmunk's overlap
+ * correction sees the real gap, not the hull overlap) and the restitution is set negative, so
+ * the solver allows at most gap / dt of approach: the robot arrives exactly touching, never
+ * inside. */
 void speculative_pre_solve(void *arbiter, void *space, void *data) {
     const Speculation *s = (const Speculation *)data;
     const double margin = s->margin_a + s->margin_b;
@@ -105,17 +92,6 @@ void speculative_pre_solve(void *arbiter, void *space, void *data) {
 
 /* ------------------------------------------------------------------------- robot I/O */
 
-typedef struct {
-    Vect (*get_position)(void *body);
-    Vect (*get_velocity)(void *body);
-    double (*get_angle)(void *body);
-    double (*get_angular_velocity)(void *body);
-    void (*set_velocity)(void *body, Vect velocity);
-    void (*set_angular_velocity)(void *body, double omega);
-} BodyApi;
-
-int body_api_size(void) { return (int)sizeof(BodyApi); }
-
 /* Python's float %: the remainder takes the divisor's sign (CPython's float_rem). */
 static double python_mod(double x, double y) {
     double mod = fmod(x, y);
@@ -144,20 +120,18 @@ void robots_read(const BodyApi *api, void *const *bodies, int count, double *out
     }
 }
 
-/* Set the drives (control body velocities) of the robots with drive[i] != 0 from their
- * robot-frame commands[3 i ...] = forward, left, omega: speed and turn rate clipped, rotated into
- * the global frame with the heading expected halfway through the frame. idle[i] = 1 when the
- * clipped command is zero. Simulator.step's Python loop, the same operations in the same order.
- * With drive NULL, every robot is driven except an idle one whose command is zero (what
- * Simulator.step decides in Python). */
+/* Set the drives (control body velocities) from the robot-frame commands[3 i ...] = forward,
+ * left, omega: speed and turn rate clipped, rotated into the global frame with the heading
+ * expected halfway through the frame. A robot whose control body is at rest (idle[i]) and
+ * whose command is zero is left alone; idle[i] = 1 when the clipped command is zero. */
 void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls, int count,
-                  const double *commands, const unsigned char *drive, unsigned char *idle,
-                  double half_frame, double max_speed_sq, double max_w) {
+                  const double *commands, unsigned char *idle, double half_frame, double max_speed_sq,
+                  double max_w) {
     for (int i = 0; i < count; i++) {
         double forward = commands[3 * i];
         double left = commands[3 * i + 1];
         double omega = commands[3 * i + 2];
-        if (drive ? !drive[i] : (forward == 0.0 && left == 0.0 && omega == 0.0 && idle[i])) continue;
+        if (forward == 0.0 && left == 0.0 && omega == 0.0 && idle[i]) continue;
         double speed_sq = forward * forward + left * left;
         if (speed_sq > max_speed_sq) {
             double scale = sqrt(max_speed_sq / speed_sq);
@@ -184,7 +158,8 @@ void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls
 /* CPython's math.hypot for two arguments (3.10 and later: Modules/mathmodule.c, vector_norm),
  * not libm's hypot, which rounds differently in about 1 case in 7000: scaled by a power of
  * two, squared exactly (Veltkamp-Dekker split), summed with compensation, and the square root
- * corrected once. A test compares it with math.hypot on millions of pairs. */
+ * corrected once. Skills measure distances with math.hypot: motion control rounds as they do
+ * (tests/test_motion.py compares the two on 200,000 pairs). */
 static inline void exact_square_part(double x, double y, double *hi, double *lo) {
     double t = x * 134217729.0; /* 2**27 + 1 */
     double xh = t - (t - x);
@@ -229,16 +204,9 @@ double python_hypot(double x, double y) {
     return h / scale;
 }
 
-/* The limits' products with the frame time (MotionController._derive), the same for all. */
-typedef struct {
-    double dt, v_max, a_max, two_a, a_dt, a_dt_dt, w_max, two_alpha, alpha_dt, neg_alpha_dt;
-    double position_gain, angle_gain, arrived;
-    int latency; /* frames of vision delay predicted across (0: none) */
-} MotionLimits;
-
-int motion_limits_size(void) { return (int)sizeof(MotionLimits); }
-
-/* MotionController.control for count robots, the same operations in the same order.
+/* Motion control of count robots: a time-optimal (bang-bang) approach to each destination,
+ * clipped to the speed and acceleration limits, predicted across the vision delay from the
+ * commands sent since the frame seen, output in the robot's own frame.
  * in[7 i ...]: seen x, y, heading, destination x, y, rotation, max speed;
  * velocity[3 i ...]: the controller's vx, vy, w (read and updated);
  * sent[3 latency i ...], sent_count[i]: the commands sent since the frame seen, oldest first;

@@ -1,153 +1,99 @@
-"""The simulator's hot paths in C: ``native.c``, compiled on first use, with Python beside it.
+"""The simulator's compiled code: ``native.c``, built at install, bound to Python through cffi.
 
-``native.c`` holds the speculative contact pre-solve (:mod:`workbench.sim.speculative`), the
-once-a-frame reading and driving of every robot (:mod:`workbench.sim.physics`) and every robot's
-motion control (:class:`workbench.runtime.motion.MotionBatch`). It is compiled
-with the machine's C compiler into a cache folder (``$XDG_CACHE_HOME/skill-workbench``, else
-``~/.cache/skill-workbench``, else the temp folder), once per source, flags and machine, and
-loaded with ctypes. It needs no Chipmunk header and links against nothing: it calls Chipmunk
-through function pointers taken from pymunk's own cffi library.
+``native.c`` is the one implementation of the speculative robot contact
+(:mod:`workbench.sim.speculative`), of reading and driving every robot once a frame
+(:class:`workbench.sim.physics.Simulator`) and of every robot's motion control
+(:class:`workbench.runtime.motion.MotionBatch`). ``native.h`` declares its structs and functions
+for ``native.c`` and for this binding alike; setuptools compiles the module ``_native`` at install
+(``setup.py``, ``native_build.py``). Chipmunk's functions reach the C code as pointers taken from
+pymunk's library (:mod:`workbench.sim.pymunk_edge`).
 
-Every C function does the same floating-point operations in the same order as its Python
-version, so both give bit-identical worlds (tests check it). Without a C compiler, or with
-``WORKBENCH_PURE_PYTHON=1``, the Python versions run instead (slower: see README, Performance).
+``ffi`` and ``lib`` are the binding; :func:`body_api` the Chipmunk body functions the robot
+calls need. Importing this module fails, with one line saying how to build it, where the
+compiled module is missing, and where native.h's mirror of a Chipmunk struct does not match
+pymunk's.
 """
 
 from __future__ import annotations
 
-import ctypes
-import hashlib
-import os
-import platform
-import shutil
-import subprocess
-import sys
-import tempfile
-from pathlib import Path
+import functools
+from typing import Any
 
-from pymunk._chipmunk_cffi import ffi, lib
+from workbench.sim import pymunk_edge
 
-__all__ = ["BodyApi", "address", "backend", "library"]
+try:
+    from workbench.sim._native import ffi, lib
+except ImportError as exc:  # not built (or built for another Python): there is nothing to run instead
+    raise ImportError(
+        "workbench.sim._native (the simulator's C code, workbench/sim/native.c) is not built for this Python: "
+        "install the workbench with a C compiler present (`uv pip install -e .` or scripts/install.sh)"
+    ) from exc
 
-_SOURCE = Path(__file__).with_name("native.c")
-PURE_PYTHON_ENV = "WORKBENCH_PURE_PYTHON"
-# No -ffast-math, no fused multiply-add: the C versions must round exactly as Python does.
-_CFLAGS = ["-O2", "-shared", "-fPIC", "-ffp-contract=off", "-fno-fast-math"]
+__all__ = ["address", "body_api", "ffi", "lib", "pointers", "speculation"]
 
-_loaded: ctypes.CDLL | None = None
-_load_error: str | None = None
+# native.h's mirrors of Chipmunk's structs, by pymunk's names.
+MIRRORED_STRUCTS = {"Vect": "cpVect", "ContactPointSet": "cpContactPointSet"}
 
 
-def address(name: str) -> int:
-    """Address of a Chipmunk function in pymunk's library."""
-    return int(ffi.cast("uintptr_t", ffi.addressof(lib, name)))
+def _check_mirrors() -> None:
+    for ours, theirs in MIRRORED_STRUCTS.items():
+        mine = [(offset, size) for _, offset, size in pymunk_edge.struct_fields(ours, declared_by=ffi)]
+        if mine != [(offset, size) for _, offset, size in pymunk_edge.struct_fields(theirs)]:
+            raise ImportError(f"native.h's {ours} does not match pymunk's {theirs}: update native.h for this pymunk")
 
 
-class BodyApi(ctypes.Structure):
-    """The Chipmunk body functions ``robots_read`` and ``robots_drive`` call."""
-
-    _fields_ = [
-        (name, ctypes.c_void_p)
-        for name in (
-            "cpBodyGetPosition",
-            "cpBodyGetVelocity",
-            "cpBodyGetAngle",
-            "cpBodyGetAngularVelocity",
-            "cpBodySetVelocity",
-            "cpBodySetAngularVelocity",
-        )
-    ]
-
-    @classmethod
-    def from_pymunk(cls) -> BodyApi:
-        return cls(*(address(name) for name, _ in cls._fields_))
+_check_mirrors()
 
 
-def _cache_folders() -> list[Path]:
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return [Path(base) / "skill-workbench", Path(tempfile.gettempdir()) / "skill-workbench"]
+def _fill(struct: Any, type_name: str, chipmunk_names: dict[str, str]) -> None:
+    """Set ``struct``'s function-pointer fields to Chipmunk's functions (field -> Chipmunk name)."""
+    fields = dict(ffi.typeof(type_name).fields)
+    for field, name in chipmunk_names.items():
+        setattr(struct, field, ffi.cast(fields[field].type, pymunk_edge.chipmunk_address(name)))
 
 
-def _compile(source: bytes) -> Path:
-    """Build the shared library (once per source, compiler flags and machine); its path."""
-    compiler = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    if compiler is None:
-        raise OSError("no C compiler (cc or gcc) on PATH")
-    key = hashlib.sha1(source + " ".join(_CFLAGS).encode() + platform.machine().encode()).hexdigest()[:16]
-    for folder in _cache_folders():
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-        except OSError:
-            continue
-        target = folder / f"native-{key}.so"
-        if target.exists():
-            return target
-        break
-    else:
-        raise OSError("no writable cache folder for the compiled simulator code")
-    # Build beside the target and rename: parallel workers never load a half-written file.
-    fd, partial = tempfile.mkstemp(dir=target.parent, suffix=".so")
-    os.close(fd)
-    try:
-        result = subprocess.run(
-            [compiler, *_CFLAGS, "-o", partial, str(_SOURCE), "-lm"], capture_output=True, text=True, check=False
-        )
-        if result.returncode != 0:
-            raise OSError(f"{compiler} failed on {_SOURCE}: {result.stderr.strip()[:500]}")
-        os.replace(partial, target)
-    finally:
-        if os.path.exists(partial):
-            os.unlink(partial)
-    return target
+# Field of native.h's structs -> the Chipmunk function it points to.
+BODY_API_FUNCTIONS = {
+    "get_position": "cpBodyGetPosition",
+    "get_velocity": "cpBodyGetVelocity",
+    "get_angle": "cpBodyGetAngle",
+    "get_angular_velocity": "cpBodyGetAngularVelocity",
+    "set_velocity": "cpBodySetVelocity",
+    "set_angular_velocity": "cpBodySetAngularVelocity",
+}
+SPECULATION_FUNCTIONS = {
+    "get_points": "cpArbiterGetContactPointSet",
+    "set_points": "cpArbiterSetContactPointSet",
+    "get_bodies": "cpArbiterGetBodies",
+    "get_velocity": "cpBodyGetVelocity",
+    "get_angular_velocity": "cpBodyGetAngularVelocity",
+    "get_position": "cpBodyGetPosition",
+    "set_process": "cpArbiterSetProcessCollision",
+    "set_restitution": "cpArbiterSetRestitution",
+    "get_time_step": "cpSpaceGetCurrentTimeStep",
+}
 
 
-def _check(dll: ctypes.CDLL) -> None:
-    """Refuse a library whose structs do not match pymunk's or this module's."""
-    from workbench.sim.speculative import Speculation
-
-    dll.speculative_sizes.restype = ctypes.c_int
-    dll.speculative_sizes.argtypes = [ctypes.c_int]
-    dll.body_api_size.restype = ctypes.c_int
-    if dll.speculative_sizes(0) != ffi.sizeof("cpContactPointSet"):
-        raise OSError("cpContactPointSet differs between pymunk and native.c")
-    if dll.speculative_sizes(1) != ctypes.sizeof(Speculation):
-        raise OSError("the Speculation struct differs between native.c and speculative.py")
-    if dll.body_api_size() != ctypes.sizeof(BodyApi):
-        raise OSError("the BodyApi struct differs between native.c and native.py")
-    from workbench.runtime.motion import MotionLimits
-
-    dll.motion_limits_size.restype = ctypes.c_int
-    if dll.motion_limits_size() != ctypes.sizeof(MotionLimits):
-        raise OSError("the MotionLimits struct differs between native.c and motion.py")
-    dll.motion_control.restype = None
-    dll.motion_control.argtypes = [ctypes.c_void_p, ctypes.c_int] + [ctypes.c_void_p] * 5
-    dll.python_hypot.restype = ctypes.c_double
-    dll.python_hypot.argtypes = [ctypes.c_double, ctypes.c_double]
-    dll.robots_read.restype = None
-    dll.robots_read.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p]
-    dll.robots_drive.restype = None
-    dll.robots_drive.argtypes = [ctypes.c_void_p] * 3 + [ctypes.c_int] + [ctypes.c_void_p] * 3 + [ctypes.c_double] * 3
+@functools.cache
+def body_api() -> Any:
+    """The ``BodyApi *`` for ``robots_read`` / ``robots_drive`` (one for the process)."""
+    api = ffi.new("BodyApi *")
+    _fill(api, "BodyApi", BODY_API_FUNCTIONS)
+    return api
 
 
-def library() -> ctypes.CDLL | None:
-    """The compiled library, or None (and the reason printed once) to use the Python code."""
-    global _loaded, _load_error
-    if _loaded is not None or _load_error is not None:
-        return _loaded
-    if os.environ.get(PURE_PYTHON_ENV, "") not in ("", "0"):
-        _load_error = f"{PURE_PYTHON_ENV} is set"
-        return None
-    try:
-        dll = ctypes.CDLL(str(_compile(_SOURCE.read_bytes())))
-        _check(dll)
-    except OSError as exc:
-        _load_error = str(exc)
-        print(f"workbench: the simulator runs its pure-Python code (slower): {exc}", file=sys.stderr)
-        return None
-    _loaded = dll
-    return dll
+def speculation(margin_a_m: float, margin_b_m: float, slack_mps2: float) -> Any:
+    """A new ``Speculation *`` (the pre-solve's data); keep it alive as long as its handler."""
+    data = ffi.new("Speculation *", {"margin_a": margin_a_m, "margin_b": margin_b_m, "slack_rate": slack_mps2})
+    _fill(data, "Speculation", SPECULATION_FUNCTIONS)
+    return data
 
 
-def backend() -> str:
-    """``"c"`` when the compiled code is in use, else ``"python"``."""
-    return "c" if library() is not None else "python"
+def address(pointer: Any) -> int:
+    """The address a pointer of this binding holds (to hand it to pymunk's side)."""
+    return int(ffi.cast("uintptr_t", pointer))
+
+
+def pointers(addresses: list[int]) -> Any:
+    """A ``void *[]`` of these addresses (Chipmunk pointers, for the robot calls)."""
+    return ffi.new("void *[]", [ffi.cast("void *", a) for a in addresses])

@@ -16,7 +16,7 @@ How the pieces are modelled, and why:
   substep's travel (16.7 mm at 180 Hz) into a wall before anything stops it. Robots therefore
   collide with walls and each other through a *hull*, the robot polygon grown by a margin
   larger than a substep's travel, and its contacts are made speculative in a pre-solve
-  callback (see :mod:`workbench.sim.speculative`, compiled C with a Python fallback): a contact
+  callback (see :mod:`workbench.sim.speculative`, C that Chipmunk calls directly): a contact
   the robot cannot reach this substep is ignored, and one it can reach lets it close exactly
   the real gap. The ball collides with an exact *skin* instead.
 - Ground friction on the ball is a ``PivotJoint`` to the static body with ``max_bias = 0``
@@ -30,28 +30,31 @@ How the pieces are modelled, and why:
   goal walls; field walls always stop it.
 - Restitution comes from shape elasticities (Chipmunk multiplies the pair): the ball has 1,
   walls ``ball.wall_restitution``, robot skins ``ball.robot_restitution``.
+
+Reading every robot and driving every robot, once a frame, is compiled code
+(``robots_read``/``robots_drive`` in ``native.c``, :mod:`workbench.sim.native`); pymunk's private
+names it needs are in :mod:`workbench.sim.pymunk_edge`.
 """
 
 from __future__ import annotations
 
-import ctypes
 import math
 import weakref
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import pymunk
 
-# Private pymunk names: the per-frame loop calls Chipmunk's body functions directly, and hands
-# body pointers to the C code (workbench/sim/native.c).
-from pymunk._chipmunk_cffi import ffi, lib
-
 from workbench.model.system import SystemParams
 from workbench.model.world import BallState, RobotCommand, RobotKey, RobotState, Team
-from workbench.sim import native, speculative
+from workbench.sim import native, pymunk_edge, speculative
 
-__all__ = ["Simulator"]
+__all__ = ["Action", "Simulator"]
+
+# A robot's dribbler and kicker this frame: (robot index in the order added, dribble, kick
+# speed in m/s (0: none), chip). A plain tuple: the frame loop builds a few every frame.
+Action = tuple[int, bool, float, bool]
 
 GRAVITY_MPS2 = 9.81
 # A landing ball slower than this (vertically) stays on the carpet instead of bouncing again.
@@ -82,16 +85,10 @@ GOAL_BACKING_DEPTH_M = 0.1
 ROBOT_FRICTION = 0.5
 WALL_FRICTION = 0.4
 
-_get_position = lib.cpBodyGetPosition
-_get_velocity = lib.cpBodyGetVelocity
-_get_angle = lib.cpBodyGetAngle
-_get_angular_velocity = lib.cpBodyGetAngularVelocity
-_set_velocity = lib.cpBodySetVelocity
-_set_angular_velocity = lib.cpBodySetAngularVelocity
-_space_step = lib.cpSpaceStep
-_BODY_API = native.BodyApi.from_pymunk()
-_BODY_API_REF = ctypes.byref(_BODY_API)
-_memset = ctypes.memset
+_get_position = pymunk_edge.get_position
+_get_angle = pymunk_edge.get_angle
+_get_velocity = pymunk_edge.get_velocity
+_ffi, _lib = native.ffi, native.lib
 
 # Collision categories (filter bits) and types (pre-solve handlers).
 _CAT_HULL = 1
@@ -116,7 +113,6 @@ class _Robot:
     # (a pymunk property costs 3-4 times as much, and it runs for every robot every frame).
     body_ptr: Any
     control_ptr: Any
-    idle: bool = True  # the control body is at rest (skip re-setting it)
 
 
 def _robot_vertices(radius_m: float, front_distance_m: float) -> list[tuple[float, float]]:
@@ -137,6 +133,11 @@ class Simulator:
     """The true world of one trial: robots, ball, walls and goals, stepped one frame at a time.
 
     Deterministic: the same sequence of calls gives bit-identical states.
+
+    It owns ``drive_commands``: forward, left (m/s) and omega (rad/s) of every robot in its own
+    frame, in the order added, which :meth:`step` drives. Write them with :meth:`set_commands`
+    (from :class:`RobotCommand` values), or from C (:class:`workbench.runtime.motion.MotionBatch`
+    writes its output there directly).
     """
 
     def __init__(self, system: SystemParams) -> None:
@@ -169,8 +170,7 @@ class Simulator:
         space.collision_slop = 1e-4
         space.collision_bias = (1.0 - OVERLAP_CORRECTION_PER_STEP) ** (1.0 / self._dt_s)
         self._space = space
-        self._native = native.library()
-        self._space_ptr = space._space
+        self._space_ptr = pymunk_edge.space_pointer(space)
         space.iterations = system.loop.solver_iterations
         slack_mps2 = (
             self._max_force_n / rc.mass_kg + self._max_torque_nm / self._moment * rc.radius_m
@@ -195,6 +195,8 @@ class Simulator:
         self._height_callback = height_callback
 
         self._robots: dict[RobotKey, _Robot] = {}
+        self._idle = _ffi.new("unsigned char[]", 0)
+        self._index_robots()
         self._build_ball()
         self._hold: pymunk.PivotJoint | None = None
         self._holder: RobotKey | None = None
@@ -262,7 +264,7 @@ class Simulator:
         friction.max_bias = 0.0
         friction.max_force = bc.mass_kg * bc.rolling_deceleration_mps2
         self._ball_body = body
-        self._ball_ptr = body._body
+        self._ball_ptr = pymunk_edge.body_pointer(body)
         self._ball_shape = shape
         self._ball_friction = friction
         self._friction_force_n = friction.max_force
@@ -302,35 +304,42 @@ class Simulator:
         turn.max_bias = 0.0
         turn.max_torque = self._max_torque_nm
         self._space.add(body, hull, skin, control, drive, turn)
-        self._robots[key] = _Robot(key, body, control, hull, skin, body._body, control._body)
-        self._robot_offsets = [(k, 6 * i) for i, k in enumerate(self._robots)]
-        if self._native is not None:
-            bodies = [int(ffi.cast("uintptr_t", r.body_ptr)) for r in self._robots.values()]
-            self._native_bodies = (ctypes.c_void_p * len(bodies))(*bodies)
-            self._native_states = (ctypes.c_double * (6 * len(bodies)))()
-            controls = [int(ffi.cast("uintptr_t", r.control_ptr)) for r in self._robots.values()]
-            self._native_controls = (ctypes.c_void_p * len(controls))(*controls)
-            self._native_commands = (ctypes.c_double * (3 * len(bodies)))()
-            self._native_drive = (ctypes.c_ubyte * len(bodies))()
-            self._native_idle = (ctypes.c_ubyte * len(bodies))(*(r.idle for r in self._robots.values()))
-            # The once-a-frame calls' arguments as addresses (ctypes converts ints fastest).
-            api, n = ctypes.addressof(_BODY_API), len(bodies)
-            self._read_args = (api, ctypes.addressof(self._native_bodies), n, ctypes.addressof(self._native_states))
-            self._drive_args = (api, ctypes.addressof(self._native_bodies), ctypes.addressof(self._native_controls), n)
-            self._drive_tail = (
-                None,
-                ctypes.addressof(self._native_idle),
-                0.5 * self._frame_dt_s,
-                self._max_speed_sq,
-                self._robot_c.max_angular_speed_radps,
-            )
-        self._robot_index = {k: i for i, k in enumerate(self._robots)}
-        self._robot_list = list(self._robots.values())
+        self._robots[key] = _Robot(
+            key, body, control, hull, skin, pymunk_edge.body_pointer(body), pymunk_edge.body_pointer(control)
+        )
+        self._index_robots()
 
-    def _set_idle(self, robot: _Robot, idle: bool) -> None:
-        robot.idle = idle
-        if self._native is not None:
-            self._native_idle[self._robot_index[robot.key]] = idle
+    def _index_robots(self) -> None:
+        """The robots' arrays for the compiled code, in the order added (again after each add)."""
+        robots = list(self._robots.values())
+        n = len(robots)
+        idle = list(self._idle)  # a control body at rest, under a zero command: robots_drive skips it
+        idle += [1] * (n - len(idle))
+        self._idle = _ffi.new("unsigned char[]", idle)
+        self._bodies = native.pointers([pymunk_edge.pointer_address(r.body_ptr) for r in robots])
+        controls = native.pointers([pymunk_edge.pointer_address(r.control_ptr) for r in robots])
+        self._states = _ffi.new("double[]", 6 * n)
+        self._one_state = _ffi.new("double[6]")
+        self.drive_commands = _ffi.new("double[]", 3 * n)
+        self._state_count = 6 * n
+        api = native.body_api()
+        self._api = api
+        self._controls = controls
+        self._read_args = (api, self._bodies, n, self._states)
+        self._drive_args = (
+            api,
+            self._bodies,
+            controls,
+            n,
+            self.drive_commands,
+            self._idle,
+            0.5 * self._frame_dt_s,
+            self._max_speed_sq,
+            self._robot_c.max_angular_speed_radps,
+        )
+        self._robot_offsets = [(k, 6 * i) for i, k in enumerate(self._robots)]
+        self._robot_index = {k: i for i, k in enumerate(self._robots)}
+        self._robot_list = robots
 
     def place_robot(self, key: RobotKey, x: float, y: float, heading: float) -> None:
         """Teleport a robot and stop it; it drops the ball if its dribbler held it."""
@@ -343,7 +352,7 @@ class Simulator:
         robot.body.angular_velocity = 0.0
         robot.control.velocity = (0.0, 0.0)
         robot.control.angular_velocity = 0.0
-        self._set_idle(robot, True)
+        self._idle[self._robot_index[key]] = 1
         self._space.reindex_shapes_for_body(robot.body)
 
     def set_robot_velocity(self, key: RobotKey, vx: float, vy: float, omega: float) -> None:
@@ -354,7 +363,7 @@ class Simulator:
         robot.body.angular_velocity = omega
         robot.control.velocity = (vx, vy)
         robot.control.angular_velocity = omega
-        self._set_idle(robot, vx == 0.0 and vy == 0.0 and omega == 0.0)
+        self._idle[self._robot_index[key]] = vx == 0.0 and vy == 0.0 and omega == 0.0
 
     def robot_keys(self) -> list[RobotKey]:
         """Keys of all robots, in the order added."""
@@ -362,21 +371,13 @@ class Simulator:
 
     def robots(self) -> list[RobotState]:
         """Every robot's true state, in the order added."""
-        if self._native is None or not self._robots:
-            return [self._robot_state(r) for r in self._robots.values()]
         return self.robots_from(self.robot_values())
 
     def robot_values(self) -> list[float]:
-        """Every robot's x, y, heading, vx, vy, omega, flat, in the order added: :meth:`robots`
-        without building its objects (see :meth:`robots_from`)."""
-        if self._native is None or not self._robots:
-            values: list[float] = []
-            for robot in self._robots.values():
-                r = self._robot_state(robot)
-                values += (r.x, r.y, r.heading, r.vx, r.vy, r.omega)
-            return values
-        self._native.robots_read(*self._read_args)
-        return self._native_states[:]
+        """Every robot's x, y, heading (in [-pi, pi)), vx, vy, omega, flat, in the order added:
+        :meth:`robots` without building its objects (see :meth:`robots_from`)."""
+        _lib.robots_read(*self._read_args)
+        return _ffi.unpack(self._states, self._state_count)
 
     def robots_from(self, v: list[float]) -> list[RobotState]:
         """The :meth:`robots` of values read earlier by :meth:`robot_values`."""
@@ -387,15 +388,9 @@ class Simulator:
 
     def robot(self, key: RobotKey) -> RobotState:
         """One robot's true state."""
-        return self._robot_state(self._robots[key])
-
-    @staticmethod
-    def _robot_state(robot: _Robot) -> RobotState:
-        ptr = robot.body_ptr
-        p = _get_position(ptr)
-        v = _get_velocity(ptr)
-        heading = (_get_angle(ptr) + math.pi) % (2.0 * math.pi) - math.pi
-        return RobotState(robot.key[0], robot.key[1], p.x, p.y, heading, v.x, v.y, _get_angular_velocity(ptr))
+        v = self._one_state
+        _lib.robots_read(self._api, self._bodies + self._robot_index[key], 1, v)
+        return RobotState(key[0], key[1], v[0], v[1], v[2], v[3], v[4], v[5])
 
     # ----------------------------------------------------------------------------- ball
 
@@ -577,109 +572,36 @@ class Simulator:
 
     # ----------------------------------------------------------------------------- stepping
 
-    def step(self, commands: Mapping[RobotKey, RobotCommand]) -> None:
-        """Advance one vision frame; robots without a command get a zero command.
-
-        Kicks fire first (only with the ball in the mouth and on the carpet), then dribblers
-        catch, then each robot's control body takes its command (speed clipped to the robot's
-        top speed and turn rate), rotated into the global frame with the heading expected
-        halfway through the frame.
-        """
-        robots = self._robots
-        if self._holder is not None:
-            held_command = commands.get(self._holder)
-            if held_command is None or not held_command.dribble:
-                self._release()
-        kicked = False
-        half_frame_s = 0.5 * self._frame_dt_s
-        max_w = self._robot_c.max_angular_speed_radps
-        max_speed_sq = self._max_speed_sq
-        ball_x = ball_y = 0.0
-        ball_read = False
-        matched = 0
-        driven = False
-        native = self._native if robots else None
-        if native is not None:  # the compiled code keeps every robot's idle flag
-            drive_commands, drive, idle = self._native_commands, self._native_drive, self._native_idle
-            _memset(drive, 0, len(robots))
-        for index, robot in enumerate(robots.values()):
-            command = commands.get(robot.key)
-            if command is None:
-                if robot.idle if native is None else idle[index]:
-                    continue
-                forward = left = omega = 0.0
-            else:
-                matched += 1
-                forward = command.forward_mps
-                left = command.left_mps
-                omega = command.angular_radps
-                kick = command.kick_speed_mps > 0.0 and not kicked and not self._airborne
-                grab = command.dribble and self._holder is None
-                if kick or grab:
-                    if not ball_read:
-                        ball_x, ball_y = self._ball_xy()
-                        ball_read = True
-                    if self._mouth_offset(robot, ball_x, ball_y) is not None:
-                        if kick:
-                            self._kick(robot, command.kick_speed_mps, command.chip)
-                            kicked = True
-                        elif not kicked:
-                            self._grab(robot)
-                if forward == 0.0 and left == 0.0 and omega == 0.0 and (robot.idle if native is None else idle[index]):
-                    continue
-            if native is not None:  # driven below, all robots in one call
-                k = 3 * index
-                drive_commands[k] = forward
-                drive_commands[k + 1] = left
-                drive_commands[k + 2] = omega
-                drive[index] = 1
-                driven = True
-                continue
-            speed_sq = forward * forward + left * left
-            if speed_sq > max_speed_sq:
-                scale = math.sqrt(max_speed_sq / speed_sq)
-                forward *= scale
-                left *= scale
-            if omega > max_w:
-                omega = max_w
-            elif omega < -max_w:
-                omega = -max_w
-            heading = _get_angle(robot.body_ptr) + omega * half_frame_s
-            c = math.cos(heading)
-            s = math.sin(heading)
-            _set_velocity(robot.control_ptr, (c * forward - s * left, s * forward + c * left))
-            _set_angular_velocity(robot.control_ptr, omega)
-            robot.idle = forward == 0.0 and left == 0.0 and omega == 0.0
-        if native is not None and driven:
-            native.robots_drive(
-                _BODY_API_REF,
-                self._native_bodies,
-                self._native_controls,
-                len(robots),
-                drive_commands,
-                drive,
-                idle,
-                half_frame_s,
-                max_speed_sq,
-                max_w,
-            )
-        if matched != len(commands):
-            unknown = [key for key in commands if key not in robots]
+    def set_commands(self, commands: Mapping[RobotKey, RobotCommand]) -> list[Action]:
+        """Write ``commands`` into :attr:`drive_commands` (a zero command for every robot without
+        one) and return their dribbler and kicker :data:`Action` tuples, for :meth:`step`.
+        KeyError, naming them, for robots this simulator does not have."""
+        index = self._robot_index
+        unknown = [key for key in commands if key not in index]
+        if unknown:
             raise KeyError(f"commands for unknown robots: {unknown}")
-        self._advance()
+        out = self.drive_commands
+        out[0 : 3 * len(index)] = [0.0] * (3 * len(index))
+        actions: list[Action] = []
+        for key, command in commands.items():
+            i = index[key]
+            out[3 * i] = command.forward_mps
+            out[3 * i + 1] = command.left_mps
+            out[3 * i + 2] = command.angular_radps
+            if command.dribble or command.kick_speed_mps > 0.0:
+                actions.append((i, command.dribble, command.kick_speed_mps, command.chip))
+        actions.sort()
+        return actions
 
-    @property
-    def drives_natively(self) -> bool:
-        """True when the compiled code drives the robots: :meth:`step_driven` can be used."""
-        return self._native is not None and bool(self._robots)
+    def step(self, actions: Sequence[Action] = ()) -> None:
+        """Advance one vision frame, driving every robot with its :attr:`drive_commands`.
 
-    def step_driven(self, drive_commands: int, actions: list[tuple[int, bool, float, bool]]) -> None:
-        """:meth:`step` with every robot's command given as arrays (compiled code only).
-
-        ``drive_commands``: the address of an array of forward, left, omega (doubles) for every
-        robot, in the order added (:class:`workbench.runtime.motion.MotionBatch` writes it); ``actions``: (robot index,
-        dribble, kick speed, chip) of the robots whose dribbler is on or who kick, in that
-        order. The same world as :meth:`step` with the same commands, bit for bit.
+        ``actions``: the dribbler and kicker of the robots that dribble or kick this frame, in
+        the order added (:meth:`set_commands` makes them); a robot without one lets go of the
+        ball. Kicks fire first (only with the ball in the mouth and on the carpet, the first
+        robot's kick only), then dribblers catch, then each robot's control body takes its
+        command (speed clipped to the robot's top speed and turn rate), rotated into the global
+        frame with the heading expected halfway through the frame.
         """
         if self._holder is not None:
             holder = self._robot_index[self._holder]
@@ -700,18 +622,12 @@ class Simulator:
                             kicked = True
                         elif not kicked:
                             self._grab(robot)
-        assert self._native is not None
-        self._native.robots_drive(*self._drive_args, drive_commands, *self._drive_tail)
+        _lib.robots_drive(*self._drive_args)
         self._advance()
 
     def _advance(self) -> None:
         """The rest of a frame once the robots are driven: ground friction, the substeps."""
         self._ground_friction()
-        # Chipmunk's step under pymunk's lock, taken once for all substeps (pymunk's own
-        # step takes it for each, 2.5 us a time): an add or remove from a Python callback
-        # waits until the substeps are over, and is done then, as pymunk's step would do it.
-        space = self._space
-        space_ptr = self._space_ptr
         substeps = self._substeps
         v = _get_velocity(self._ball_ptr)
         needed = math.sqrt(v.x * v.x + v.y * v.y) * self._substeps_per_mps
@@ -719,18 +635,8 @@ class Simulator:
             substeps = min(math.ceil(needed), MAX_SUBSTEPS)
         dt = self._frame_dt_s / substeps
         self.substeps_last_frame = substeps
-        space._locked = True
-        try:
-            for _ in range(substeps):
-                _space_step(space_ptr, dt)
-        finally:
-            space._locked = False
-        if space._add_later:
-            space.add(*space._add_later)
-            space._add_later.clear()
-        while space._remove_later:
-            deferred, _ = space._remove_later.popitem()
-            space._remove(deferred)
+        # pymunk's lock taken once for all substeps (its own step takes it for each, 2.5 us a time).
+        pymunk_edge.step_space(self._space, self._space_ptr, dt, substeps)
         self.time_s += self._frame_dt_s
         if self._holder is not None:
             self._check_hold()

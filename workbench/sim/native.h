@@ -1,0 +1,70 @@
+/* The simulator's compiled hot paths: the one declaration of their structs and functions.
+ *
+ * Read by native.c (#include) and by the Python binding (workbench/sim/native_build.py hands
+ * this file, without its preprocessor lines, to cffi's cdef), so the C code and Python see
+ * the same layouts. Chipmunk is reached through function pointers taken from pymunk's own
+ * library (workbench/sim/pymunk_edge.py); the mirrors of Chipmunk's structs below are checked
+ * field by field against pymunk's declarations (tests/test_pymunk_edge.py and at import).
+ *
+ * Only declarations, no preprocessor logic beyond the include guard: cffi parses the rest.
+ */
+#ifndef WORKBENCH_SIM_NATIVE_H
+#define WORKBENCH_SIM_NATIVE_H
+
+/* Chipmunk's cpVect, cpContactPointSet (pymunk 7: Chipmunk 7.x). */
+typedef struct { double x, y; } Vect;
+typedef struct { Vect point_a, point_b; double distance; } ContactPoint;
+typedef struct { int count; Vect normal; ContactPoint points[2]; } ContactPointSet;
+
+/* The speculative pre-solve's data: one per collision handler. */
+typedef struct {
+    double margin_a;   /* hull margin of shape A */
+    double margin_b;   /* hull margin of shape B; 0 for a static wall */
+    double slack_rate; /* the most the relative normal velocity can change a second */
+    ContactPointSet (*get_points)(void *arbiter);
+    void (*set_points)(void *arbiter, ContactPointSet *points);
+    void (*get_bodies)(void *arbiter, void **a, void **b);
+    Vect (*get_velocity)(void *body);
+    double (*get_angular_velocity)(void *body);
+    Vect (*get_position)(void *body);
+    void (*set_process)(void *arbiter, unsigned char process);
+    void (*set_restitution)(void *arbiter, double restitution);
+    double (*get_time_step)(void *space); /* this substep's length (it may change a frame) */
+} Speculation;
+
+/* The Chipmunk body functions robots_read and robots_drive call. */
+typedef struct {
+    Vect (*get_position)(void *body);
+    Vect (*get_velocity)(void *body);
+    double (*get_angle)(void *body);
+    double (*get_angular_velocity)(void *body);
+    void (*set_velocity)(void *body, Vect velocity);
+    void (*set_angular_velocity)(void *body, double omega);
+} BodyApi;
+
+/* The motion limits' products with the frame time, the same for every robot of a session. */
+typedef struct {
+    double dt, v_max, a_max, two_a, a_dt, a_dt_dt, w_max, two_alpha, alpha_dt, neg_alpha_dt;
+    double position_gain, angle_gain, arrived;
+    int latency; /* frames of vision delay predicted across (0: none) */
+} MotionLimits;
+
+/* Chipmunk's pre-solve for robot hull contacts (data: a Speculation). */
+void speculative_pre_solve(void *arbiter, void *space, void *data);
+
+/* out[6 i ...] = x, y, heading in [-pi, pi), vx, vy, omega of bodies[i]. */
+void robots_read(const BodyApi *api, void *const *bodies, int count, double *out);
+
+/* Drive the control bodies from robot-frame commands[3 i ...] = forward, left, omega. */
+void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls, int count,
+                  const double *commands, unsigned char *idle, double half_frame, double max_speed_sq,
+                  double max_w);
+
+/* CPython's math.hypot for two arguments. */
+double python_hypot(double x, double y);
+
+/* Every robot's motion control, one call a frame. */
+void motion_control(const MotionLimits *m, int count, const double *in, double *velocity, double *sent,
+                    int *sent_count, double *out);
+
+#endif
