@@ -594,14 +594,15 @@ class Simulator:
         return actions
 
     def step(self, actions: Sequence[Action] = ()) -> None:
-        """Advance one vision frame, driving every robot with its :attr:`drive_commands`.
+        """Advance one vision frame, driving every robot with its :attr:`drive_commands` (they
+        stay as written: write them before every step).
 
         ``actions``: the dribbler and kicker of the robots that dribble or kick this frame, in
         the order added (:meth:`set_commands` makes them); a robot without one lets go of the
-        ball. Kicks fire first (only with the ball in the mouth and on the carpet, the first
-        robot's kick only), then dribblers catch, then each robot's control body takes its
-        command (speed clipped to the robot's top speed and turn rate), rotated into the global
-        frame with the heading expected halfway through the frame.
+        ball. Kicks fire first (only with the ball in the mouth and on the carpet; one a frame,
+        the first in that order), then dribblers catch (not in a frame with a kick), then each
+        robot's control body takes its command (speed clipped to the robot's top speed and turn
+        rate), rotated into the global frame with the heading expected halfway through the frame.
         """
         if self._holder is not None:
             holder = self._robot_index[self._holder]
