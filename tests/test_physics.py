@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
@@ -11,6 +13,7 @@ import pytest
 
 from workbench.model.system import SystemParams, load_system
 from workbench.model.world import RobotCommand, RobotKey, RobotState, Team
+from workbench.sim import native, native_build
 from workbench.sim.physics import Simulator, _robot_vertices
 
 SYSTEM = load_system(Path(__file__).parents[1] / "params" / "system.yaml")
@@ -605,3 +608,36 @@ def test_adds_and_removes_from_a_callback_inside_the_step_wait_until_it_is_over(
     sim._ball_body.velocity_func = lambda body, gravity, damping, dt: sim._space.remove(extra)
     step(sim, {})
     assert extra not in sim._space.bodies
+
+
+def import_physics_with(setup: str) -> str:
+    """The last stderr line of a fresh Python importing the simulator after ``setup`` ran."""
+    code = f"{setup}\nimport workbench.sim.physics\n"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert result.returncode != 0
+    return result.stderr.strip().splitlines()[-1]
+
+
+def test_without_the_built_module_the_import_says_how_to_build_it_in_one_line() -> None:
+    last = import_physics_with(
+        "import sys\n"
+        "class Block:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        "        if name == 'workbench.sim._native': raise ImportError('not built')\n"
+        "sys.meta_path.insert(0, Block())"
+    )
+    assert last.startswith("ImportError: workbench.sim._native") and "uv pip install -e ." in last
+
+
+def test_the_compiled_module_is_the_build_of_the_sources_beside_it() -> None:
+    assert native.ffi.string(native.lib.native_source_hash()).decode() == native_build.source_hash()
+
+
+def test_a_compiled_module_built_from_other_sources_is_refused_with_how_to_rebuild() -> None:
+    last = import_physics_with(
+        "from workbench.sim import native_build\nnative_build.source_hash = lambda: 'an edited native.c'"
+    )
+    assert last.startswith("ImportError: workbench.sim._native was built from another native.c")
+    assert "uv pip install -e ." in last
+
+

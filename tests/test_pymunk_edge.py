@@ -8,8 +8,6 @@ without Python, and native.h's mirrors of Chipmunk's structs and function types.
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from typing import Any
 
 import pymunk
@@ -122,18 +120,3 @@ def test_native_h_function_pointers_have_chipmunks_signatures(struct: str, funct
         assert [_shape(native.ffi, a) for a in ours.args] == [_shape(pymunk_edge.ffi, a) for a in theirs.args], name
     data = native.speculation(0.01, 0.0, 1.0)
     assert native.address(data.get_points) == pymunk_edge.chipmunk_address("cpArbiterGetContactPointSet")
-
-
-def test_without_the_built_module_the_import_says_how_to_build_it_in_one_line() -> None:
-    code = (
-        "import sys\n"
-        "class Block:\n"
-        "    def find_spec(self, name, path=None, target=None):\n"
-        "        if name == 'workbench.sim._native': raise ImportError('not built')\n"
-        "sys.meta_path.insert(0, Block())\n"
-        "import workbench.sim.physics\n"
-    )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
-    assert result.returncode != 0
-    last = result.stderr.strip().splitlines()[-1]
-    assert last.startswith("ImportError: workbench.sim._native") and "uv pip install -e ." in last

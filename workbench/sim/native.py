@@ -10,8 +10,8 @@ pymunk's library (:mod:`workbench.sim.pymunk_edge`).
 
 ``ffi`` and ``lib`` are the binding; :func:`body_api` the Chipmunk body functions the robot
 calls need. Importing this module fails, with one line saying how to build it, where the
-compiled module is missing, and where native.h's mirror of a Chipmunk struct does not match
-pymunk's.
+compiled module is missing or was built from other sources than the native.c and native.h
+beside it, and where native.h's mirror of a Chipmunk struct does not match pymunk's.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from __future__ import annotations
 import functools
 from typing import Any
 
-from workbench.sim import pymunk_edge
+from workbench.sim import native_build, pymunk_edge
 
 try:
     from workbench.sim._native import ffi, lib
@@ -30,6 +30,18 @@ except ImportError as exc:  # not built (or built for another Python): there is 
     ) from exc
 
 __all__ = ["address", "body_api", "ffi", "lib", "pointers", "speculation"]
+
+
+def _check_build() -> None:
+    built, now = ffi.string(lib.native_source_hash()).decode(), native_build.source_hash()
+    if now is not None and built != now:
+        raise ImportError(
+            "workbench.sim._native was built from another native.c/native.h than the ones beside it: "
+            "install again (`uv pip install -e .` or scripts/install.sh) to rebuild it"
+        )
+
+
+_check_build()
 
 # native.h's mirrors of Chipmunk's structs, by pymunk's names.
 MIRRORED_STRUCTS = {"Vect": "cpVect", "ContactPointSet": "cpContactPointSet"}

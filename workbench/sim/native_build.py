@@ -1,35 +1,55 @@
 """The build of the simulator's compiled code: cffi's builder for ``workbench.sim._native``.
 
-setup.py hands it to setuptools (``cffi_modules``), so ``pip install`` / ``uv pip install -e .``
-compiles ``native.c`` into ``workbench/sim/_native*.so``. The binding's declarations are
-``native.h``, the same file ``native.c`` includes: one declaration for every caller.
+setup.py hands :func:`ffibuilder` to setuptools (``cffi_modules``), so ``pip install`` /
+``uv pip install -e .`` compiles ``native.c`` into ``workbench/sim/_native*.so``. The binding's
+declarations are ``native.h``, the same file ``native.c`` includes: one declaration for every
+caller. The module remembers the :func:`source_hash` it was built from, so an edit of the C
+that was not rebuilt is refused at import (:mod:`workbench.sim.native`), not run stale.
 """
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
-
-from cffi import FFI
+from typing import Any
 
 HERE = Path(__file__).resolve().parent
-HEADER = HERE / "native.h"
+SOURCES = (HERE / "native.h", HERE / "native.c")
 # Every operation rounds as written, in the order written: no fused multiply-add, no fast-math
 # (a build never changes a seeded run: bench/fingerprint.py). -O2 comes after Python's own flags.
 CFLAGS = ["-O2", "-ffp-contract=off", "-fno-fast-math"]
 
 
+def source_hash() -> str | None:
+    """A digest of native.h and native.c as they are now (None where they are not installed)."""
+    digest = hashlib.sha256()
+    for path in SOURCES:
+        try:
+            digest.update(path.read_bytes())
+        except FileNotFoundError:
+            return None
+    return digest.hexdigest()[:16]
+
+
 def declarations() -> str:
     """native.h without its preprocessor lines (the include guard), for cffi's ``cdef``."""
-    return "\n".join(line for line in HEADER.read_text().splitlines() if not line.lstrip().startswith("#"))
+    return "\n".join(line for line in SOURCES[0].read_text().splitlines() if not line.lstrip().startswith("#"))
 
 
-ffibuilder = FFI()
-ffibuilder.cdef(declarations())
-ffibuilder.set_source(
-    "workbench.sim._native",
-    '#include "native.h"',
-    sources=["workbench/sim/native.c"],  # relative to the project (setuptools runs setup.py there)
-    include_dirs=["workbench/sim"],
-    extra_compile_args=CFLAGS,
-    libraries=["m"],
-)
+def ffibuilder() -> Any:
+    """cffi's FFI that builds ``workbench.sim._native`` (setuptools calls it at install)."""
+    from cffi import FFI
+
+    builder = FFI()
+    # The one function the binding adds to native.h's: which sources it was built from.
+    builder.cdef(declarations() + "\nconst char *native_source_hash(void);")
+    builder.set_source(
+        "workbench.sim._native",
+        '#include "native.h"\nconst char *native_source_hash(void) { return NATIVE_SOURCE_HASH; }',
+        sources=["workbench/sim/native.c"],  # relative to the project (setuptools runs setup.py there)
+        include_dirs=["workbench/sim"],
+        define_macros=[("NATIVE_SOURCE_HASH", f'"{source_hash()}"')],
+        extra_compile_args=CFLAGS,
+        libraries=["m"],
+    )
+    return builder
