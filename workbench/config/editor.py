@@ -19,8 +19,6 @@ holds its lock around every one).
 from __future__ import annotations
 
 import enum
-import os
-import stat
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -194,14 +192,7 @@ class ParamsEditor:
 
     def commit(self, edit: Edit) -> None:
         """Write ``edit`` atomically, keeping the file's mode; the editor expects its text from now on."""
-        path = edit.path
-        try:
-            mode: int | None = stat.S_IMODE(os.stat(path).st_mode)
-        except FileNotFoundError:
-            mode = None
-        atomic_write_text(path, edit.text)
-        if mode is not None:
-            os.chmod(path, mode)  # the temporary file was made private (mkstemp): give the file its mode back
+        atomic_write_text(edit.path, edit.text)  # it keeps the file's mode
         self._known[edit.skill] = edit.text
 
     def write(self, skill: str, values: Mapping[str, Any], *, force: bool = False,
