@@ -78,6 +78,7 @@ _PANEL_PERIOD_S = 1 / 10
 _MAX_LAG_S = 0.25  # behind real time by more than this: drop the backlog instead of racing
 _FAST_SLICE_S = 0.03  # "as fast as possible": step this long between draws
 _TABLE_PARTS = 3  # the skill state table is built in this many parts (slices of the robots)
+_LOOP_ERRORS_BEFORE_PAUSE = 50  # failed passes in a row (a second or more) before the run is paused
 _PANEL_PARTS = range(_TABLE_PARTS + 2)  # see Workbench._refresh_panels: 5 parts, in the 6 frames of a refresh
 
 
@@ -182,6 +183,9 @@ class Workbench:
         self._rebuild(play, seed)
         self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
         self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
+        self._started = False
+        self._loop_errors = 0  # failed passes in a row
+        self._loop_errors_seen: set[str] = set()
 
     @property
     def url(self) -> str:
@@ -191,6 +195,7 @@ class Workbench:
     def start(self) -> Workbench:
         self.watcher.start()
         self._thread.start()
+        self._started = True
         return self
 
     def stop(self) -> None:
@@ -374,10 +379,38 @@ class Workbench:
             # while the frame waits. Not at full speed: viser sends nothing while a block is
             # open, and that loop hardly ever sleeps.
             fast = math.isinf(self.speed)
-            with contextlib.nullcontext() if fast else self.server.atomic():
-                wait_s = self._iterate(state)
+            try:
+                with contextlib.nullcontext() if fast else self.server.atomic():
+                    wait_s = self._iterate(state)
+                self._loop_errors = 0
+            except Exception as exc:  # the loop never dies of one bad pass (viser's threads included)
+                wait_s = self._loop_failed(exc)
             collect_between_frames()
             self._wake.wait(wait_s)
+
+    def _loop_failed(self, exc: Exception) -> float:
+        """A pass of the live loop raised: say so once per kind of error, keep going; after many
+        failures in a row, pause the run (the page says why). The sleep before the next pass."""
+        self._loop_errors += 1
+        what = f"{type(exc).__name__}: {exc}"[:300]
+        if what not in self._loop_errors_seen:
+            self._loop_errors_seen.add(what)
+            traceback.print_exc()
+            self.notify("Live loop error", f"{what} (the loop goes on; please report it)", kind="error")
+        if self._loop_errors == _LOOP_ERRORS_BEFORE_PAUSE and self.running:
+            self.running = False
+            self.notify("Run paused", f"the live loop failed {self._loop_errors} times in a row: {what}",
+                        kind="error")
+        return _PANEL_PERIOD_S
+
+    def ensure_loop(self) -> bool:
+        """Start the live loop again if its thread died (the watchdog the serve loop calls); True if it did."""
+        if self._stop.is_set() or self._thread.is_alive() or not self._started:
+            return False
+        self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
+        self._thread.start()
+        self.notify("Live loop restarted", "its thread had stopped; the run goes on from where it was", kind="error")
+        return True
 
     def _iterate(self, st: _LoopState) -> float:
         """One pass of the live loop: commands, frames due, the scene, a panel part; the sleep after."""
@@ -848,7 +881,8 @@ def _run_until_stopped(app: Workbench | ReplayServer) -> int:
     previous = signal.signal(signal.SIGTERM, lambda *_: stopped.set())
     try:
         while not stopped.wait(0.5):
-            pass
+            if isinstance(app, Workbench):
+                app.ensure_loop()
     except KeyboardInterrupt:
         pass
     finally:
