@@ -6,10 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 extras=""; [ "${1:-}" = "test" ] && extras="[test]"
 
-if ! command -v uv >/dev/null 2>&1; then
+# `uv --version`, not `command -v uv`: a pyenv shim answers the latter even where uv is not installed.
+if ! uv --version >/dev/null 2>&1; then
   python3 -m pip install -q uv >/dev/null 2>&1 || true
 fi
-if command -v uv >/dev/null 2>&1; then
+if uv --version >/dev/null 2>&1; then
   [ -x .venv/bin/python ] || uv venv -q .venv
   VIRTUAL_ENV="$PWD/.venv" uv pip install -q -e ".${extras}"
 else

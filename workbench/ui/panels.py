@@ -147,7 +147,8 @@ class ControlsPanel:
                                      hint="the skill play to run (plays/<name>.yaml)")
         self.run_buttons = gui.add_button_group("Run", ["Start", "Pause", "Step"])
         self.reset_buttons = gui.add_button_group("Reset", ["Reset", "New seed"])
-        self.seed = gui.add_number("Seed", initial_value=seed, step=1, hint="Reset draws the play's ranges from it")
+        self.seed = gui.add_number("Seed", initial_value=seed, min=0, max=2**53, step=1,
+                                   hint="Reset draws the play's ranges from it")
         self.speed = gui.add_dropdown("Speed", options=list(SPEEDS), initial_value="1x",
                                       hint="real-time factor (60 vision frames a second at 1x)")
         self.vision = gui.add_dropdown("Vision", options=[p.value for p in VisionPreset], initial_value=vision,
