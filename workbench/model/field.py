@@ -67,11 +67,3 @@ class FieldGeometry:
             and depth_x <= self.half_length_m + margin_m
             and abs(y) <= self.defense_area_width_m / 2 + margin_m
         )
-
-    def in_goal(self, x: float, y: float, *, ours: bool) -> bool:
-        """True when a point lies inside a goal, behind its goal line."""
-        depth_x = -x if ours else x
-        return (
-            self.half_length_m < depth_x <= self.half_length_m + self.goal_depth_m
-            and abs(y) < self.goal_width_m / 2
-        )

@@ -200,7 +200,6 @@ class Skill:
         self.last_evaluation: bool | None = None
         self.frustrated_since_s: float | None = None
         self.last_error: str | None = None
-        self.refused_runs = 0
 
     # ----- the framework's (do not override) ---------------------------------------------
 
@@ -212,7 +211,6 @@ class Skill:
         keeps skills that call each other from looping.
         """
         if self.has_been_run:
-            self.refused_runs += 1
             self.strategy.report(
                 Event(
                     EventKind.RUN_REFUSED,

@@ -94,10 +94,6 @@ class SkillSet:
         except KeyError:
             raise KeyError(f"no skill {name!r}; skills: {', '.join(self.skills)}") from None
 
-    def ran_this_frame(self) -> list[Skill]:
-        """The skills run this frame so far, in the order they ran."""
-        return self.ran
-
     def evaluate_skills(self) -> list[Skill]:
         """Call ``evaluate`` on every skill that ran this frame, in the order they ran; keep
         each result (``last_evaluation``) and how long it has been frustrated.
