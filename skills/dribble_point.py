@@ -6,7 +6,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_to, distance, param, point_at
 
 
 @dataclass(frozen=True)
@@ -29,10 +29,6 @@ class State(enum.Enum):
     ARRIVED = "arrived"
 
 
-# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
-GET_BALL, CARRY, ARRIVED = State.GET_BALL, State.CARRY, State.ARRIVED
-
-
 class DribblePoint(Skill):
     """Collect the ball facing the point, then carry it there on the dribbler."""
 
@@ -43,9 +39,8 @@ class DribblePoint(Skill):
         self.target = (0.0, 0.0)
         self.carry_speed_mps: float | None = None  # adapted; None = the param's
         self.losses = 0
-        self.state = GET_BALL
+        self.state = State.GET_BALL
         self.remaining_m = math.inf
-        self._contact_m = self.system.robot.front_distance_m + self.system.ball.radius_m
 
     def configure(self, *, target: tuple[float, float] | list[float]) -> None:
         """``target``: where the ball must end up."""
@@ -55,28 +50,31 @@ class DribblePoint(Skill):
         return self.params.carry_speed_mps if self.carry_speed_mps is None else self.carry_speed_mps
 
     def initialize(self) -> None:
-        self.state = GET_BALL
+        self.state = State.GET_BALL
         self.out_of_mouth_since_s: float | None = None
         self.lost = False
         self.best_m = math.inf
         self.best_at_s = 0.0
 
     def execute(self) -> None:
-        frame, me = self.frame, self.me
-        ball = frame.ball
+        me, ball = self.me, self.frame.ball
         tx, ty = self.target
-        self.remaining_m = math.hypot(tx - ball.x, ty - ball.y)
+        self.remaining_m = distance(tx, ty, ball.x, ball.y)
         in_mouth = self.has_ball(0.03)
-        now = frame.time_s
+        now = self.frame.time_s
         self.lost = False
         if in_mouth:
             self.out_of_mouth_since_s = None
         elif self.out_of_mouth_since_s is None:
             self.out_of_mouth_since_s = now
-        if self.state is not GET_BALL and not in_mouth and now - self.out_of_mouth_since_s >= self.params.lost_ball_s:
+        if (
+            self.state is not State.GET_BALL
+            and not in_mouth
+            and now - self.out_of_mouth_since_s >= self.params.lost_ball_s
+        ):
             self.lost = True
-            self.state = GET_BALL
-        if self.state is GET_BALL:
+            self.state = State.GET_BALL
+        if self.state is State.GET_BALL:
             move_to_ball = self.skill_set.get_skill("move_to_ball")
             if self.remaining_m > self.params.arrive_distance_m:
                 move_to_ball.configure(target=self.target)
@@ -85,23 +83,22 @@ class DribblePoint(Skill):
             move_to_ball.run()
             if move_to_ball.is_finished(0.01):
                 move_to_ball.uninitialize()
-                self.state = CARRY
+                self.state = State.CARRY
                 self.best_m, self.best_at_s = self.remaining_m, self.timer.elapsed_s()
             else:
                 return
-        contact = self._contact_m
+        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         cmd = self.command
         cmd.dribble = True
         if self.remaining_m <= self.params.arrive_distance_m:
-            self.state = ARRIVED
+            self.state = State.ARRIVED
             # Stop with the ball on the point, keeping the heading we came in with.
-            h = me.heading
-            cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
+            cmd.set_pose(*point_at(tx, ty, me.heading, -contact), me.heading)
             cmd.max_speed_mps = 0.5
             return
-        self.state = CARRY
-        h = math.atan2(ty - me.y, tx - me.x)
-        cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
+        self.state = State.CARRY
+        h = angle_to(me.x, me.y, tx, ty)
+        cmd.set_pose(*point_at(tx, ty, h, -contact), h)
         cmd.max_speed_mps = self.speed_mps()
         self.debug.line(ball.x, ball.y, tx, ty, "green")
 
@@ -109,7 +106,7 @@ class DribblePoint(Skill):
         """Frustrated when the ball was lost, or the carry makes no progress."""
         if self.lost:
             return False
-        if self.state is not CARRY:
+        if self.state is not State.CARRY:
             return True
         t = self.timer.elapsed_s()
         if self.remaining_m < self.best_m - 0.05:

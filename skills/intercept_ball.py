@@ -12,7 +12,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, time_to_reach
+from workbench.api import Skill, angle_diff, angle_to, in_frame, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -43,10 +43,6 @@ class State(enum.Enum):
     RECEIVE = "receive"
 
 
-# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
-GET_SLOW_BALL, CHASE, INTERCEPT, RECEIVE = State.GET_SLOW_BALL, State.CHASE, State.INTERCEPT, State.RECEIVE
-
-
 class InterceptBall(Skill):
     """Meet a rolling ball on its path and catch it in the mouth."""
 
@@ -57,10 +53,9 @@ class InterceptBall(Skill):
         self.target: tuple[float, float] | None = None
         self.lead_time_s: float | None = None  # adapted lead time; None = the param's
         self.misses = 0
-        self.state = INTERCEPT
+        self.state = State.INTERCEPT
         self.meet_x = self.meet_y = 0.0
         self.missed = False
-        self._contact_m = self.system.robot.front_distance_m + self.system.ball.radius_m
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face once the ball is still (default: their goal)."""
@@ -70,7 +65,7 @@ class InterceptBall(Skill):
         return self.frame.ball.seen or self.frame.ball.speed > 0
 
     def initialize(self) -> None:
-        self.state = INTERCEPT
+        self.state = State.INTERCEPT
         self.missed = False
         self.approached = False
 
@@ -80,34 +75,34 @@ class InterceptBall(Skill):
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
         speed = ball.speed
-        slow = p.slow_ball_speed_mps + (p.slow_hysteresis_mps if self.state is GET_SLOW_BALL else 0.0)
+        slow = p.slow_ball_speed_mps + (p.slow_hysteresis_mps if self.state is State.GET_SLOW_BALL else 0.0)
         move_to_ball = self.skill_set.get_skill("move_to_ball")
         if speed < slow:
-            self.state = GET_SLOW_BALL
+            self.state = State.GET_SLOW_BALL
             self.missed = False
             move_to_ball.configure(target=self.target)
             move_to_ball.run()
             return
-        if self.state is GET_SLOW_BALL:
+        if self.state is State.GET_SLOW_BALL:
             move_to_ball.uninitialize()
-            self.state = INTERCEPT
+            self.state = State.INTERCEPT
         ux, uy = ball.vx / speed, ball.vy / speed
-        to_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+        to_ball = angle_to(me.x, me.y, ball.x, ball.y)
         heading = math.atan2(uy, ux)
-        fleeing = abs(math.remainder(heading - to_ball, math.tau)) < math.radians(p.flee_angle_deg)
+        fleeing = abs(angle_diff(heading, to_ball)) < math.radians(p.flee_angle_deg)
         # Where the robot is along the ball's path, and how far off it.
-        rx, ry = me.x - ball.x, me.y - ball.y
-        along, off_line = rx * ux + ry * uy, abs(-rx * uy + ry * ux)
+        along, left = in_frame(me.x, me.y, ball.x, ball.y, ux, uy)
+        off_line = abs(left)
         self.off_line_m = off_line
         self.missed = self.approached and along < -p.miss_distance_m and not self.has_ball()
         if along > 0:
             self.approached = True
         cmd = self.command
         cmd.max_speed_mps = 0.0
-        contact = self._contact_m
+        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         facing_ball = heading + math.pi
         if fleeing and along <= 0:
-            self.state = CHASE
+            self.state = State.CHASE
             cmd.dribble = False
             ahead = p.chase_lookahead_s
             tx, ty = ball.x + ball.vx * ahead, ball.y + ball.vy * ahead
@@ -115,7 +110,7 @@ class InterceptBall(Skill):
             self.meet_x, self.meet_y = tx, ty
             return
         if along > 0 and off_line < p.receive_radius_frac * self.system.robot.radius_m:
-            self.state = RECEIVE
+            self.state = State.RECEIVE
             # On the line: stand with the mouth on it, facing the ball, and give as it arrives.
             gap = along - contact
             give = p.cushion_m if gap < 0.3 else 0.0
@@ -124,7 +119,7 @@ class InterceptBall(Skill):
             cmd.dribble = True
             self.meet_x, self.meet_y = px, py
             return
-        self.state = INTERCEPT
+        self.state = State.INTERCEPT
         s = self._meeting_distance(ball.x, ball.y, ux, uy, speed)
         mx, my = ball.x + ux * s, ball.y + uy * s
         self.meet_x, self.meet_y = mx, my
@@ -138,25 +133,19 @@ class InterceptBall(Skill):
         decel = self.system.ball.rolling_deceleration_mps2
         f = self.system.field
         s_stop = speed * speed / (2 * decel) if decel > 0 else 20.0
-        # Keep the search inside the field: where the path meets a field line. (min and max
-        # written out, with their tie and NaN rules: this runs every frame of an intercept.)
-        s_max = s_stop
+        # Keep the search inside the field: where the path meets a field line.
+        limits = [s_stop]
         for u, b, half in ((ux, bx, f.half_length_m), (uy, by, f.half_width_m)):
             if abs(u) > 1e-9:
-                s_line = (math.copysign(half, u) - b) / u
-                s_line = 0.0 if s_line < 0.0 else s_line
-                if s_line < s_max:
-                    s_max = s_line
+                limits.append(max((math.copysign(half, u) - b) / u, 0.0))
+        s_max = min(limits)
         lead = self.current_lead_time_s()
         me, limits_robot = self.me, self.system.robot
-        speed2, decel2 = speed * speed, 2 * decel
-        contact = limits_robot.front_distance_m
-        sqrt = math.sqrt
 
         def slack(s: float) -> float:
-            v2 = speed2 - decel2 * s
-            t_ball = (speed - sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
-            reach = s + contact
+            v2 = speed * speed - 2 * decel * s
+            t_ball = (speed - math.sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
+            reach = s + limits_robot.front_distance_m  # the robot's front on the path at s
             t_robot = time_to_reach(me, bx + ux * reach, by + uy * reach, limits_robot)
             return t_ball - t_robot - lead
 

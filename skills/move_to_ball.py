@@ -6,7 +6,10 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, angle_to, distance, in_frame, param, point_segment_distance
+
+ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
+ORBIT_STEP_RAD = math.radians(60)
 
 
 @dataclass(frozen=True)
@@ -35,22 +38,6 @@ class State(enum.Enum):
     ARRIVED = "arrived"
 
 
-# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
-GO_BEHIND, APPROACH, ARRIVED = State.GO_BEHIND, State.APPROACH, State.ARRIVED
-ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
-ORBIT_STEP_RAD = math.radians(60)
-TAU = math.tau
-# Bound once too: execute runs every frame on every robot that goes for the ball.
-_atan2, _cos, _sin, _hypot, _remainder, _copysign = (
-    math.atan2,
-    math.cos,
-    math.sin,
-    math.hypot,
-    math.remainder,
-    math.copysign,
-)
-
-
 class MoveToBall(Skill):
     """Drive behind the ball on the line to the target, then onto it, mouth first."""
 
@@ -59,32 +46,19 @@ class MoveToBall(Skill):
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self.target: tuple[float, float] | None = None
-        self.state = GO_BEHIND
+        self.state = State.GO_BEHIND
         self.extra_clearance_m = 0.0
         self.distance_m = math.inf
-        rob, ball = self.system.robot, self.system.ball
-        self._contact_m = rob.front_distance_m + ball.radius_m
-        self._touch_m = rob.radius_m + ball.radius_m  # robot and ball centres when they touch
-        self._their_goal = self.system.field.their_goal
-        self._tolerances_of: MoveToBallParams | None = None
-        self._tolerances = (0.0, 0.0, 0.0)
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face (default: the centre of their goal)."""
         self.target = None if target is None else (float(target[0]), float(target[1]))
 
     def aim(self) -> tuple[float, float]:
-        return self.target if self.target is not None else self._their_goal
-
-    def tolerances(self, p: MoveToBallParams) -> tuple[float, float, float]:
-        """(align tolerance in radians, lateral tolerance, twice it) of these params."""
-        if p is not self._tolerances_of:
-            self._tolerances_of = p
-            self._tolerances = (math.radians(p.align_tolerance_deg), p.lateral_tolerance_m, 2 * p.lateral_tolerance_m)
-        return self._tolerances
+        return self.target if self.target is not None else self.system.field.their_goal
 
     def initialize(self) -> None:
-        self.state = GO_BEHIND
+        self.state = State.GO_BEHIND
         self.extra_clearance_m = 0.0
         self.best_m = math.inf
         self.best_at_s = 0.0
@@ -92,66 +66,51 @@ class MoveToBall(Skill):
 
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
-        # self.tolerances(p), without the call when the params are the same object as before.
-        tolerances = self._tolerances if p is self._tolerances_of else self.tolerances(p)
-        lookahead_s = p.ball_lookahead_s
-        bx, by = ball.x + ball.vx * lookahead_s, ball.y + ball.vy * lookahead_s
-        target = self.target
-        tx, ty = target if target is not None else self._their_goal
-        facing = _atan2(ty - by, tx - bx)
-        ux, uy = _cos(facing), _sin(facing)
-        contact = self._contact_m
+        rob = self.system.robot
+        bx, by = ball.x + ball.vx * p.ball_lookahead_s, ball.y + ball.vy * p.ball_lookahead_s
+        tx, ty = self.aim()
+        facing = angle_to(bx, by, tx, ty)
+        ux, uy = math.cos(facing), math.sin(facing)
+        contact = rob.front_distance_m + self.system.ball.radius_m
         final_x, final_y = bx - ux * contact, by - uy * contact
         # Robot position in the ball's frame: along < 0 is behind the ball.
-        mx, my = me.x, me.y
-        rx, ry = mx - bx, my - by
-        along, lateral = rx * ux + ry * uy, -rx * uy + ry * ux
-        self.distance_m = _hypot(mx - final_x, my - final_y)
+        along, lateral = in_frame(me.x, me.y, bx, by, ux, uy)
+        self.distance_m = distance(me.x, me.y, final_x, final_y)
         self.along_m, self.lateral_m = along, lateral
 
-        state = self.state
-        if state is GO_BEHIND:
-            if (
+        if self.state is State.GO_BEHIND:
+            lined_up = (
                 along < -contact + 0.02
-                and abs(lateral) < tolerances[1]
-                and abs(_remainder(facing - me.heading, TAU)) < tolerances[0]
-            ):
-                state = APPROACH
-        elif abs(lateral) > tolerances[2] or along > -contact + 0.04:
-            state = GO_BEHIND
-        if state is not GO_BEHIND:
-            self.state = state  # is_finished does not read it, but a subclass's might
-            state = ARRIVED if self.is_finished() else APPROACH
-        self.state = state
+                and abs(lateral) < p.lateral_tolerance_m
+                and abs(angle_diff(facing, me.heading)) < math.radians(p.align_tolerance_deg)
+            )
+            if lined_up:
+                self.state = State.APPROACH
+        elif abs(lateral) > 2 * p.lateral_tolerance_m or along > -contact + 0.04:
+            self.state = State.GO_BEHIND
+        if self.state is not State.GO_BEHIND:
+            self.state = State.ARRIVED if self.is_finished() else State.APPROACH
 
         cmd = self.command
         cmd.dribble = False
-        if state is GO_BEHIND:
+        if self.state is State.GO_BEHIND:
             behind = p.behind_distance_m + self.extra_clearance_m
             gx, gy = bx - ux * behind, by - uy * behind
-            # point_segment_distance(bx, by, mx, my, gx, gy), written out.
-            dx, dy = gx - mx, gy - my
-            length2 = dx * dx + dy * dy
-            if length2 == 0:
-                t = 0.0
-            else:
-                t = ((bx - mx) * dx + (by - my) * dy) / length2
-                t = t if t < 1.0 else 1.0
-                t = t if t > 0.0 else 0.0
-            if _hypot(bx - (mx + t * dx), by - (my + t * dy)) < self._touch_m + 0.02:
-                phi = _atan2(lateral, along)  # pi = straight behind the ball
-                if abs(phi) < ORBIT_BELOW_RAD:
-                    # The straight way would hit the ball: orbit it, 60 degrees at a time.
-                    keep_off = self._touch_m + p.clearance_m + self.extra_clearance_m
-                    step = _copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
-                    nxt = phi + step if abs(phi + step) < math.pi else _copysign(math.pi, phi)
-                    ca, sa = _cos(nxt) * keep_off, _sin(nxt) * keep_off
-                    gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
-                    self.debug.point(gx, gy, "orange")
-            cmd.x, cmd.y, cmd.rotation = gx, gy, facing
+            touch_m = rob.radius_m + self.system.ball.radius_m  # robot and ball centres when they touch
+            miss_m, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
+            phi = math.atan2(lateral, along)  # pi = straight behind the ball
+            if miss_m < touch_m + 0.02 and abs(phi) < ORBIT_BELOW_RAD:
+                # The straight way would hit the ball: orbit it, 60 degrees at a time.
+                keep_off = touch_m + p.clearance_m + self.extra_clearance_m
+                step = math.copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
+                nxt = phi + step if abs(phi + step) < math.pi else math.copysign(math.pi, phi)
+                ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
+                gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
+                self.debug.point(gx, gy, "orange")
+            cmd.set_pose(gx, gy, facing)
             cmd.max_speed_mps = 0.0
         else:
-            cmd.x, cmd.y, cmd.rotation = final_x, final_y, facing
+            cmd.set_pose(final_x, final_y, facing)
             cmd.max_speed_mps = p.approach_speed_mps
         self.debug.line(bx, by, tx, ty, "yellow")
 
@@ -159,9 +118,8 @@ class MoveToBall(Skill):
         if self.is_finished():
             return True
         t = self.timer.elapsed_s()
-        distance_m = self.distance_m
-        if distance_m < self.best_m - 0.02:
-            self.best_m, self.best_at_s = distance_m, t
+        if self.distance_m < self.best_m - 0.02:
+            self.best_m, self.best_at_s = self.distance_m, t
         return t - self.best_at_s < self.params.patience_s
 
     def update(self) -> None:
@@ -174,10 +132,9 @@ class MoveToBall(Skill):
         """Ball in the mouth and facing the target within the align tolerance."""
         if not self.has_ball(0.02 + tolerance):
             return False
-        me, target = self.me, self.target
-        tx, ty = target if target is not None else self._their_goal
-        facing = _atan2(ty - me.y, tx - me.x)
-        return abs(_remainder(facing - me.heading, TAU)) < self.tolerances(self.params)[0]
+        me, (tx, ty) = self.me, self.aim()
+        facing = angle_to(me.x, me.y, tx, ty)
+        return abs(angle_diff(facing, me.heading)) < math.radians(self.params.align_tolerance_deg)
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

@@ -6,7 +6,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, angle_to, distance, param
 
 
 @dataclass(frozen=True)
@@ -35,10 +35,6 @@ class State(enum.Enum):
     KICKED = "kicked"
 
 
-# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
-GET_BALL, AIM, KICKED = State.GET_BALL, State.AIM, State.KICKED
-
-
 class SimpleKick(Skill):
     """Get behind the ball facing the widest gap in their goal, then kick."""
 
@@ -46,15 +42,13 @@ class SimpleKick(Skill):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
-        self.state = GET_BALL
+        self.state = State.GET_BALL
         self.aim_tolerance_deg: float | None = None  # adapted; None = the param's
         self.aim_x, self.aim_y = self.system.field.their_goal
         self.opening_deg = 0.0
-        self._goal_x_m = self.system.field.half_length_m
-        self._touch_m = self.system.robot.radius_m + self.system.ball.radius_m
 
     def initialize(self) -> None:
-        self.state = GET_BALL
+        self.state = State.GET_BALL
         self.holding_since_s: float | None = None
         self.kicks = 0
         self.kicked_at_s = 0.0
@@ -64,42 +58,32 @@ class SimpleKick(Skill):
 
     def widest_opening(self, bx: float, by: float) -> tuple[float, float]:
         """(aim angle, opening width) in radians, of the widest gap seen from the ball."""
-        p, frame = self.params, self.frame
-        gx = self._goal_x_m
-        half = self.system.field.goal_width_m / 2 - p.post_margin_m
-        atan2, asin, hypot = math.atan2, math.asin, math.hypot
-        ax, ay_lo, ay_hi = gx - bx, -half - by, half - by  # from the ball to the posts
-        lo, hi = atan2(ay_lo, ax), atan2(ay_hi, ax)
+        f, p = self.system.field, self.params
+        gx = f.half_length_m
+        half = f.goal_width_m / 2 - p.post_margin_m
+        lo, hi = angle_to(bx, by, gx, -half), angle_to(bx, by, gx, half)
         blocked = []
-        reach = self._touch_m + p.shadow_margin_m
-        my_id = self.robot_id
-        for team, mine in ((frame.theirs, False), (frame.ours, True)):
+        reach = self.system.robot.radius_m + self.system.ball.radius_m + p.shadow_margin_m
+        for team in (self.frame.theirs, self.frame.ours):
             for r in team.values():
-                x = r.x
-                if x <= bx or (mine and r.robot_id == my_id):
+                if (team is self.frame.ours and r.robot_id == self.robot_id) or r.x <= bx:
                     continue
-                dx, dy = x - bx, r.y - by
-                d = hypot(dx, dy)
-                centre = atan2(dy, dx)
-                ratio = reach / d
-                width = asin(ratio if ratio < 1.0 else 1.0)
+                centre = angle_to(bx, by, r.x, r.y)
+                width = math.asin(min(1.0, reach / distance(r.x, r.y, bx, by)))
                 blocked.append((centre - width, centre + width))
-        # The gaps between the shadows (widest first found wins a tie, as max() would).
-        best = None
-        best_width = 0.0
+        # The gaps between the shadows, from post to post.
+        gaps = []
         start = lo
-        blocked.sort()
-        for b_lo, b_hi in blocked:
+        for b_lo, b_hi in sorted(blocked):
             if b_lo > start:
-                end = hi if hi < b_lo else b_lo
-                if end > start and (best is None or end - start > best_width):
-                    best, best_width = (start, end), end - start
-            start = b_hi if b_hi > start else start
-        if start < hi and (best is None or hi - start > best_width):
-            best = (start, hi)
-        if best is None:
+                gaps.append((start, min(b_lo, hi)))
+            start = max(start, b_hi)
+        if start < hi:
+            gaps.append((start, hi))
+        gaps = [(a, b) for a, b in gaps if b > a]
+        if not gaps:
             return (lo + hi) / 2, 0.0
-        a, b = best
+        a, b = max(gaps, key=lambda g: g[1] - g[0])
         # A gap between a post and a robot's shadow: aim toward the post, away from the robot.
         frac = p.post_side_frac
         if a == lo and b != hi:
@@ -110,41 +94,38 @@ class SimpleKick(Skill):
 
     def execute(self) -> None:
         p, ball, me = self.params, self.frame.ball, self.me
-        if self.state is KICKED:
+        if self.state is State.KICKED:
             if ball.speed > 0.5 or self.frame.time_s - self.kicked_at_s < 0.2:
                 self.command.set_pose(me.x, me.y, me.heading)
                 self.command.dribble = False
                 return
-            self.state = GET_BALL  # the kick did not take: go again
-        bx, by = ball.x, ball.y
-        angle, opening = self.widest_opening(bx, by)
+            self.state = State.GET_BALL  # the kick did not take: go again
+        angle, opening = self.widest_opening(ball.x, ball.y)
         self.opening_deg = math.degrees(opening)
-        gx = self._goal_x_m
-        aim_y = by + (gx - bx) * math.tan(angle)
-        self.aim_x, self.aim_y = gx, aim_y
-        self.debug.line(bx, by, gx, aim_y, "red")
+        gx = self.system.field.half_length_m
+        self.aim_x, self.aim_y = gx, ball.y + (gx - ball.x) * math.tan(angle)
+        self.debug.line(ball.x, ball.y, self.aim_x, self.aim_y, "red")
         move_to_ball = self.skill_set.get_skill("move_to_ball")
-        move_to_ball.configure(target=(gx, aim_y))
+        move_to_ball.configure(target=(self.aim_x, self.aim_y))
         move_to_ball.run()
         if not self.has_ball(0.03):
-            self.state, self.holding_since_s = GET_BALL, None
+            self.state, self.holding_since_s = State.GET_BALL, None
             return
-        self.state = AIM
+        self.state = State.AIM
         if self.holding_since_s is None:
             self.holding_since_s = self.frame.time_s
         self.command.dribble = True
-        heading_to_aim = math.atan2(self.aim_y - me.y, self.aim_x - me.x)
-        error = abs(math.remainder(heading_to_aim - me.heading, math.tau))
+        error = abs(angle_diff(angle_to(me.x, me.y, self.aim_x, self.aim_y), me.heading))
         if error <= math.radians(self.tolerance_deg()) and self.has_ball():
             self.command.kick(p.kick_speed_mps)
             self.command.dribble = False
             self.kicks += 1
             self.kicked_at_s = self.frame.time_s
-            self.state = KICKED
+            self.state = State.KICKED
 
     def evaluate(self) -> bool:
         """Frustrated when holding the ball too long without a shot it dares to take."""
-        if self.state is not AIM or self.holding_since_s is None:
+        if self.state is not State.AIM or self.holding_since_s is None:
             return True
         return self.frame.time_s - self.holding_since_s < self.params.align_timeout_s
 
@@ -158,7 +139,7 @@ class SimpleKick(Skill):
     def is_finished(self, tolerance: float = 0.0) -> bool:
         """Kicked, and the ball is on its way toward their goal."""
         ball = self.frame.ball
-        return self.state is KICKED and ball.vx > 0.5 - tolerance
+        return self.state is State.KICKED and ball.vx > 0.5 - tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

@@ -6,7 +6,20 @@ from workbench.api import Skill, param, time_to_reach
 from workbench.config.params import param
 from workbench.model.destination import Destination
 from workbench.model.field import FieldGeometry
-from workbench.model.geometry import angle_diff, angle_to, distance, point_segment_distance, wrap_angle
+from workbench.model.geometry import (
+    angle_diff,
+    angle_to,
+    clamp,
+    clamp_point,
+    distance,
+    goal_bisector,
+    in_frame,
+    line_crossing_y,
+    point_at,
+    point_segment_distance,
+    rolled_position,
+    wrap_angle,
+)
 from workbench.model.system import BallConstants, RobotConstants, SystemParams
 from workbench.model.world import Team
 from workbench.runtime.motion import time_to_distance, time_to_reach
@@ -31,9 +44,16 @@ __all__ = [
     "VisionTimer",
     "angle_diff",
     "angle_to",
+    "clamp",
+    "clamp_point",
     "distance",
+    "goal_bisector",
+    "in_frame",
+    "line_crossing_y",
     "param",
+    "point_at",
     "point_segment_distance",
+    "rolled_position",
     "time_to_distance",
     "time_to_reach",
     "wrap_angle",

@@ -1,16 +1,35 @@
-"""Small 2D helpers for skills: plain floats, no allocation beyond a tuple."""
+"""Plane geometry for skills, on plain floats: angles in radians, lengths in metres.
+
+Each helper is the one place a calculation that several skills make is written; skills reach
+them through ``workbench.api``. They keep the order of the floating-point operations the
+skills used to write out, so that moving a calculation here changes no result.
+"""
 
 from __future__ import annotations
 
 import math
 
-__all__ = ["angle_diff", "angle_to", "distance", "point_segment_distance", "wrap_angle"]
+__all__ = [
+    "TAU",
+    "angle_diff",
+    "angle_to",
+    "clamp",
+    "clamp_point",
+    "distance",
+    "goal_bisector",
+    "in_frame",
+    "line_crossing_y",
+    "point_at",
+    "point_segment_distance",
+    "rolled_position",
+    "wrap_angle",
+]
 
 TAU = 2 * math.pi
 
 
 def wrap_angle(a: float) -> float:
-    """The angle in (-pi, pi]."""
+    """The angle ``a`` (radians) wrapped into (-pi, pi]."""
     a = math.fmod(a + math.pi, TAU)
     if a <= 0:
         a += TAU
@@ -18,24 +37,82 @@ def wrap_angle(a: float) -> float:
 
 
 def angle_diff(a: float, b: float) -> float:
-    """Signed smallest rotation from b to a."""
-    return wrap_angle(a - b)
+    """Signed smallest rotation (radians, in [-pi, pi]) that turns heading ``b`` into ``a``.
+
+    ``math.remainder`` is exact, so ``abs(angle_diff(want, heading))`` is the plain heading
+    error the skills compare with their tolerances.
+    """
+    return math.remainder(a - b, TAU)
 
 
 def distance(ax: float, ay: float, bx: float, by: float) -> float:
+    """Metres between (ax, ay) and (bx, by)."""
     return math.hypot(ax - bx, ay - by)
 
 
 def angle_to(ax: float, ay: float, bx: float, by: float) -> float:
-    """Heading of the direction from a to b."""
+    """Heading (radians) of the direction from (ax, ay) to (bx, by)."""
     return math.atan2(by - ay, bx - ax)
 
 
-def point_segment_distance(
-    px: float, py: float, ax: float, ay: float, bx: float, by: float
-) -> tuple[float, float]:
-    """(distance from p to segment ab, position 0..1 of the closest point along ab)."""
+def clamp(value: float, low: float, high: float) -> float:
+    """``value`` limited to [low, high] (``low <= high``)."""
+    return max(low, min(high, value))
+
+
+def clamp_point(x: float, y: float, half_x_m: float, half_y_m: float) -> tuple[float, float]:
+    """(x, y) moved into the box |x| <= half_x_m, |y| <= half_y_m centred on the origin (the
+    field's centre): how a skill keeps a target inside the field lines."""
+    return clamp(x, -half_x_m, half_x_m), clamp(y, -half_y_m, half_y_m)
+
+
+def point_at(x: float, y: float, heading_rad: float, distance_m: float) -> tuple[float, float]:
+    """The point ``distance_m`` from (x, y) along ``heading_rad``; a negative distance is
+    behind. ``point_at(ball.x, ball.y, h, -contact_m)`` is where a robot's centre goes to
+    hold the ball in its mouth facing ``h``."""
+    return x + math.cos(heading_rad) * distance_m, y + math.sin(heading_rad) * distance_m
+
+
+def in_frame(px: float, py: float, ox: float, oy: float, ux: float, uy: float) -> tuple[float, float]:
+    """(along_m, left_m): the point (px, py) in the frame at (ox, oy) whose x axis is the unit
+    vector (ux, uy): how far ahead of the origin it lies, and how far to the left of that axis."""
+    rx, ry = px - ox, py - oy
+    return rx * ux + ry * uy, -rx * uy + ry * ux
+
+
+def point_segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> tuple[float, float]:
+    """(metres from p to the segment ab, position 0..1 along ab of its point nearest p)."""
     dx, dy = bx - ax, by - ay
     length2 = dx * dx + dy * dy
     t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / length2))
     return math.hypot(px - (ax + t * dx), py - (ay + t * dy)), t
+
+
+def line_crossing_y(x: float, y: float, ux: float, uy: float, line_x_m: float) -> float:
+    """Where the path from (x, y) along the unit direction (ux, uy) crosses the line
+    x = ``line_x_m`` (a goal line, a goalie's line); ``ux`` must not be 0."""
+    return y + uy * (line_x_m - x) / ux
+
+
+def goal_bisector(x: float, y: float, goal_x_m: float, half_width_m: float) -> tuple[float, float]:
+    """(bisector_rad, half_angle_rad) of the angle the posts of a goal make, seen from (x, y).
+
+    The goal is the segment x = ``goal_x_m``, |y| <= ``half_width_m``: the bisector is the
+    heading from (x, y) that splits it in two equal angles (a shot's best line, a defender's
+    best place), the half angle what each side of it spans.
+    """
+    left = math.atan2(half_width_m - y, goal_x_m - x)
+    right = math.atan2(-half_width_m - y, goal_x_m - x)
+    spread = math.remainder(left - right, TAU)
+    return right + spread / 2, abs(spread) / 2
+
+
+def rolled_position(x: float, y: float, vx: float, vy: float, t_s: float, decel_mps2: float) -> tuple[float, float]:
+    """Where a ball at (x, y) rolling at (vx, vy) m/s is ``t_s`` later, slowing at
+    ``decel_mps2`` until it stops (0: it keeps its speed)."""
+    speed = math.hypot(vx, vy)
+    if speed < 1e-6:
+        return x, y
+    t_s = min(t_s, speed / decel_mps2) if decel_mps2 > 0 else t_s
+    d = speed * t_s - 0.5 * decel_mps2 * t_s * t_s
+    return x + vx / speed * d, y + vy / speed * d
