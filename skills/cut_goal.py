@@ -17,7 +17,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, goal_bisector, line_crossing_y, param
 
 
 @dataclass(frozen=True)
@@ -99,10 +99,6 @@ class CutGoal(Skill):
 
     # ----- geometry ----------------------------------------------------------------------
 
-    def _area_line_x(self) -> float:
-        f = self.system.field
-        return -f.half_length_m + f.defense_area_depth_m + self.system.robot.radius_m + self.params.area_margin_m
-
     def _outside_area(self, x: float, y: float) -> bool:
         f, m = self.system.field, self.system.robot.radius_m + self.params.area_margin_m
         return not f.in_defense_area(x, y, ours=True, margin_m=m)
@@ -110,11 +106,8 @@ class CutGoal(Skill):
     def cover_point(self, bx: float, by: float) -> tuple[float, float]:
         """On the bisector from (bx, by), where the body covers coverage_frac of the goal."""
         p, f = self.params, self.system.field
-        gx, half = -f.half_length_m, f.goal_width_m / 2 + p.post_margin_m
-        a1, a2 = math.atan2(half - by, gx - bx), math.atan2(-half - by, gx - bx)
-        half_angle = abs(math.remainder(a1 - a2, math.tau)) / 2
-        bis = a2 + math.remainder(a1 - a2, math.tau) / 2
-        ux, uy = math.cos(bis), math.sin(bis)
+        bisector, half_angle = goal_bisector(bx, by, -f.half_length_m, f.goal_width_m / 2 + p.post_margin_m)
+        ux, uy = math.cos(bisector), math.sin(bisector)
         block_r = self.system.robot.radius_m + self.system.ball.radius_m
         d = self.current_coverage_frac() * block_r / max(math.sin(half_angle), 1e-3)
         d = max(d, p.min_ball_distance_m)
@@ -160,8 +153,7 @@ class CutGoal(Skill):
         if ball.speed < p.shot_speed_mps or ball.vx >= 0:
             return None
         ux, uy = ball.vx / ball.speed, ball.vy / ball.speed
-        gx = -f.half_length_m
-        y = ball.y + uy * (gx - ball.x) / ux
+        y = line_crossing_y(ball.x, ball.y, ux, uy, -f.half_length_m)
         if abs(y) > f.goal_width_m / 2 + p.post_margin_m + 0.1:
             return None
         return ux, uy

@@ -16,7 +16,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, time_to_reach
+from workbench.api import Skill, clamp, goalie_box, line_crossing_y, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -89,7 +89,7 @@ class Dive(Skill):
         if speed < p.min_shot_speed_mps or ball.vx >= 0.0:
             return None
         ux, uy = ball.vx / speed, ball.vy / speed
-        y = ball.y + uy * (gx - ball.x) / ux
+        y = line_crossing_y(ball.x, ball.y, ux, uy, gx)
         if abs(y) > f.goal_width_m / 2 + p.post_margin_m:
             return None
         # No check that it will still get there: just after a kick the tracked speed is far
@@ -110,10 +110,9 @@ class Dive(Skill):
 
     def _area(self) -> tuple[float, float, float]:
         """x range and |y| bound the robot's centre keeps to (our defense area, shrunk)."""
-        f, m, r = self.system.field, self.params.wall_margin_m, self.system.robot.radius_m
-        x_lo = -f.half_length_m + r + 0.01
-        x_hi = -f.half_length_m + f.defense_area_depth_m - m
-        return x_lo, x_hi, f.defense_area_width_m / 2 - m
+        return goalie_box(
+            self.system.field, robot_radius_m=self.system.robot.radius_m, margin_m=self.params.wall_margin_m
+        )
 
     def _slack(self, x: float, y: float, s_m: float) -> float:
         """Time to spare if the robot goes for (x, y): it only needs the point under its body."""
@@ -127,12 +126,11 @@ class Dive(Skill):
     def _line_point(self, ux: float, uy: float) -> tuple[float, float, float]:
         ball = self.frame.ball
         x_lo, x_hi, y_max = self._area()
-        x = min(max(self.line_x if self.line_x is not None else self.me.x, x_lo), x_hi)
+        x = clamp(self.line_x if self.line_x is not None else self.me.x, x_lo, x_hi)
         if x >= ball.x:  # the ball is already past the line: meet it at the goal mouth
             x = x_lo
         s = (x - ball.x) / ux
-        y = ball.y + uy * s
-        y = max(-y_max, min(y_max, y))
+        y = clamp(ball.y + uy * s, -y_max, y_max)
         return x, y, max(s, 0.0)
 
     def _path_point(self, ux: float, uy: float) -> tuple[float, float, float]:
@@ -176,12 +174,12 @@ class Dive(Skill):
             if self.state is State.READY:
                 # Set on its line, where the line from the ball to the goal's middle crosses it.
                 x_lo, x_hi, _ = self._area()
-                x = min(max(self.line_x if self.line_x is not None else me.x, x_lo), x_hi)
+                x = clamp(self.line_x if self.line_x is not None else me.x, x_lo, x_hi)
                 y = self.ready_y
                 if self.params.set_on_ball_line and ball.x > x:
                     gx = -self.system.field.half_length_m
                     half = self.system.field.goal_width_m / 2 - self.system.robot.radius_m
-                    y = max(-half, min(half, ball.y * (x - gx) / (ball.x - gx)))
+                    y = clamp(ball.y * (x - gx) / (ball.x - gx), -half, half)
                 cmd.set_pose(x, y, face_ball)
             else:
                 cmd.set_pose(me.x, me.y, face_ball)

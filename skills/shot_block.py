@@ -18,7 +18,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, time_to_reach
+from workbench.api import Skill, clamp, goal_bisector, goalie_box, line_crossing_y, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -99,32 +99,29 @@ class ShotBlock(Skill):
     # ----- geometry ----------------------------------------------------------------------
 
     def _area(self) -> tuple[float, float, float]:
-        f, m, r = self.system.field, self.params.wall_margin_m, self.system.robot.radius_m
-        return (
-            -f.half_length_m + r + 0.01,
-            -f.half_length_m + f.defense_area_depth_m - m,
-            f.defense_area_width_m / 2 - m,
+        """x range and |y| bound the robot's centre keeps to (our defense area, shrunk)."""
+        return goalie_box(
+            self.system.field, robot_radius_m=self.system.robot.radius_m, margin_m=self.params.wall_margin_m
         )
 
     def guard_point(self, bx: float, by: float) -> tuple[float, float]:
         """On the bisector of the posts seen from (bx, by), depth_m off the goal line."""
         f = self.system.field
         gx, half = -f.half_length_m, f.goal_width_m / 2
-        a1, a2 = math.atan2(half - by, gx - bx), math.atan2(-half - by, gx - bx)
-        bis = a2 + math.remainder(a1 - a2, math.tau) / 2
-        ux, uy = math.cos(bis), math.sin(bis)
+        bisector, _ = goal_bisector(bx, by, gx, half)
+        ux, uy = math.cos(bisector), math.sin(bisector)
         # Where the bisector meets the goal line (the aim point), then back toward the ball.
-        ay = by + uy * (gx - bx) / ux if abs(ux) > 1e-6 else by
+        ay = line_crossing_y(bx, by, ux, uy, gx) if abs(ux) > 1e-6 else by
         shooter_y = self.shooter_aim_y()
         if shooter_y is not None:
             ay += self.params.read_shooter_frac * (shooter_y - ay)
-        ay = max(-half + self.params.post_margin_m, min(half - self.params.post_margin_m, ay))
+        ay = clamp(ay, -half + self.params.post_margin_m, half - self.params.post_margin_m)
         to_ball = math.hypot(bx - gx, by - ay)
         depth = min(self.current_depth_m(), max(to_ball - 0.25, 0.0))
         dx, dy = (bx - gx) / to_ball, (by - ay) / to_ball
         x, y = gx + dx * depth, ay + dy * depth
         x_lo, x_hi, y_max = self._area()
-        return min(max(x, x_lo), x_hi), max(-y_max, min(y_max, y))
+        return clamp(x, x_lo, x_hi), clamp(y, -y_max, y_max)
 
     def shooter_aim_y(self) -> float | None:
         """Where on our goal line an opponent with the ball at its front is facing, if one is."""
@@ -170,9 +167,9 @@ class ShotBlock(Skill):
         if self.state is State.GUARD:
             # Where the ball crosses the goalie's line, and can it get there composed?
             x_lo, x_hi, y_max = self._area()
-            x = min(max(me.x, x_lo), x_hi)
+            x = clamp(me.x, x_lo, x_hi)
             s = max((x - ball.x) / ux, 0.0)
-            y = max(-y_max, min(y_max, ball.y + uy * s))
+            y = clamp(ball.y + uy * s, -y_max, y_max)
             composed = dataclasses.replace(self.system.robot, max_speed_mps=p.guard_speed_mps)
             slack = dive.ball_time_s(s) - time_to_reach(me, x, y, composed)
             self.state = State.BLOCK if slack >= p.dive_slack_s else State.DIVE
@@ -186,7 +183,7 @@ class ShotBlock(Skill):
         x = self.target_x
         s = max((x - ball.x) / ux, 0.0)
         x_lo, x_hi, y_max = self._area()
-        self.target_y = max(-y_max, min(y_max, ball.y + uy * s))
+        self.target_y = clamp(ball.y + uy * s, -y_max, y_max)
         cmd.set_pose(x, self.target_y, math.atan2(-uy, -ux))
         cmd.max_speed_mps = p.guard_speed_mps
         self.debug.line(ball.x, ball.y, x, self.target_y, "red")

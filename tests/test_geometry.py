@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -13,6 +14,7 @@ from workbench.api import (
     clamp_point,
     distance,
     goal_bisector,
+    goalie_box,
     in_frame,
     line_crossing_y,
     point_at,
@@ -20,6 +22,9 @@ from workbench.api import (
     rolled_position,
     wrap_angle,
 )
+from workbench.model.system import load_system
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize(
@@ -94,6 +99,16 @@ def test_goal_bisector_straight_in_front_and_from_the_side() -> None:
     assert abs(angle_diff(to_left, bisector)) == pytest.approx(half)
     assert abs(angle_diff(to_right, bisector)) == pytest.approx(half)
     assert angle_diff(to_left, bisector) == pytest.approx(-angle_diff(to_right, bisector))
+
+
+def test_goalie_box_is_inside_our_defense_area() -> None:
+    field = load_system(REPO / "params" / "system.yaml").field
+    x_lo, x_hi, y_max = goalie_box(field, robot_radius_m=0.09, margin_m=0.03)
+    assert x_lo == pytest.approx(-field.half_length_m + 0.1)
+    assert x_hi == pytest.approx(-field.half_length_m + field.defense_area_depth_m - 0.03)
+    assert y_max == pytest.approx(field.defense_area_width_m / 2 - 0.03)
+    for x, y in ((x_lo, y_max), (x_hi, -y_max)):
+        assert field.in_defense_area(x, y, ours=True)
 
 
 def test_rolled_position_slows_to_a_stop() -> None:

@@ -8,6 +8,10 @@ skills used to write out, so that moving a calculation here changes no result.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from workbench.model.field import FieldGeometry
 
 __all__ = [
     "TAU",
@@ -17,6 +21,7 @@ __all__ = [
     "clamp_point",
     "distance",
     "goal_bisector",
+    "goalie_box",
     "in_frame",
     "line_crossing_y",
     "point_at",
@@ -105,6 +110,17 @@ def goal_bisector(x: float, y: float, goal_x_m: float, half_width_m: float) -> t
     right = math.atan2(-half_width_m - y, goal_x_m - x)
     spread = math.remainder(left - right, TAU)
     return right + spread / 2, abs(spread) / 2
+
+
+def goalie_box(field: FieldGeometry, *, robot_radius_m: float, margin_m: float) -> tuple[float, float, float]:
+    """(x_lo_m, x_hi_m, y_max_m): where a goalie's centre keeps to, inside our defense area.
+
+    From just off our goal line (a robot radius and 1 cm: never in the goal) to ``margin_m``
+    inside the area's front edge, and within ``margin_m`` of its sides.
+    """
+    x_lo = -field.half_length_m + robot_radius_m + 0.01
+    x_hi = -field.half_length_m + field.defense_area_depth_m - margin_m
+    return x_lo, x_hi, field.defense_area_width_m / 2 - margin_m
 
 
 def rolled_position(x: float, y: float, vx: float, vy: float, t_s: float, decel_mps2: float) -> tuple[float, float]:

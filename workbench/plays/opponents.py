@@ -16,21 +16,11 @@ from workbench.plays.play import Behaviour, RobotSetup
 __all__ = ["Opponent"]
 
 
-class _B:
-    """The behaviours, bound once: reading an Enum member from its class is a slow lookup in
-    Python 3.11, and ``decide`` matches against them for every opponent every frame."""
-
-    STATIC = Behaviour.STATIC
-    PATH = Behaviour.PATH
-    CHASE_BALL = Behaviour.CHASE_BALL
-    GOALIE = Behaviour.GOALIE
-    BLOCK = Behaviour.BLOCK
-    KICK_TO = Behaviour.KICK_TO
-    GUARD = Behaviour.GUARD
-    HOLD_BALL = Behaviour.HOLD_BALL
-
-
 class Opponent:
+    """One opponent robot of a play: its setup (behaviour, path, speed...), its own Destination,
+    and the little state its behaviour keeps (the next waypoint, whether it has kicked, the x a
+    guard holds). The runner calls ``decide`` once a frame, before motion control."""
+
     def __init__(self, setup: RobotSetup, system: SystemParams, *, target: tuple[float, float] | None = None) -> None:
         self.setup = setup
         self.field = system.field
@@ -45,37 +35,38 @@ class Opponent:
         self.needs_holds_ball = setup.behaviour in (Behaviour.KICK_TO, Behaviour.HOLD_BALL)
 
     def decide(self, me: RobotState, ball: BallState, *, holds_ball: bool, time_s: float) -> Destination:
+        """This frame's Destination for the behaviour, from the true world."""
         d, s, f = self.destination, self.setup, self.field
         face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
         d.max_speed_mps = s.speed_mps
         d.dribble = False
         goal_x = f.half_length_m  # opponents defend the goal at +x
         match s.behaviour:
-            case _B.STATIC:
+            case Behaviour.STATIC:
                 d.set_pose(me.x, me.y, me.heading)
-            case _B.PATH:
+            case Behaviour.PATH:
                 tx, ty = self._next_waypoint(me)
                 d.set_pose(tx, ty, face_ball)
-            case _B.CHASE_BALL:
+            case Behaviour.CHASE_BALL:
                 dist = math.hypot(ball.x - me.x, ball.y - me.y)
                 stop = self.radius_m + 0.03
                 k = max(dist - stop, 0.0) / dist if dist > 1e-6 else 0.0
                 d.set_pose(me.x + (ball.x - me.x) * k, me.y + (ball.y - me.y) * k, face_ball)
-            case _B.GOALIE:
+            case Behaviour.GOALIE:
                 half = f.goal_width_m / 2 - self.radius_m
                 x = goal_x - self.radius_m - 0.02
                 d.set_pose(x, max(-half, min(half, ball.y)), math.pi)
-            case _B.BLOCK:
+            case Behaviour.BLOCK:
                 gx, gy = goal_x, 0.0
                 dx, dy = gx - ball.x, gy - ball.y
                 n = math.hypot(dx, dy) or 1.0
                 t = min(s.distance_m, n)
                 d.set_pose(ball.x + dx / n * t, ball.y + dy / n * t, face_ball)
-            case _B.KICK_TO:
+            case Behaviour.KICK_TO:
                 self._kick_to(me, ball, holds_ball, time_s)
-            case _B.GUARD:
+            case Behaviour.GUARD:
                 self._guard(me, ball, face_ball)
-            case _B.HOLD_BALL:
+            case Behaviour.HOLD_BALL:
                 d.dribble = True
                 if holds_ball:
                     if s.path:
