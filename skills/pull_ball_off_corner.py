@@ -15,7 +15,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, clamp, distance, param, passes_near, point_at, rolled_position
 
 
 @dataclass(frozen=True)
@@ -137,8 +137,8 @@ class PullBallOffCorner(Skill):
 
         if self.state is State.GO_BEHIND:
             gx, gy = ball.x + dx * p.stand_off_m, ball.y + dy * p.stand_off_m
-            heading_err = abs(math.remainder(h_in - me.heading, math.tau))
-            if math.hypot(me.x - gx, me.y - gy) < p.line_up_tolerance_m and heading_err < math.radians(
+            heading_err = abs(angle_diff(h_in, me.heading))
+            if distance(me.x, me.y, gx, gy) < p.line_up_tolerance_m and heading_err < math.radians(
                 p.line_up_tolerance_deg
             ):
                 self.state = State.CREEP
@@ -147,17 +147,17 @@ class PullBallOffCorner(Skill):
                 wx, wy = self._around_ball(gx, gy, dx, dy)
                 cmd.set_pose(wx, wy, h_in)
                 cmd.dribble = False
-                cmd.max_speed_mps = 0.0 if math.hypot(me.x - ball.x, me.y - ball.y) > 0.6 else 1.0
+                cmd.max_speed_mps = 0.0 if distance(me.x, me.y, ball.x, ball.y) > 0.6 else 1.0
                 self.debug.point(gx, gy, "orange")
         if self.state is State.CREEP:
             # Where the ball would be had we not touched it (it may be rolling along the wall).
             bx0, by0, vx0, vy0, t0 = self.ball_at_start or (ball.x, ball.y, 0.0, 0.0, now)
-            ex, ey = self._rolled(bx0, by0, vx0, vy0, now - t0)
-            if math.hypot(ball.x - ex, ball.y - ey) > p.bump_distance_m and not in_mouth:
+            ex, ey = rolled_position(bx0, by0, vx0, vy0, now - t0, self.system.ball.rolling_deceleration_mps2)
+            if distance(ball.x, ball.y, ex, ey) > p.bump_distance_m and not in_mouth:
                 self.bumped = True
                 self.state = State.GO_BEHIND
                 return
-            cmd.set_pose(ball.x - math.cos(h_in) * contact, ball.y - math.sin(h_in) * contact, h_in)
+            cmd.set_pose(*point_at(ball.x, ball.y, h_in, -contact), h_in)
             cmd.dribble = True
             cmd.max_speed_mps = self.creep_speed()
             if in_mouth:
@@ -165,7 +165,7 @@ class PullBallOffCorner(Skill):
                 self.held_since_s = now
         if self.state is State.HOLD:
             cmd.dribble = True
-            cmd.set_pose(ball.x - math.cos(h_in) * contact, ball.y - math.sin(h_in) * contact, h_in)
+            cmd.set_pose(*point_at(ball.x, ball.y, h_in, -contact), h_in)
             cmd.max_speed_mps = self.creep_speed()
             if not in_mouth and now - self.out_of_mouth_since_s >= p.lost_ball_s:
                 self.state = State.CREEP
@@ -197,36 +197,23 @@ class PullBallOffCorner(Skill):
         clear = min(self.gap_x_m, self.gap_y_m) >= p.pull_distance_m * 0.6
         step = math.radians(p.spin_step_deg)
         if self.technique is Technique.SPIN or clear:
-            err = math.remainder(face_field - me.heading, math.tau)
-            h = me.heading + max(-step, min(step, err))
+            h = me.heading + clamp(angle_diff(face_field, me.heading), -step, step)
         else:
             h = math.atan2(-dy, -dx)  # keep facing into the corner while backing out
         if self.technique is Technique.SPIN and not clear:
             # Spin on the spot (the ball swings along the end wall, out of the corner), then back out.
             ball = self.frame.ball
-            cmd.set_pose(ball.x - math.cos(h) * contact + dx * 0.01, ball.y - math.sin(h) * contact + dy * 0.01, h)
+            mx, my = point_at(ball.x, ball.y, h, -contact)
+            cmd.set_pose(mx + dx * 0.01, my + dy * 0.01, h)
         else:
-            cmd.set_pose(px - math.cos(h) * contact, py - math.sin(h) * contact, h)
+            cmd.set_pose(*point_at(px, py, h, -contact), h)
         cmd.max_speed_mps = self.pull_speed()
         self.debug.point(px, py, "green")
-
-    def _rolled(self, x: float, y: float, vx: float, vy: float, t: float) -> tuple[float, float]:
-        """Where a ball at (x, y) rolling at (vx, vy) is t seconds later, slowing on the carpet."""
-        speed, decel = math.hypot(vx, vy), self.system.ball.rolling_deceleration_mps2
-        if speed < 1e-6:
-            return x, y
-        t = min(t, speed / decel) if decel > 0 else t
-        d = speed * t - 0.5 * decel * t * t
-        return x + vx / speed * d, y + vy / speed * d
 
     def _around_ball(self, gx: float, gy: float, dx: float, dy: float) -> tuple[float, float]:
         """Go to (gx, gy), but by a spot further out of the corner if the straight way hits the ball."""
         me, ball, rob = self.me, self.frame.ball, self.system.robot
-        vx, vy = gx - me.x, gy - me.y
-        n2 = vx * vx + vy * vy
-        t = 0.0 if n2 == 0 else max(0.0, min(1.0, ((ball.x - me.x) * vx + (ball.y - me.y) * vy) / n2))
-        miss = math.hypot(me.x + vx * t - ball.x, me.y + vy * t - ball.y)
-        if miss < rob.radius_m + self.system.ball.radius_m + 0.08 and 0.0 < t < 1.0:
+        if passes_near(me.x, me.y, gx, gy, ball.x, ball.y, rob.radius_m + self.system.ball.radius_m + 0.08):
             out = self.params.stand_off_m + 0.15
             return ball.x + dx * out, ball.y + dy * out
         return gx, gy
@@ -239,7 +226,7 @@ class PullBallOffCorner(Skill):
             return True
         me, ball = self.me, self.frame.ball
         short = max(self.params.pull_distance_m - min(self.gap_x_m, self.gap_y_m), 0.0)
-        remaining = math.hypot(me.x - ball.x, me.y - ball.y) + short
+        remaining = distance(me.x, me.y, ball.x, ball.y) + short
         t = self.timer.elapsed_s()
         if remaining < self.best_m - 0.05:
             self.best_m, self.best_at_s = remaining, t

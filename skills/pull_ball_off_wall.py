@@ -19,7 +19,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, clamp, distance, param, passes_near, point_at, rolled_position
 
 
 @dataclass(frozen=True)
@@ -173,12 +173,11 @@ class PullBallOffWall(Skill):
     def _side_blocked(self, wall: Wall, side: float) -> bool:
         """Would the stand-off spot on this side be outside the walls or next to another robot?"""
         ball, f, rob = self.frame.ball, self.system.field, self.system.robot
-        h = self._approach_heading(wall, side)
-        sx, sy = ball.x - math.cos(h) * self.params.stand_off_m, ball.y - math.sin(h) * self.params.stand_off_m
+        sx, sy = point_at(ball.x, ball.y, self._approach_heading(wall, side), -self.params.stand_off_m)
         if abs(sx) > f.wall_x_m - rob.radius_m or abs(sy) > f.wall_y_m - rob.radius_m:
             return True
         others = [*self.frame.theirs.values(), *(r for r in self.frame.ours.values() if r.robot_id != self.robot_id)]
-        return any(math.hypot(r.x - sx, r.y - sy) < 2 * rob.radius_m + 0.1 for r in others)
+        return any(distance(r.x, r.y, sx, sy) < 2 * rob.radius_m + 0.1 for r in others)
 
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
@@ -212,12 +211,11 @@ class PullBallOffWall(Skill):
                     self.from_side = -1.0
                 self.side_chosen = True
             h = self._approach_heading(wall, self.from_side)
-            ux, uy = math.cos(h), math.sin(h)
             if self.state is State.GO_BEHIND:
                 self.ball_at_start = None
-                sx, sy = ball.x - ux * p.stand_off_m, ball.y - uy * p.stand_off_m
-                heading_err = abs(math.remainder(h - me.heading, math.tau))
-                if math.hypot(me.x - sx, me.y - sy) < p.line_up_tolerance_m and heading_err < math.radians(
+                sx, sy = point_at(ball.x, ball.y, h, -p.stand_off_m)
+                heading_err = abs(angle_diff(h, me.heading))
+                if distance(me.x, me.y, sx, sy) < p.line_up_tolerance_m and heading_err < math.radians(
                     p.line_up_tolerance_deg
                 ):
                     self.state = State.CREEP
@@ -226,19 +224,19 @@ class PullBallOffWall(Skill):
                     gx, gy = self._around_ball(sx, sy, wall)
                     cmd.set_pose(gx, gy, h)
                     cmd.dribble = False
-                    cmd.max_speed_mps = 0.0 if math.hypot(me.x - ball.x, me.y - ball.y) > 0.6 else 1.0
+                    cmd.max_speed_mps = 0.0 if distance(me.x, me.y, ball.x, ball.y) > 0.6 else 1.0
                     self.debug.point(sx, sy, "orange")
             if self.state is State.CREEP:
                 # Where the ball would be had we not touched it (it may be rolling along the wall).
                 bx0, by0, vx0, vy0, t0 = self.ball_at_start or (ball.x, ball.y, 0.0, 0.0, now)
-                ex, ey = self._rolled(bx0, by0, vx0, vy0, now - t0)
-                if math.hypot(ball.x - ex, ball.y - ey) > p.bump_distance_m and not in_mouth:
+                ex, ey = rolled_position(bx0, by0, vx0, vy0, now - t0, self.system.ball.rolling_deceleration_mps2)
+                if distance(ball.x, ball.y, ex, ey) > p.bump_distance_m and not in_mouth:
                     # Knocked it away instead of catching it.
                     self.bumped = True
                     self.state = State.GO_BEHIND
                     self.side_chosen = False
                     return
-                cmd.set_pose(ball.x - ux * contact, ball.y - uy * contact, h)
+                cmd.set_pose(*point_at(ball.x, ball.y, h, -contact), h)
                 cmd.dribble = True
                 cmd.max_speed_mps = self.creep_speed()
                 if in_mouth:
@@ -246,7 +244,7 @@ class PullBallOffWall(Skill):
                     self.held_since_s = now
             if self.state is State.HOLD:
                 cmd.dribble = True
-                cmd.set_pose(ball.x - ux * contact, ball.y - uy * contact, h)
+                cmd.set_pose(*point_at(ball.x, ball.y, h, -contact), h)
                 cmd.max_speed_mps = self.creep_speed()
                 if not in_mouth and now - self.out_of_mouth_since_s >= p.lost_ball_s:
                     self.state = State.CREEP
@@ -278,30 +276,16 @@ class PullBallOffWall(Skill):
             else:
                 self.state = State.PULL
                 # Turn no faster than the ball can follow: aim at most 20 degrees past the heading.
-                err = math.remainder(final_h - me.heading, math.tau)
-                h = me.heading + max(-math.radians(20), min(math.radians(20), err))
-                cmd.set_pose(px - math.cos(h) * contact, py - math.sin(h) * contact, h)
+                h = me.heading + clamp(angle_diff(final_h, me.heading), -math.radians(20), math.radians(20))
+                cmd.set_pose(*point_at(px, py, h, -contact), h)
                 cmd.max_speed_mps = self.pull_speed()
             cmd.dribble = True
             self.debug.point(px, py, "green")
 
-    def _rolled(self, x: float, y: float, vx: float, vy: float, t: float) -> tuple[float, float]:
-        """Where a ball at (x, y) rolling at (vx, vy) is t seconds later, slowing on the carpet."""
-        speed, decel = math.hypot(vx, vy), self.system.ball.rolling_deceleration_mps2
-        if speed < 1e-6:
-            return x, y
-        t = min(t, speed / decel) if decel > 0 else t
-        d = speed * t - 0.5 * decel * t * t
-        return x + vx / speed * d, y + vy / speed * d
-
     def _around_ball(self, sx: float, sy: float, wall: Wall) -> tuple[float, float]:
         """Go to (sx, sy), but round the field side of the ball if the straight way would hit it."""
         me, ball, rob = self.me, self.frame.ball, self.system.robot
-        dx, dy = sx - me.x, sy - me.y
-        n2 = dx * dx + dy * dy
-        t = 0.0 if n2 == 0 else max(0.0, min(1.0, ((ball.x - me.x) * dx + (ball.y - me.y) * dy) / n2))
-        miss = math.hypot(me.x + dx * t - ball.x, me.y + dy * t - ball.y)
-        if miss < rob.radius_m + self.system.ball.radius_m + 0.08 and 0.0 < t < 1.0:
+        if passes_near(me.x, me.y, sx, sy, ball.x, ball.y, rob.radius_m + self.system.ball.radius_m + 0.08):
             out = self.params.stand_off_m + 0.1
             return ball.x + wall.nx * out, ball.y + wall.ny * out
         return sx, sy
@@ -314,7 +298,7 @@ class PullBallOffWall(Skill):
             return True
         me, ball = self.me, self.frame.ball
         # Progress: closer to the ball until we have it, then further from the wall.
-        remaining = math.hypot(me.x - ball.x, me.y - ball.y) + max(self.params.pull_distance_m - self.gap_m, 0.0)
+        remaining = distance(me.x, me.y, ball.x, ball.y) + max(self.params.pull_distance_m - self.gap_m, 0.0)
         t = self.timer.elapsed_s()
         if remaining < self.best_m - 0.05:
             self.best_m, self.best_at_s = remaining, t

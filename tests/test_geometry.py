@@ -17,6 +17,7 @@ from workbench.api import (
     goalie_box,
     in_frame,
     line_crossing_y,
+    passes_near,
     point_at,
     point_segment_distance,
     rolled_position,
@@ -79,6 +80,13 @@ def test_point_segment_distance() -> None:
     assert point_segment_distance(-3.0, 4.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx((5.0, 0.0))
     assert point_segment_distance(5.0, 0.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx((3.0, 1.0))
     assert point_segment_distance(3.0, 4.0, 0.0, 0.0, 0.0, 0.0) == pytest.approx((5.0, 0.0))
+
+
+def test_passes_near_only_between_the_ends() -> None:
+    assert passes_near(0.0, 0.0, 2.0, 0.0, 1.0, 0.1, 0.2)
+    assert not passes_near(0.0, 0.0, 2.0, 0.0, 1.0, 0.3, 0.2)
+    assert not passes_near(0.0, 0.0, 2.0, 0.0, 2.1, 0.0, 0.2)  # beyond the end: not in the way
+    assert not passes_near(0.0, 0.0, 2.0, 0.0, 0.0, 0.1, 0.2)  # at the start
 
 
 def test_line_crossing_y() -> None:

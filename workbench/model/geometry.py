@@ -24,6 +24,7 @@ __all__ = [
     "goalie_box",
     "in_frame",
     "line_crossing_y",
+    "passes_near",
     "point_at",
     "point_segment_distance",
     "rolled_position",
@@ -91,6 +92,14 @@ def point_segment_distance(px: float, py: float, ax: float, ay: float, bx: float
     length2 = dx * dx + dy * dy
     t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / length2))
     return math.hypot(px - (ax + t * dx), py - (ay + t * dy)), t
+
+
+def passes_near(ax: float, ay: float, bx: float, by: float, px: float, py: float, radius_m: float) -> bool:
+    """Whether the straight way from (ax, ay) to (bx, by) passes within ``radius_m`` of
+    (px, py) somewhere strictly between its ends: a robot driving it would run into a ball
+    or a robot standing there (one at either end is not in the way)."""
+    miss_m, t = point_segment_distance(px, py, ax, ay, bx, by)
+    return miss_m < radius_m and 0.0 < t < 1.0
 
 
 def line_crossing_y(x: float, y: float, ux: float, uy: float, line_x_m: float) -> float:
