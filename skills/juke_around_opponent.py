@@ -22,7 +22,17 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import RobotObservation, Skill, param
+from workbench.api import (
+    RobotObservation,
+    Skill,
+    angle_diff,
+    angle_to,
+    clamp_point,
+    distance,
+    in_frame,
+    param,
+    point_at,
+)
 
 
 class Technique(enum.Enum):
@@ -114,16 +124,15 @@ class JukeAroundOpponent(Skill):
     def line(self) -> tuple[float, float, float, float, float]:
         """(ux, uy, nx, ny, length): the unit line from the ball to the target, its left normal."""
         ball, (tx, ty) = self.frame.ball, self.target
-        d = math.hypot(tx - ball.x, ty - ball.y) or 1e-6
+        d = distance(tx, ty, ball.x, ball.y) or 1e-6
         ux, uy = (tx - ball.x) / d, (ty - ball.y) / d
         return ux, uy, -uy, ux, d
 
     def in_the_way(self, r: RobotObservation, width_m: float) -> tuple[float, float] | None:
         """(along, lateral) of an opponent ahead of the ball near its line to the target, else None."""
         ball = self.frame.ball
-        ux, uy, nx, ny, d = self.line()
-        along = (r.x - ball.x) * ux + (r.y - ball.y) * uy
-        lateral = (r.x - ball.x) * nx + (r.y - ball.y) * ny
+        ux, uy, _, _, d = self.line()
+        along, lateral = in_frame(r.x, r.y, ball.x, ball.y, ux, uy)
         if -0.05 < along < d + 0.1 and abs(lateral) < width_m:
             return along, lateral
         return None
@@ -144,7 +153,7 @@ class JukeAroundOpponent(Skill):
         """Dribble the ball toward (px, py) without stopping there, mouth first."""
         me, cmd, rob = self.me, self.command, self.system.robot
         ball = self.frame.ball
-        h = math.atan2(py - ball.y, px - ball.x)
+        h = angle_to(ball.x, ball.y, px, py)
         vx, vy = math.cos(h) * speed_mps, math.sin(h) * speed_mps
         # A target this far ahead makes motion control drive at about (vx, vy).
         t = max(1 / 6, speed_mps / (2 * rob.max_acceleration_mps2))
@@ -153,16 +162,16 @@ class JukeAroundOpponent(Skill):
         self.debug.line(ball.x, ball.y, px, py, "orange")
 
     def _in_field(self, x: float, y: float) -> tuple[float, float]:
+        """The point, moved inside the field lines by a robot radius."""
         f, r = self.system.field, self.system.robot.radius_m
-        hx, hy = f.half_length_m - r, f.half_width_m - r
-        return max(-hx, min(hx, x)), max(-hy, min(hy, y))
+        return clamp_point(x, y, f.half_length_m - r, f.half_width_m - r)
 
     def _choose_side(self, defender: RobotObservation) -> None:
         """Pass on the side away from the defender's offset from the line, else the side with
         more room; never the side where the way round runs into a touch line."""
         ball, c, f = self.frame.ball, self.params.arc_clearance_m, self.system.field
-        _, _, nx, ny, _ = self.line()
-        lateral = (defender.x - ball.x) * nx + (defender.y - ball.y) * ny
+        ux, uy, nx, ny, _ = self.line()
+        _, lateral = in_frame(defender.x, defender.y, ball.x, ball.y, ux, uy)
 
         def room(side: float) -> float:
             """How far inside the field the side point lies."""
@@ -190,7 +199,7 @@ class JukeAroundOpponent(Skill):
         ux, uy, nx, ny, _ = self.line()
         forward = 0.0
         if defender is not None:
-            gap = (defender.x - ball.x) * ux + (defender.y - ball.y) * uy
+            gap, _ = in_frame(defender.x, defender.y, ball.x, ball.y, ux, uy)
             forward = max(min(gap - p.fake_distance_m, 0.5), 0.0)
         off = -self.side * p.fake_offset_m
         self.fake_point = self._in_field(ball.x + ux * forward + nx * off, ball.y + uy * forward + ny * off)
@@ -221,7 +230,7 @@ class JukeAroundOpponent(Skill):
         p, ball, me = self.params, self.frame.ball, self.me
         tx, ty = self.target
         now = self.frame.time_s
-        self.remaining_m = math.hypot(tx - ball.x, ty - ball.y)
+        self.remaining_m = distance(tx, ty, ball.x, ball.y)
         in_mouth = self.has_ball(0.03)
         self.lost = False
         if in_mouth:
@@ -268,18 +277,17 @@ class JukeAroundOpponent(Skill):
                 self._juke(back)
                 return
         if self.state is State.CARRY and self.remaining_m > p.arrive_distance_m:
-            h = math.atan2(ty - me.y, tx - me.x)
+            h = angle_to(me.x, me.y, tx, ty)
             contact = self.system.robot.front_distance_m + self.system.ball.radius_m
             cmd = self.command
-            cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
+            cmd.set_pose(*point_at(tx, ty, h, -contact), h)
             cmd.dribble, cmd.max_speed_mps = True, self.speed()
             return
         # At the target: hold the ball there.
         self.state = State.ARRIVED
         cmd = self.command
-        h = me.heading
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
-        cmd.set_pose(tx - math.cos(h) * contact, ty - math.sin(h) * contact, h)
+        cmd.set_pose(*point_at(tx, ty, me.heading, -contact), me.heading)
         cmd.dribble, cmd.max_speed_mps = True, 0.5
         if self.remaining_m > 2 * p.arrive_distance_m:
             self.state = State.CARRY
@@ -287,14 +295,14 @@ class JukeAroundOpponent(Skill):
     def _ahead_m(self, r: RobotObservation) -> float:
         ball = self.frame.ball
         ux, uy, _, _, _ = self.line()
-        return (r.x - ball.x) * ux + (r.y - ball.y) * uy
+        along, _ = in_frame(r.x, r.y, ball.x, ball.y, ux, uy)
+        return along
 
     def _past(self, defender: RobotObservation) -> bool:
         """Past it: the defender is behind the ball, or well clear of the line to the target."""
         ball = self.frame.ball
-        ux, uy, nx, ny, d = self.line()
-        along = (defender.x - ball.x) * ux + (defender.y - ball.y) * uy
-        lateral = (defender.x - ball.x) * nx + (defender.y - ball.y) * ny
+        ux, uy, _, _, d = self.line()
+        along, lateral = in_frame(defender.x, defender.y, ball.x, ball.y, ux, uy)
         return along < -0.1 or (abs(lateral) > self.params.block_width_m + 0.1 and along < d) or along > d + 0.1
 
     def _juke(self, d: RobotObservation) -> None:
@@ -303,19 +311,19 @@ class JukeAroundOpponent(Skill):
             # The dribbler holds only a ball it touches: settle it in before turning with it.
             me, cmd = self.me, self.command
             contact = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
-            cmd.set_pose(ball.x - math.cos(me.heading) * contact, ball.y - math.sin(me.heading) * contact, me.heading)
+            cmd.set_pose(*point_at(ball.x, ball.y, me.heading, -contact), me.heading)
             cmd.dribble, cmd.max_speed_mps = True, 0.3
             return
         ux, uy, nx, ny, _ = self.line()
         s = self.side
         # The ball's place relative to the defender, along the line to the target.
-        rel_along = (ball.x - d.x) * ux + (ball.y - d.y) * uy
+        rel_along, _ = in_frame(ball.x, ball.y, d.x, d.y, ux, uy)
         speed = self.speed()
         if self.state is State.FAKE:
             fx, fy = self.fake_point
             self._carry_toward(fx, fy, speed)
             # Sold once there, or once as close to the defender as the fake may go.
-            if math.hypot(fx - ball.x, fy - ball.y) < 0.15 or rel_along > -p.fake_distance_m + 0.1:
+            if distance(fx, fy, ball.x, ball.y) < 0.15 or rel_along > -p.fake_distance_m + 0.1:
                 self.state = State.CUT
             return
         if self.state is State.CUT:
@@ -334,8 +342,8 @@ class JukeAroundOpponent(Skill):
     def _spin(self, d: RobotObservation, ux: float, uy: float, s: float, speed: float) -> None:
         p, me, cmd = self.params, self.me, self.command
         base = math.atan2(uy, ux)
-        away = math.atan2(me.y - d.y, me.x - d.x)
-        theta = math.remainder(away - base, math.tau)  # 0: beyond the defender; pi: behind it
+        away = angle_to(d.x, d.y, me.x, me.y)
+        theta = angle_diff(away, base)  # 0: beyond the defender; pi: behind it
         # Orbit through the chosen side: theta runs from behind (pi * s) down to 0.
         if s > 0 and theta < -math.radians(30):
             theta += math.tau
@@ -345,8 +353,8 @@ class JukeAroundOpponent(Skill):
         nxt = theta - step if s > 0 else theta + step
         nxt = max(nxt, 0.0) if s > 0 else min(nxt, 0.0)
         r = p.spin_radius_m
-        gx, gy = d.x + r * math.cos(base + nxt), d.y + r * math.sin(base + nxt)
-        facing_err = abs(math.remainder(away - me.heading, math.tau))
+        gx, gy = point_at(d.x, d.y, base + nxt, r)
+        facing_err = abs(angle_diff(away, me.heading))
         if not self.spin_turned:
             # Turn the back to the defender first, where we are.
             gx, gy = me.x, me.y

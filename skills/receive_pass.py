@@ -24,7 +24,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, time_to_reach
+from workbench.api import Skill, angle_to, clamp_point, distance, in_frame, param, point_at, time_to_reach
 
 # The ball's path is the line through its last positions: this many frames, once they span this far.
 _TRACK_FRAMES = 20
@@ -135,8 +135,7 @@ class ReceivePass(Skill):
             return None
         ux, uy = self._direction(ball.x, ball.y, ball.vx / speed, ball.vy / speed)
         sx, sy = self.spot
-        rx, ry = sx - ball.x, sy - ball.y
-        along, off = rx * ux + ry * uy, -rx * uy + ry * ux
+        along, off = in_frame(sx, sy, ball.x, ball.y, ux, uy)
         if along <= 0.0 and self.state not in (State.CUSHION, State.GET_IN_LINE):
             return None
         if abs(off) > self.params.max_reach_m + 0.5 and self.state is State.WAIT:
@@ -168,8 +167,8 @@ class ReceivePass(Skill):
         contact = rob.front_distance_m + self.system.ball.radius_m
         self.missed = self.bounced = False
         held = self.has_ball()
-        to_ball = math.atan2(ball.y - me.y, ball.x - me.x)
-        dist = math.hypot(ball.x - me.x, ball.y - me.y)
+        to_ball = angle_to(me.x, me.y, ball.x, ball.y)
+        dist = distance(ball.x, ball.y, me.x, me.y)
         move_to_ball = self.skill_set.get_skill("move_to_ball")
         intercept = self.skill_set.get_skill("intercept_ball")
 
@@ -178,8 +177,7 @@ class ReceivePass(Skill):
             move_to_ball.uninitialize()
             intercept.uninitialize()
             # Keep the mouth on the ball (the dribbler needs it within its reach) and stop there.
-            h = me.heading
-            cmd.set_pose(ball.x - math.cos(h) * contact, ball.y - math.sin(h) * contact, h)
+            cmd.set_pose(*point_at(ball.x, ball.y, me.heading, -contact), me.heading)
             cmd.dribble = True
             cmd.max_speed_mps = 0.5
             self.was_close = True
@@ -194,7 +192,7 @@ class ReceivePass(Skill):
             self.was_close = True
 
         passer = self.frame.ours.get(self.passer_id) if self.passer_id is not None else None
-        if passer is not None and math.hypot(passer.x - ball.x, passer.y - ball.y) < 0.3:
+        if passer is not None and distance(passer.x, passer.y, ball.x, ball.y) < 0.3:
             self.passer_had_ball = True  # a ball that leaves it now is the pass
         coming = self._coming()
         if coming is not None:
@@ -231,7 +229,7 @@ class ReceivePass(Skill):
             # WAIT: at the spot, facing the ball, dribbler ready.
             self._enter(State.WAIT)
             sx, sy = self.spot
-            cmd.set_pose(sx, sy, math.atan2(ball.y - sy, ball.x - sx))
+            cmd.set_pose(sx, sy, angle_to(sx, sy, ball.x, ball.y))
             cmd.dribble = True
             cmd.max_speed_mps = 0.0
             return
@@ -240,8 +238,9 @@ class ReceivePass(Skill):
         speed = ball.speed
         facing_ball = math.atan2(-uy, -ux)
         # Gap between the ball and the mouth along the path; how far the robot is off the path.
-        gap = (me.x - ball.x) * ux + (me.y - ball.y) * uy - contact
-        self.off_line_m = abs(-(me.x - ball.x) * uy + (me.y - ball.y) * ux)
+        along_me, left_me = in_frame(me.x, me.y, ball.x, ball.y, ux, uy)
+        gap = along_me - contact
+        self.off_line_m = abs(left_me)
         on_line = self.off_line_m < rob.mouth_half_width_m * (1.0 if self.state is State.CUSHION else 0.6)
         # Start giving early enough to be backing off at give_frac of the ball's speed when it
         # arrives (accelerating at the robot's limit), plus cushion_start_s of margin.
@@ -287,9 +286,9 @@ class ReceivePass(Skill):
             # Out of reach: wait at the end of our line nearest the path.
             k = math.copysign(p.max_reach_m, off)
             return sx + uy * k, sy - ux * k
-        rx, ry = me.x - ball.x, me.y - ball.y
-        s0 = max(0.0, rx * ux + ry * uy - contact)
-        lateral = abs(-rx * uy + ry * ux)
+        along_me, left_me = in_frame(me.x, me.y, ball.x, ball.y, ux, uy)
+        s0 = max(0.0, along_me - contact)
+        lateral = abs(left_me)
         if lateral < 2 * limits.radius_m:
             # Nearly in the path already: stay where we are along it (no jumping back and forth).
             self.meet_at = None
@@ -334,8 +333,7 @@ class ReceivePass(Skill):
     def _in_field(self, x: float, y: float) -> tuple[float, float]:
         """The point, moved inside the field lines by a robot radius."""
         f, r = self.system.field, self.system.robot.radius_m
-        hx, hy = f.half_length_m - r, f.half_width_m - r
-        return max(-hx, min(hx, x)), max(-hy, min(hy, y))
+        return clamp_point(x, y, f.half_length_m - r, f.half_width_m - r)
 
     def _enter(self, state: State) -> None:
         if state is not State.GET_IN_LINE:

@@ -15,7 +15,18 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import RobotObservation, Skill, param, point_segment_distance
+from workbench.api import (
+    RobotObservation,
+    Skill,
+    angle_diff,
+    angle_to,
+    clamp,
+    clamp_point,
+    distance,
+    param,
+    point_at,
+    point_segment_distance,
+)
 
 
 @dataclass(frozen=True)
@@ -103,20 +114,16 @@ def detour(
     d, _ = point_segment_distance(cx, cy, me_x, me_y, gx, gy)
     if d >= radius_m or math.hypot(gx - cx, gy - cy) < radius_m * 0.5:
         return gx, gy
-    a_me = math.atan2(me_y - cy, me_x - cx)
-    a_goal = math.atan2(gy - cy, gx - cx)
-    diff = math.remainder(a_goal - a_me, math.tau)
-    step = max(-math.radians(50), min(math.radians(50), diff))
-    a = a_me + step
-    r = max(radius_m + 0.05, min(math.hypot(me_x - cx, me_y - cy), radius_m + 0.2))
-    return cx + r * math.cos(a), cy + r * math.sin(a)
+    a_me = angle_to(cx, cy, me_x, me_y)
+    step = clamp(angle_diff(angle_to(cx, cy, gx, gy), a_me), -math.radians(50), math.radians(50))
+    r = clamp(distance(me_x, me_y, cx, cy), radius_m + 0.05, radius_m + 0.2)
+    return point_at(cx, cy, a_me + step, r)
 
 
 def clamp_to_field(skill: Skill, x: float, y: float, margin_m: float = -0.05) -> tuple[float, float]:
     """(x, y) moved inside the field lines grown by ``margin_m``: never chase a ball off the field."""
     f = skill.system.field
-    lim_x, lim_y = f.half_length_m + margin_m, f.half_width_m + margin_m
-    return max(-lim_x, min(lim_x, x)), max(-lim_y, min(lim_y, y))
+    return clamp_point(x, y, f.half_length_m + margin_m, f.half_width_m + margin_m)
 
 
 class StripBall(Skill):
@@ -145,7 +152,7 @@ class StripBall(Skill):
         if not self.initialized:
             return False
         ball = self.frame.ball
-        return any(math.hypot(r.x - ball.x, r.y - ball.y) < 0.5 for r in self.frame.theirs.values())
+        return any(distance(r.x, r.y, ball.x, ball.y) < 0.5 for r in self.frame.theirs.values())
 
     def initialize(self) -> None:
         self.state = State.APPROACH
@@ -180,7 +187,7 @@ class StripBall(Skill):
             if self.state is State.SCOOP:
                 self.lost_ball = True
             ball, me = self.frame.ball, self.me
-            if math.hypot(ball.x - me.x, ball.y - me.y) < self.params.grab_distance_m and ball.speed < 1.5:
+            if distance(ball.x, ball.y, me.x, me.y) < self.params.grab_distance_m and ball.speed < 1.5:
                 self._enter(State.GRAB)
                 self._grab()
             else:
@@ -203,9 +210,9 @@ class StripBall(Skill):
         ball, me, cmd = self.frame.ball, self.me, self.command
         la = self.params.grab_lookahead_s
         bx, by = ball.x + ball.vx * la, ball.y + ball.vy * la
-        to_ball = math.atan2(by - me.y, bx - me.x)
+        to_ball = angle_to(me.x, me.y, bx, by)
         through = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.05
-        cmd.set_pose(*clamp_to_field(self, bx - math.cos(to_ball) * through, by - math.sin(to_ball) * through), to_ball)
+        cmd.set_pose(*clamp_to_field(self, *point_at(bx, by, to_ball, -through)), to_ball)
         cmd.dribble = True
         cmd.max_speed_mps = 0.0
 
@@ -224,8 +231,8 @@ class StripBall(Skill):
         px, py = bx + ux * p.standoff_m, by + uy * p.standoff_m
         attack_heading = from_angle + math.pi
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
-        self.distance_m = math.hypot(px - me.x, py - me.y)
-        heading_err = abs(math.remainder(attack_heading - me.heading, math.tau))
+        self.distance_m = distance(px, py, me.x, me.y)
+        heading_err = abs(angle_diff(attack_heading, me.heading))
         settled = self.relative_speed(holder) < p.settle_speed_mps
         if (
             self.state is State.APPROACH
@@ -234,15 +241,15 @@ class StripBall(Skill):
             and settled
         ):
             self._enter(State.ATTACK)
-        elif self.state is State.ATTACK and math.hypot(me.x - bx, me.y - by) > p.standoff_m + 0.15:
+        elif self.state is State.ATTACK and distance(me.x, me.y, bx, by) > p.standoff_m + 0.15:
             self._enter(State.APPROACH)  # pushed off or the holder drove away: line up again
         cmd.dribble = self.state is State.ATTACK
         if self.state is State.APPROACH:
             # Round the holder's keep-off circle to the standoff, in the holder's moving frame.
             cx, cy = (holder.x + bx) / 2, (holder.y + by) / 2
             wx, wy = detour(me.x, me.y, px, py, cx, cy, p.keep_off_m)
-            face = math.atan2(by - me.y, bx - me.x) if self.distance_m > 0.3 else attack_heading
-            self._drive_relative(holder, wx, wy, math.hypot(px - wx, py - wy), p.approach_speed_mps, face)
+            face = angle_to(me.x, me.y, bx, by) if self.distance_m > 0.3 else attack_heading
+            self._drive_relative(holder, wx, wy, distance(px, py, wx, wy), p.approach_speed_mps, face)
             self.debug.point(px, py, "orange")
         else:
             push = p.push_through_m - contact
@@ -284,8 +291,7 @@ class StripBall(Skill):
         n = math.hypot(dx, dy) or 1.0
         x = ball.x + dx / n * p.escape_distance_m
         y = ball.y + dy / n * p.escape_distance_m
-        lim_x, lim_y = f.half_length_m - 0.3, f.half_width_m - 0.3
-        return max(-lim_x, min(lim_x, x)), max(-lim_y, min(lim_y, y))
+        return clamp_point(x, y, f.half_length_m - 0.3, f.half_width_m - 0.3)
 
     def _scoop(self) -> None:
         """Ball in the mouth: back away from the holder with it, then turn for home."""
@@ -293,12 +299,12 @@ class StripBall(Skill):
         hx, hy = self.holder_xy
         cmd.dribble = True
         cmd.max_speed_mps = p.escape_speed_mps
-        away = math.atan2(me.y - hy, me.x - hx)
-        gap = math.hypot(me.x - hx, me.y - hy)
+        away = angle_to(hx, hy, me.x, me.y)
+        gap = distance(me.x, me.y, hx, hy)
         f = self.system.field
-        lim_x, lim_y = f.half_length_m - 0.3, f.half_width_m - 0.3
-        tx = max(-lim_x, min(lim_x, hx + math.cos(away) * (gap + p.escape_distance_m)))
-        ty = max(-lim_y, min(lim_y, hy + math.sin(away) * (gap + p.escape_distance_m)))
+        tx, ty = clamp_point(
+            *point_at(hx, hy, away, gap + p.escape_distance_m), f.half_length_m - 0.3, f.half_width_m - 0.3
+        )
         rotation = me.heading if gap < p.turn_distance_m else away
         cmd.set_pose(tx, ty, rotation)
 
@@ -338,8 +344,8 @@ class StripBall(Skill):
             return False
         ball, front = self.frame.ball, self.system.robot.front_distance_m
         for r in self.frame.theirs.values():
-            mx, my = r.x + math.cos(r.heading) * front, r.y + math.sin(r.heading) * front
-            if math.hypot(ball.x - mx, ball.y - my) < self.params.secure_distance_m - tolerance:
+            mx, my = point_at(r.x, r.y, r.heading, front)
+            if distance(ball.x, ball.y, mx, my) < self.params.secure_distance_m - tolerance:
                 return False
         return True
 
