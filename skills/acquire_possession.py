@@ -15,7 +15,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, clamp_point, param, point_at
 
 
 @dataclass(frozen=True)
@@ -119,8 +119,7 @@ class AcquirePossession(Skill):
             # Settle the ball into the mouth: creep onto it, dribbler on.
             me, ball, cmd = self.me, self.frame.ball, self.command
             contact = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
-            h = me.heading
-            cmd.set_pose(ball.x - math.cos(h) * contact, ball.y - math.sin(h) * contact, h)
+            cmd.set_pose(*point_at(ball.x, ball.y, me.heading, -contact), me.heading)
             cmd.dribble, cmd.max_speed_mps = True, 0.3
             self.state = State.HAVE_BALL
             return
@@ -140,8 +139,7 @@ class AcquirePossession(Skill):
             return  # that one has to go beyond the field lines
         # Whatever the lower-level skill wants, do not chase the ball off the field.
         f, cmd, margin = self.system.field, self.command, self.params.field_margin_m
-        cmd.x = max(-f.half_length_m - margin, min(f.half_length_m + margin, cmd.x))
-        cmd.y = max(-f.half_width_m - margin, min(f.half_width_m + margin, cmd.y))
+        cmd.x, cmd.y = clamp_point(cmd.x, cmd.y, f.half_length_m + margin, f.half_width_m + margin)
 
     def _stop_others(self, mode: State | None) -> None:
         """Uninitialize the sub-skills ``mode`` does not use, so they start afresh later."""

@@ -19,7 +19,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import RobotObservation, Skill, param
+from workbench.api import RobotObservation, Skill, angle_diff, angle_to, distance, in_frame, param, point_at
 
 GRAVITY_MPS2 = 9.81
 
@@ -93,13 +93,12 @@ class ChipKick(Skill):
     def blocker(self) -> tuple[RobotObservation, float] | None:
         """(robot, distance along the line) of the opponent in the way nearest the ball."""
         ball, (tx, ty) = self.frame.ball, self.target
-        d = math.hypot(tx - ball.x, ty - ball.y) or 1e-6
+        d = distance(tx, ty, ball.x, ball.y) or 1e-6
         ux, uy = (tx - ball.x) / d, (ty - ball.y) / d
         best = None
         for r in self.frame.theirs.values():
-            along = (r.x - ball.x) * ux + (r.y - ball.y) * uy
-            lateral = abs(-(r.x - ball.x) * uy + (r.y - ball.y) * ux)
-            if 0.0 < along < d and lateral < self.params.block_width_m and (best is None or along < best[1]):
+            along, left = in_frame(r.x, r.y, ball.x, ball.y, ux, uy)
+            if 0.0 < along < d and abs(left) < self.params.block_width_m and (best is None or along < best[1]):
                 best = (r, along)
         return best
 
@@ -177,8 +176,7 @@ class ChipKick(Skill):
             self.holding_since_s = self.frame.time_s
         cmd.dribble = True
         # How far to chip: onto the target, but far enough to clear the blocker.
-        distance = math.hypot(tx - ball.x, ty - ball.y)
-        landing = distance
+        landing = distance(tx, ty, ball.x, ball.y)
         blocker = self.blocker()
         if blocker is not None:
             need = self.min_landing_m(blocker[1])
@@ -190,7 +188,7 @@ class ChipKick(Skill):
                 return
             landing = max(landing, need)
         self.landing_m = landing
-        error = abs(math.remainder(math.atan2(ty - me.y, tx - me.x) - me.heading, math.tau))
+        error = abs(angle_diff(angle_to(me.x, me.y, tx, ty), me.heading))
         still = math.hypot(me.vx, me.vy) < p.settle_speed_mps
         if error <= math.radians(p.aim_tolerance_deg) and still and self.has_ball():
             self.chip_speed_mps = self.chip_speed_for(landing)
@@ -212,18 +210,18 @@ class ChipKick(Skill):
         me, ball, cmd = self.me, self.frame.ball, self.command
         tx, ty = self.target
         fx, fy = self.pull_from or (ball.x, ball.y)
-        h = math.atan2(ty - fy, tx - fx)
+        h = angle_to(fx, fy, tx, ty)
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         if not self.gripped:
             self._settle_on_ball(tx, ty)
             self.gripped = self.has_ball()
             return
-        gx, gy = fx - math.cos(h) * (self.pull_m() + contact), fy - math.sin(h) * (self.pull_m() + contact)
+        gx, gy = point_at(fx, fy, h, -(self.pull_m() + contact))
         cmd.set_pose(gx, gy, h)
         cmd.dribble, cmd.max_speed_mps = True, 0.6
         if not self.has_ball(0.04):
             self.state = State.GET_BALL  # lost it on the way: take it again
-        elif math.hypot(gx - me.x, gy - me.y) < 0.03:
+        elif distance(gx, gy, me.x, me.y) < 0.03:
             self.state = State.AIM
 
     def _watch(self) -> None:
@@ -235,7 +233,7 @@ class ChipKick(Skill):
         low = ball.z < 0.05
         if low and self.landed_at is None:
             self.landed_at = (ball.x, ball.y)
-            near = math.hypot(ball.x - tx, ball.y - ty) <= self.params.landing_tolerance_m
+            near = distance(ball.x, ball.y, tx, ty) <= self.params.landing_tolerance_m
             self.state = State.LANDED if near and self.max_z_m > self.system.robot.height_m else State.FAILED
             self.failed_now = self.state is State.FAILED
             if self.failed_now:
@@ -244,9 +242,9 @@ class ChipKick(Skill):
     def _settle_on_ball(self, tx: float, ty: float) -> None:
         """Ball on the dribbler: pivot round the ball to face (tx, ty), the mouth pressed onto it."""
         ball, cmd = self.frame.ball, self.command
-        h = math.atan2(ty - ball.y, tx - ball.x)
-        contact = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
-        cmd.set_pose(ball.x - math.cos(h) * contact, ball.y - math.sin(h) * contact, h)
+        h = angle_to(ball.x, ball.y, tx, ty)
+        pressed_m = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
+        cmd.set_pose(*point_at(ball.x, ball.y, h, -pressed_m), h)
         cmd.dribble, cmd.max_speed_mps = True, 0.5
 
     def evaluate(self) -> bool:
@@ -279,7 +277,7 @@ class ChipKick(Skill):
         if self.landed_at is None or self.state is not State.LANDED:
             return False
         tx, ty = self.target
-        return math.hypot(self.landed_at[0] - tx, self.landed_at[1] - ty) <= self.params.landing_tolerance_m + tolerance
+        return distance(*self.landed_at, tx, ty) <= self.params.landing_tolerance_m + tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

@@ -18,7 +18,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import RobotObservation, Skill, param
+from workbench.api import RobotObservation, Skill, angle_diff, angle_to, distance, in_frame, param, point_at
 
 
 @dataclass(frozen=True)
@@ -136,9 +136,7 @@ class PassToTeammate(Skill):
         r, ball, rob = self.receiver(), self.frame.ball, self.system.robot
         if r is None:
             return False
-        c, s = math.cos(r.heading), math.sin(r.heading)
-        dx, dy = ball.x - r.x, ball.y - r.y
-        ahead, left = c * dx + s * dy, -s * dx + c * dy
+        ahead, left = in_frame(ball.x, ball.y, r.x, r.y, math.cos(r.heading), math.sin(r.heading))
         reach = rob.front_distance_m + self.system.ball.radius_m + rob.mouth_catch_distance_m + 0.02
         return rob.front_distance_m - 0.01 <= ahead <= reach and abs(left) <= rob.mouth_half_width_m
 
@@ -182,7 +180,7 @@ class PassToTeammate(Skill):
         if self.holding_since_s is None:
             self.holding_since_s = self.frame.time_s
         cmd.dribble = True
-        error = abs(math.remainder(math.atan2(self.aim_y - me.y, self.aim_x - me.x) - me.heading, math.tau))
+        error = abs(angle_diff(angle_to(me.x, me.y, self.aim_x, self.aim_y), me.heading))
         still = math.hypot(me.vx, me.vy) < p.settle_speed_mps
         if error <= math.radians(self.tolerance_deg()) and still and self.has_ball() and self.receiver_ready():
             self._kick()
@@ -191,7 +189,7 @@ class PassToTeammate(Skill):
         p, ball, cmd = self.params, self.frame.ball, self.command
         b, rob = self.system.ball, self.system.robot
         # Size the kick for the distance to the receiver's mouth (it faces the ball).
-        d = max(math.hypot(self.aim_x - ball.x, self.aim_y - ball.y) - rob.front_distance_m - b.radius_m, 0.1)
+        d = max(distance(self.aim_x, self.aim_y, ball.x, ball.y) - rob.front_distance_m - b.radius_m, 0.1)
         v0 = kick_speed_for(self.arrive_speed(), d, b.sliding_deceleration_mps2, b.rolling_deceleration_mps2)
         self.kick_speed_mps = max(p.min_kick_speed_mps, min(v0, rob.max_kick_speed_mps))
         self.pass_distance_m = d
@@ -208,7 +206,7 @@ class PassToTeammate(Skill):
         ball, me, r = self.frame.ball, self.me, self.receiver()
         if r is None:
             return True
-        return math.hypot(ball.x - me.x, ball.y - me.y) < math.hypot(ball.x - r.x, ball.y - r.y)
+        return distance(ball.x, ball.y, me.x, me.y) < distance(ball.x, ball.y, r.x, r.y)
 
     def _watch(self) -> None:
         """Follow the pass: arrived, stopped short, or got past the receiver."""
@@ -231,9 +229,9 @@ class PassToTeammate(Skill):
     def _settle_on_ball(self, tx: float, ty: float) -> None:
         """Ball on the dribbler: pivot round the ball to face (tx, ty), the mouth pressed onto it."""
         ball, cmd = self.frame.ball, self.command
-        h = math.atan2(ty - ball.y, tx - ball.x)
-        contact = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
-        cmd.set_pose(ball.x - math.cos(h) * contact, ball.y - math.sin(h) * contact, h)
+        h = angle_to(ball.x, ball.y, tx, ty)
+        pressed_m = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
+        cmd.set_pose(*point_at(ball.x, ball.y, h, -pressed_m), h)
         cmd.dribble, cmd.max_speed_mps = True, 0.5
 
     def evaluate(self) -> bool:

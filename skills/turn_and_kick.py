@@ -13,7 +13,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, angle_to, clamp, distance, param, point_at
 
 # How far ahead of the heading the turn aims, in seconds of turning: motion control's angle
 # gain (8 /s) turns at about (aim step x 8) rad/s, so 1/8 s makes the step set the turn rate.
@@ -125,7 +125,7 @@ class TurnAndKick(Skill):
             self._judge_kick()
             if ball.speed > 0.5 or now - self.kicked_at_s < 0.3:
                 # Follow through: stand still, dribbler off, facing the target.
-                cmd.set_pose(me.x, me.y, math.atan2(ty - me.y, tx - me.x))
+                cmd.set_pose(me.x, me.y, angle_to(me.x, me.y, tx, ty))
                 cmd.dribble = False
                 cmd.max_speed_mps = 0.0
                 return
@@ -141,8 +141,8 @@ class TurnAndKick(Skill):
             self.state = State.GET_BALL
             self.approach_from = None
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
-        facing_target = math.atan2(ty - me.y, tx - me.x)
-        self.aim_error_deg = math.degrees(abs(math.remainder(facing_target - me.heading, math.tau)))
+        facing_target = angle_to(me.x, me.y, tx, ty)
+        self.aim_error_deg = math.degrees(abs(angle_diff(facing_target, me.heading)))
 
         if self.state is State.GET_BALL:
             self.holding_since_s = None
@@ -157,11 +157,10 @@ class TurnAndKick(Skill):
         cmd.dribble = True
         cmd.max_speed_mps = 0.0
         # Aim from the ball's position: the robot pivots about it, so the ball line is what counts.
-        want = math.atan2(ty - ball.y, tx - ball.x)
-        err = math.remainder(want - me.heading, math.tau)
+        want = angle_to(ball.x, ball.y, tx, ty)
         step = self.turn_speed() * _TURN_LEAD_S
-        h = me.heading + max(-step, min(step, err))
-        cmd.set_pose(ball.x - math.cos(h) * contact, ball.y - math.sin(h) * contact, h)
+        h = me.heading + clamp(angle_diff(want, me.heading), -step, step)
+        cmd.set_pose(*point_at(ball.x, ball.y, h, -contact), h)
         settled = abs(me.omega) <= p.settle_speed_radps
         if self.aim_error_deg <= self.tolerance_deg() and settled and self.has_ball():
             cmd.kick(p.kick_speed_mps)
@@ -192,11 +191,11 @@ class TurnAndKick(Skill):
                 return True
             return False
         intercept.uninitialize()
-        dist = math.hypot(ball.x - me.x, ball.y - me.y)
+        dist = distance(ball.x, ball.y, me.x, me.y)
         if self.approach_from is None or dist > 0.45:
             self.approach_from = (me.x, me.y)
         ax, ay = self.approach_from
-        n = math.hypot(ball.x - ax, ball.y - ay) or 1.0
+        n = distance(ball.x, ball.y, ax, ay) or 1.0
         ux, uy = (ball.x - ax) / n, (ball.y - ay) / n
         if dist > 0.45:
             move_to_ball.uninitialize()
@@ -219,11 +218,11 @@ class TurnAndKick(Skill):
         if self.kick_judged:
             return
         ball, (kx, ky) = self.frame.ball, self.kick_from
-        if math.hypot(ball.x - kx, ball.y - ky) < self.params.check_distance_m:
+        if distance(ball.x, ball.y, kx, ky) < self.params.check_distance_m:
             return
         tx, ty = self.aim()
-        went = math.atan2(ball.y - ky, ball.x - kx)
-        self.kick_error_deg = math.degrees(abs(math.remainder(went - math.atan2(ty - ky, tx - kx), math.tau)))
+        went = angle_to(kx, ky, ball.x, ball.y)
+        self.kick_error_deg = math.degrees(abs(angle_diff(went, angle_to(kx, ky, tx, ty))))
         self.kick_judged = True
         self.wide = self.kick_error_deg > self.params.miss_angle_deg
 
@@ -260,7 +259,7 @@ class TurnAndKick(Skill):
             return False
         ball, (kx, ky), (tx, ty) = self.frame.ball, self.kick_from, self.aim()
         went = math.atan2(ball.vy, ball.vx)
-        error = math.degrees(abs(math.remainder(went - math.atan2(ty - ky, tx - kx), math.tau)))
+        error = math.degrees(abs(angle_diff(went, angle_to(kx, ky, tx, ty))))
         return error <= self.params.miss_angle_deg + tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
