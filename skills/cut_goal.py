@@ -17,7 +17,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, goal_bisector, line_crossing_y, param
+from workbench.api import Skill, angle_to, distance, goal_bisector, line_crossing_y, param
 
 
 @dataclass(frozen=True)
@@ -163,7 +163,7 @@ class CutGoal(Skill):
     def execute(self) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
         cmd.dribble, cmd.max_speed_mps = False, 0.0
-        face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+        face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         shot = self._shot()
         r = self.system.robot.radius_m
         if shot is not None:
@@ -191,7 +191,7 @@ class CutGoal(Skill):
         lead = self.current_lead_time_s()
         tx, ty = self.cover_point(ball.x + ball.vx * lead, ball.y + ball.vy * lead)
         self.target_x, self.target_y = tx, ty
-        self.off_target_m = math.hypot(tx - me.x, ty - me.y)
+        self.off_target_m = distance(tx, ty, me.x, me.y)
         cmd.set_pose(*self._route(tx, ty), face_ball)
         cmd.max_speed_mps = max(math.sqrt(2 * p.approach_decel_mps2 * self.off_target_m), 0.1)
         self.debug.line(ball.x, ball.y, tx, ty, "yellow")

@@ -16,7 +16,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, clamp, goalie_box, line_crossing_y, param, time_to_reach
+from workbench.api import Skill, angle_to, clamp, distance, goalie_box, line_crossing_y, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -117,7 +117,7 @@ class Dive(Skill):
     def _slack(self, x: float, y: float, s_m: float) -> float:
         """Time to spare if the robot goes for (x, y): it only needs the point under its body."""
         me = self.me
-        d = math.hypot(x - me.x, y - me.y)
+        d = distance(x, y, me.x, me.y)
         cover = min(self.params.cover_m, d)
         if d > 1e-9:
             x, y = x - (x - me.x) / d * cover, y - (y - me.y) / d * cover
@@ -166,7 +166,7 @@ class Dive(Skill):
                 self.line_x = me.x
         cmd.dribble = False
         cmd.max_speed_mps = 0.0  # the robot's own limit: this is a dive
-        face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+        face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         shot = self.shot()
         if shot is None:
             if self.dived:

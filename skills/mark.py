@@ -16,7 +16,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_to, clamp, distance, in_frame, param
 
 
 @dataclass(frozen=True)
@@ -83,20 +83,19 @@ class Mark(Skill):
         if speed < p.pass_speed_mps:
             return None
         ux, uy = ball.vx / speed, ball.vy / speed
-        rx, ry = opp.x - ball.x, opp.y - ball.y
-        along, off = rx * ux + ry * uy, abs(-rx * uy + ry * ux)
-        if along <= 0.0 or off > p.pass_lane_m:
+        along, left = in_frame(opp.x, opp.y, ball.x, ball.y, ux, uy)
+        if along <= 0.0 or abs(left) > p.pass_lane_m:
             return None
         return ux, uy, along
 
     def execute(self) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
         if self.opponent_id not in self.frame.theirs:
-            cmd.set_pose(me.x, me.y, math.atan2(ball.y - me.y, ball.x - me.x))
+            cmd.set_pose(me.x, me.y, angle_to(me.x, me.y, ball.x, ball.y))
             return
         opp = self.frame.theirs[self.opponent_id]
         screen = self.skill_set.get_skill("simple_screen")
-        self.separation = math.hypot(opp.x - me.x, opp.y - me.y) - self.current_mark_distance_m()
+        self.separation = distance(opp.x, opp.y, me.x, me.y) - self.current_mark_distance_m()
         lane = self.pass_path()
         if lane is None:
             if self.state is State.BLOCK:
@@ -111,8 +110,8 @@ class Mark(Skill):
         self.state = State.BLOCK
         ux, uy, to_opp = lane
         rob = self.system.robot.radius_m
-        along = (me.x - ball.x) * ux + (me.y - ball.y) * uy
-        along = max(0.0, min(along, to_opp - 2 * rob - p.block_margin_m))
+        along, _ = in_frame(me.x, me.y, ball.x, ball.y, ux, uy)
+        along = clamp(along, 0.0, to_opp - 2 * rob - p.block_margin_m)
         tx, ty = ball.x + ux * along, ball.y + uy * along
         cmd.set_pose(tx, ty, math.atan2(-uy, -ux))
         cmd.max_speed_mps = 0.0

@@ -14,7 +14,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param
+from workbench.api import Skill, angle_diff, angle_to, clamp, distance, param, point_at
 
 
 @dataclass(frozen=True)
@@ -94,10 +94,10 @@ class RotateAroundBall(Skill):
         tx, ty = self.aim()
         radius = self.radius_m()
         # The spot behind the ball: polar angle (seen from the ball) pointing away from the target.
-        goal_phi = math.atan2(by - ty, bx - tx)
-        phi = math.atan2(me.y - by, me.x - bx)
-        dist = math.hypot(me.x - bx, me.y - by)
-        delta = math.remainder(goal_phi - phi, math.tau)
+        goal_phi = angle_to(tx, ty, bx, by)
+        phi = angle_to(bx, by, me.x, me.y)
+        dist = distance(me.x, me.y, bx, by)
+        delta = angle_diff(goal_phi, phi)
         if abs(delta) > math.radians(p.orbit_step_deg):
             short = 1 if delta > 0 else -1
             if self.direction == 0:
@@ -120,7 +120,7 @@ class RotateAroundBall(Skill):
         wrong_way = (delta > 0) != (self.direction > 0)
         if self.direction != 0 and abs(delta) > math.radians(p.orbit_step_deg) and wrong_way:
             delta += self.direction * math.tau  # keep going the chosen way, even the long way round
-        self.angle_error_deg = math.degrees(abs(math.remainder(goal_phi - phi, math.tau)))
+        self.angle_error_deg = math.degrees(abs(angle_diff(goal_phi, phi)))
         self.radius_error_m = dist - radius
         rob = self.system.robot
         self.touched = self.touched or dist < rob.radius_m + self.system.ball.radius_m + p.touch_clearance_m
@@ -128,11 +128,11 @@ class RotateAroundBall(Skill):
         step = math.radians(p.orbit_step_deg)
         # From outside the circle, head for the tangent point: the straight way that stays off it.
         reach = max(step, math.acos(radius / dist)) if dist > radius else step
-        d = max(-reach, min(reach, delta))
+        d = clamp(delta, -reach, reach)
         # Within a step, the carrot lies on a circle grown so that the chord never cuts inside the orbit.
         carrot_r = radius / math.cos(d / 2) if abs(d) <= step else radius
         nxt = phi + d
-        cx, cy = bx + carrot_r * math.cos(nxt), by + carrot_r * math.sin(nxt)
+        cx, cy = point_at(bx, by, nxt, carrot_r)
         cmd = self.command
         cmd.dribble = False
         if self.is_finished():
@@ -144,11 +144,11 @@ class RotateAroundBall(Skill):
         else:
             self.state = State.SETTLE
         if self.state in (State.SETTLE, State.DONE):
-            gx, gy = bx + radius * math.cos(goal_phi), by + radius * math.sin(goal_phi)
-            cmd.set_pose(gx, gy, math.atan2(ty - gy, tx - gx))
+            gx, gy = point_at(bx, by, goal_phi, radius)
+            cmd.set_pose(gx, gy, angle_to(gx, gy, tx, ty))
             cmd.max_speed_mps = min(p.orbit_speed_mps, 1.0)
         else:
-            cmd.set_pose(cx, cy, math.atan2(by - cy, bx - cx))
+            cmd.set_pose(cx, cy, angle_to(cx, cy, bx, by))
             cmd.max_speed_mps = 0.0 if self.state is State.APPROACH else p.orbit_speed_mps
         self.debug.circle(bx, by, radius, "cyan")
         self.debug.point(cx, cy, "orange")
@@ -167,10 +167,10 @@ class RotateAroundBall(Skill):
         steps = max(1, int(abs(sweep) / math.radians(10)))
         for i in range(1, steps + 1):
             a = phi + sweep * i / steps
-            px, py = bx + radius * math.cos(a), by + radius * math.sin(a)
+            px, py = point_at(bx, by, a, radius)
             if abs(px) > wall_x or abs(py) > wall_y:
                 return True
-            if any(math.hypot(r.x - px, r.y - py) < keep_m for r in others):
+            if any(distance(r.x, r.y, px, py) < keep_m for r in others):
                 return True
         return False
 
@@ -208,12 +208,12 @@ class RotateAroundBall(Skill):
         p, me = self.params, self.me
         bx, by = self._pivot()
         tx, ty = self.aim()
-        dist = math.hypot(me.x - bx, me.y - by)
+        dist = distance(me.x, me.y, bx, by)
         if abs(dist - self.radius_m()) > p.radius_tolerance_m + tolerance:
             return False
         tol = math.radians(p.facing_tolerance_deg + tolerance)
-        facing_target = abs(math.remainder(math.atan2(ty - me.y, tx - me.x) - me.heading, math.tau)) <= tol
-        behind_ball = abs(math.remainder(math.atan2(by - me.y, bx - me.x) - me.heading, math.tau)) <= tol
+        facing_target = abs(angle_diff(angle_to(me.x, me.y, tx, ty), me.heading)) <= tol
+        behind_ball = abs(angle_diff(angle_to(me.x, me.y, bx, by), me.heading)) <= tol
         return facing_target and behind_ball
 
     def exposed_values(self) -> dict[str, float | str | bool]:

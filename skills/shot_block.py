@@ -18,7 +18,17 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, clamp, goal_bisector, goalie_box, line_crossing_y, param, time_to_reach
+from workbench.api import (
+    Skill,
+    angle_to,
+    clamp,
+    distance,
+    goal_bisector,
+    goalie_box,
+    line_crossing_y,
+    param,
+    time_to_reach,
+)
 
 
 @dataclass(frozen=True)
@@ -116,7 +126,7 @@ class ShotBlock(Skill):
         if shooter_y is not None:
             ay += self.params.read_shooter_frac * (shooter_y - ay)
         ay = clamp(ay, -half + self.params.post_margin_m, half - self.params.post_margin_m)
-        to_ball = math.hypot(bx - gx, by - ay)
+        to_ball = distance(bx, by, gx, ay)
         depth = min(self.current_depth_m(), max(to_ball - 0.25, 0.0))
         dx, dy = (bx - gx) / to_ball, (by - ay) / to_ball
         x, y = gx + dx * depth, ay + dy * depth
@@ -144,7 +154,7 @@ class ShotBlock(Skill):
         dive = self.skill_set.get_skill("dive")
         shot = dive.shot()
         cmd.dribble = False
-        face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+        face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         if shot is None:
             if self.state is State.DIVE:
                 dive.uninitialize()
@@ -152,7 +162,7 @@ class ShotBlock(Skill):
             lead = self.current_lead_time_s()
             tx, ty = self.guard_point(ball.x + ball.vx * lead, ball.y + ball.vy * lead)
             self.target_x, self.target_y = tx, ty
-            self.off_target_m = math.hypot(tx - me.x, ty - me.y)
+            self.off_target_m = distance(tx, ty, me.x, me.y)
             cmd.set_pose(tx, ty, face_ball)
             cmd.max_speed_mps = max(
                 min(p.guard_speed_mps, math.sqrt(2 * p.approach_decel_mps2 * self.off_target_m)), 0.1

@@ -15,7 +15,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, param, time_to_reach
+from workbench.api import Skill, angle_to, clamp_point, distance, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,7 @@ class SimpleScreen(Skill):
         dx, dy = ball.x - opp.x, ball.y - opp.y
         n = math.hypot(dx, dy)
         if n < 1e-6:
-            return False, math.hypot(me.x - opp.x, me.y - opp.y)
+            return False, distance(me.x, me.y, opp.x, opp.y)
         rx, ry = me.x - opp.x, me.y - opp.y
         along, off = (rx * dx + ry * dy) / n, abs(-rx * dy + ry * dx) / n
         return 0.0 < along < n and off <= self.params.off_line_m, off
@@ -148,14 +148,12 @@ class SimpleScreen(Skill):
         front = -f.half_length_m + f.defense_area_depth_m + rob.radius_m + self.system.ball.radius_m
         if x < front and abs(y) < f.defense_area_width_m / 2 + rob.radius_m:
             x = front
-        x = max(-f.half_length_m, min(f.half_length_m, x))
-        y = max(-f.half_width_m, min(f.half_width_m, y))
-        return x, y
+        return clamp_point(x, y, f.half_length_m, f.half_width_m)
 
     def execute(self) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
         cmd.dribble = False
-        face_ball = math.atan2(ball.y - me.y, ball.x - me.x)
+        face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         if self.opponent_id not in self.frame.theirs:
             cmd.set_pose(me.x, me.y, face_ball)
             return
@@ -179,7 +177,7 @@ class SimpleScreen(Skill):
             gx, gy = tx, ty
             self.state = State.SCREEN if screening else State.GET_BETWEEN
         # Brake early for the screen point (vision lags); no need to for a detour's waypoint.
-        dist = math.hypot(tx - me.x, ty - me.y)
+        dist = distance(tx, ty, me.x, me.y)
         cmd.max_speed_mps = 0.0 if way is not None else max(math.sqrt(2 * p.approach_decel_mps2 * dist), 0.3)
         cmd.set_pose(gx, gy, face_ball)
         self.debug.line(opp.x, opp.y, ball.x, ball.y, "orange")
@@ -191,7 +189,7 @@ class SimpleScreen(Skill):
         if self.state is State.SCREEN:
             self.unscreened_since_s, self.best_m = None, math.inf
             return True
-        to_go = math.hypot(self.target_x - self.me.x, self.target_y - self.me.y)
+        to_go = distance(self.target_x, self.target_y, self.me.x, self.me.y)
         if self.unscreened_since_s is None or to_go < self.best_m - 0.05:
             self.unscreened_since_s, self.best_m = self.frame.time_s, to_go
         return self.frame.time_s - self.unscreened_since_s < self.params.patience_s
@@ -229,7 +227,7 @@ def _detour(
         return None
     first: tuple[float, float, float, float] | None = None
     for ox, oy, keep in obstacles:
-        if math.hypot(ox - x, oy - y) < keep * 0.9:
+        if distance(ox, oy, x, y) < keep * 0.9:
             continue  # already next to it: go straight
         t = ((ox - x) * sx + (oy - y) * sy) / (sn * sn)
         if not 0.0 < t < 1.0:
@@ -242,5 +240,5 @@ def _detour(
     side = math.copysign(1.0, -sy * (ox - x) + sx * (oy - y))  # + : obstacle on the path's left
     nx, ny = sy / sn * side, -sx / sn * side  # unit normal pointing away from it
     # Beside it and a little past it, so the robot does not brake at the waypoint.
-    past = min(keep, max(math.hypot(tx - ox, ty - oy) - keep, 0.0))
+    past = min(keep, max(distance(tx, ty, ox, oy) - keep, 0.0))
     return ox + nx * (keep + 0.05) + sx / sn * past, oy + ny * (keep + 0.05) + sy / sn * past
