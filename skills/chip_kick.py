@@ -196,7 +196,6 @@ class ChipKick(Skill):
             cmd.dribble = False
             self.chips += 1
             self.chipped_at_s = self.frame.time_s
-            self.launch = (ball.x, ball.y)
             self.max_z_m = 0.0
             self.landed_at = None
             self.state = State.IN_FLIGHT

@@ -159,9 +159,7 @@ class StripBall(Skill):
         self.side_chosen = False
         self.state_since_s = self.frame.time_s
         self.best_m, self.best_at_s = math.inf, self.frame.time_s
-        self.attack_failed = False
         self.lost_ball = False
-        self.had_ball = False
 
     def _enter(self, state: State) -> None:
         if state is not self.state:
@@ -180,7 +178,6 @@ class StripBall(Skill):
         in_mouth = self.has_ball(0.01 if self.state is not State.SCOOP else 0.03)
         if holder is None and in_mouth:
             self._enter(State.SCOOP)
-            self.had_ball = True
             self._scoop()
         elif holder is None:
             # Loose (poked out, or never held): grab it if it is near, else collect it.
@@ -311,14 +308,10 @@ class StripBall(Skill):
     def evaluate(self) -> bool:
         """Frustrated: an attack the holder survived, an approach going nowhere, the ball lost."""
         p, now = self.params, self.frame.time_s
-        self.attack_failed = False
         if self.lost_ball:
             return False
         if self.state is State.ATTACK:
-            if now - self.state_since_s > p.attack_timeout_s:
-                self.attack_failed = True
-                return False
-            return True
+            return now - self.state_since_s <= p.attack_timeout_s
         if self.state is State.APPROACH:
             if self.distance_m < self.best_m - 0.05:
                 self.best_m, self.best_at_s = self.distance_m, now
