@@ -104,6 +104,7 @@ class MoveToBall(Skill):
                 keep_off = touch_m + p.clearance_m + self.extra_clearance_m
                 step = math.copysign(ORBIT_STEP_RAD, phi if phi != 0 else 1.0)
                 nxt = phi + step if abs(phi + step) < math.pi else math.copysign(math.pi, phi)
+                # The orbit point, turned from the ball's frame (x toward the target) to the field's.
                 ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
                 gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
                 self.debug.point(gx, gy, "orange")

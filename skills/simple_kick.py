@@ -6,7 +6,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_diff, angle_to, distance, param
+from workbench.api import Skill, angle_diff, angle_to, param
 
 
 @dataclass(frozen=True)
@@ -62,15 +62,17 @@ class SimpleKick(Skill):
         gx = f.half_length_m
         half = f.goal_width_m / 2 - p.post_margin_m
         lo, hi = angle_to(bx, by, gx, -half), angle_to(bx, by, gx, half)
-        blocked = []
+        # Each robot in front of the ball shadows the angle its body (grown by the ball) covers.
         reach = self.system.robot.radius_m + self.system.ball.radius_m + p.shadow_margin_m
-        for team in (self.frame.theirs, self.frame.ours):
-            for r in team.values():
-                if (team is self.frame.ours and r.robot_id == self.robot_id) or r.x <= bx:
-                    continue
-                centre = angle_to(bx, by, r.x, r.y)
-                width = math.asin(min(1.0, reach / distance(r.x, r.y, bx, by)))
-                blocked.append((centre - width, centre + width))
+        me = self.me
+        blocked = []
+        for r in [*self.frame.theirs.values(), *self.frame.ours.values()]:
+            if r is me or r.x <= bx:
+                continue
+            dx, dy = r.x - bx, r.y - by
+            centre = math.atan2(dy, dx)
+            width = math.asin(min(1.0, reach / math.hypot(dx, dy)))
+            blocked.append((centre - width, centre + width))
         # The gaps between the shadows, from post to post.
         gaps = []
         start = lo
