@@ -25,6 +25,7 @@ from workbench.api import (
     distance,
     goal_bisector,
     goalie_box,
+    in_frame,
     line_crossing_y,
     param,
     time_to_reach,
@@ -139,8 +140,7 @@ class ShotBlock(Skill):
         reach = rob.front_distance_m + self.system.ball.radius_m + 0.04
         for opp in self.frame.theirs.values():
             c, s = math.cos(opp.heading), math.sin(opp.heading)
-            dx, dy = ball.x - opp.x, ball.y - opp.y
-            ahead, left = c * dx + s * dy, -s * dx + c * dy
+            ahead, left = in_frame(ball.x, ball.y, opp.x, opp.y, c, s)
             if 0.0 < ahead <= reach and abs(left) <= rob.mouth_half_width_m and c < -1e-3:
                 y = ball.y + s / c * (-f.half_length_m - ball.x)
                 if abs(y) <= f.goal_width_m / 2 + 0.3:

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import ast
 import dataclasses
+import math
 import re
 from pathlib import Path
 
@@ -48,6 +50,64 @@ def test_every_params_value_has_a_comment(name: str) -> None:
     for key, (_, node) in read_yaml_mapping(path).items():
         line = lines[node.start_mark.line]
         assert re.search(r"#\s*\S", line), f"{path.name}: {key} has no comment saying what it does"
+
+
+def _speed_idioms(source: str) -> list[str]:
+    """Where a skill file binds a math function or one of its own Enum members to a name (the
+    Python 3.11 speed idioms skills must not teach): a textbook skill writes ``math.atan2`` and
+    ``State.GET_BALL`` where it uses them."""
+    tree = ast.parse(source)
+    enums = {
+        node.name
+        for node in tree.body
+        if isinstance(node, ast.ClassDef) and any(ast.unparse(b).endswith("Enum") for b in node.bases)
+    }
+
+    def bound(value: ast.expr | None, *, enum_members: bool, unpacked: bool = True) -> bool:
+        # A tuple bound to one name is a named group (``JUKING = (State.FAKE, ...)``), not a binding.
+        values = value.elts if isinstance(value, ast.Tuple) and unpacked else [value]
+        for v in values:
+            if isinstance(v, ast.Attribute) and isinstance(v.value, ast.Name):
+                if v.value.id == "math" and callable(getattr(math, v.attr, None)):
+                    return True
+                if enum_members and v.value.id in enums:
+                    return True
+        return False
+
+    found = []
+    top_level = {id(node) for node in tree.body}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Assign | ast.AnnAssign):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            unpacked = any(isinstance(t, ast.Tuple) for t in targets)
+            if bound(node.value, enum_members=id(node) in top_level, unpacked=unpacked):
+                found.append(f"line {node.lineno}: {ast.unparse(node)}")
+        elif isinstance(node, ast.arguments):
+            for default in [*node.defaults, *node.kw_defaults]:
+                if bound(default, enum_members=True):
+                    found.append(f"line {default.lineno}: default {ast.unparse(default)}")
+    return found
+
+
+def test_the_speed_idiom_check_finds_bound_names() -> None:
+    source = """
+import enum, math
+class State(enum.Enum):
+    A = "a"
+_A = State.A
+GROUP = (State.A,)
+_atan2, _hypot = math.atan2, math.hypot
+def f(x, sqrt=math.sqrt):
+    cos = math.cos
+    return math.pi
+"""
+    assert len(_speed_idioms(source)) == 4
+
+
+@pytest.mark.parametrize("name", SKILLS)
+def test_skills_bind_no_math_functions_or_enum_members_to_names(name: str) -> None:
+    source = (WORKSPACE.root / "skills" / f"{name}.py").read_text()
+    assert _speed_idioms(source) == []
 
 
 @pytest.mark.parametrize("name", SKILLS)
