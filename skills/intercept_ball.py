@@ -55,6 +55,7 @@ class InterceptBall(Skill):
         self.misses = 0
         self.state = State.INTERCEPT
         self.meet_x = self.meet_y = 0.0
+        self.off_line_m = 0.0
         self.missed = False
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
@@ -184,7 +185,7 @@ class InterceptBall(Skill):
             "ball_speed_mps": self.frame.ball.speed,
             "lead_time_s": self.current_lead_time_s(),
             "misses": self.misses,
-            "off_line_m": getattr(self, "off_line_m", 0.0),
+            "off_line_m": self.off_line_m,
             "meet_x_m": self.meet_x,
             "meet_y_m": self.meet_y,
         }

@@ -49,6 +49,7 @@ class MoveToBall(Skill):
         self.state = State.GO_BEHIND
         self.extra_clearance_m = 0.0
         self.distance_m = math.inf
+        self.along_m = self.lateral_m = 0.0  # the robot in the ball's frame (x toward the target)
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face (default: the centre of their goal)."""
@@ -140,7 +141,7 @@ class MoveToBall(Skill):
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {
             "distance_m": self.distance_m,
-            "along_m": getattr(self, "along_m", 0.0),
-            "lateral_m": getattr(self, "lateral_m", 0.0),
+            "along_m": self.along_m,
+            "lateral_m": self.lateral_m,
             "extra_clearance_m": self.extra_clearance_m,
         }

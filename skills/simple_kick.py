@@ -46,6 +46,7 @@ class SimpleKick(Skill):
         self.aim_tolerance_deg: float | None = None  # adapted; None = the param's
         self.aim_x, self.aim_y = self.system.field.their_goal
         self.opening_deg = 0.0
+        self.kicks = 0
 
     def initialize(self) -> None:
         self.state = State.GET_BALL
@@ -148,5 +149,5 @@ class SimpleKick(Skill):
             "opening_deg": self.opening_deg,
             "aim_y_m": self.aim_y,
             "aim_tolerance_deg": self.tolerance_deg(),
-            "kicks": getattr(self, "kicks", 0),
+            "kicks": self.kicks,
         }
