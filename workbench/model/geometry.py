@@ -1,8 +1,10 @@
-"""Plane geometry for skills, on plain floats: angles in radians, lengths in metres.
+"""Plane geometry for skills, on plain floats (and the field's dimensions): angles in radians,
+lengths in metres.
 
 Each helper is the one place a calculation that several skills make is written; skills reach
 them through ``workbench.api``. They keep the order of the floating-point operations the
-skills used to write out, so that moving a calculation here changes no result.
+skills used to write out, so that moving a calculation here changes no result. ``wrap_angle``
+and ``TAU`` also serve vision and motion control.
 """
 
 from __future__ import annotations
