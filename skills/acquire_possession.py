@@ -114,8 +114,7 @@ class AcquirePossession(Skill):
         # Holding the ball is not the end while still stripping it or pulling it off the wall.
         busy = self.skill_set.get_skill("strip_ball").is_valid() or self.on_wall()
         if self.has_ball(0.02) and not busy:
-            # Ours: stop every lower-level skill and keep the ball on the dribbler.
-            self._stop_others(None)
+            # Ours: no lower-level skill runs now (the framework uninitializes them); keep the ball.
             # Settle the ball into the mouth: creep onto it, dribbler on.
             me, ball, cmd = self.me, self.frame.ball, self.command
             contact = self.system.robot.front_distance_m + self.system.ball.radius_m - 0.005
@@ -129,7 +128,6 @@ class AcquirePossession(Skill):
         if mode is not self.state:
             self.mode_since_s = now
         self.state = mode
-        self._stop_others(mode)
         skill = self.skill_set.get_skill(SUB_SKILL[mode])
         if mode in (State.APPROACH, State.INTERCEPT):
             skill.configure(target=self.target)
@@ -140,21 +138,6 @@ class AcquirePossession(Skill):
         # Whatever the lower-level skill wants, do not chase the ball off the field.
         f, cmd, margin = self.system.field, self.command, self.params.field_margin_m
         cmd.x, cmd.y = clamp_point(cmd.x, cmd.y, f.half_length_m + margin, f.half_width_m + margin)
-
-    def _stop_others(self, mode: State | None) -> None:
-        """Uninitialize the sub-skills ``mode`` does not use, so they start afresh later."""
-        # intercept_ball runs move_to_ball itself; strip_ball runs intercept_ball (and so move_to_ball).
-        keep = {
-            None: set(),
-            State.APPROACH: {"move_to_ball"},
-            State.INTERCEPT: {"intercept_ball", "move_to_ball"},
-            State.STRIP: {"strip_ball", "intercept_ball", "move_to_ball"},
-            State.OFF_WALL: {"pull_ball_off_wall", "pull_ball_off_corner"},
-        }[mode]
-        for name in (*SUB_SKILL.values(), "pull_ball_off_corner"):
-            other = self.skill_set.skills.get(name)
-            if other is not None and name not in keep and other.is_initialized():
-                other.uninitialize()
 
     def evaluate(self) -> bool:
         """Frustrated: the lower-level skill stays frustrated, or this mode takes too long."""

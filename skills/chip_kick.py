@@ -168,7 +168,6 @@ class ChipKick(Skill):
             if not move_to_ball.is_finished(0.01):
                 self.state, self.holding_since_s = State.GET_BALL, None
                 return
-            move_to_ball.uninitialize()
         # The ball on the dribbler: turn on the spot to the exact aim.
         self.state = State.AIM
         self._settle_on_ball(tx, ty)

@@ -82,7 +82,6 @@ class DribblePoint(Skill):
                 move_to_ball.configure(target=None)
             move_to_ball.run()
             if move_to_ball.is_finished(0.01):
-                move_to_ball.uninitialize()
                 self.state = State.CARRY
                 self.best_m, self.best_at_s = self.remaining_m, self.timer.elapsed_s()
             else:

@@ -85,7 +85,6 @@ class InterceptBall(Skill):
             move_to_ball.run()
             return
         if self.state is State.GET_SLOW_BALL:
-            move_to_ball.uninitialize()
             self.state = State.INTERCEPT
         ux, uy = ball.vx / speed, ball.vy / speed
         to_ball = angle_to(me.x, me.y, ball.x, ball.y)

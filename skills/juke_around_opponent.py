@@ -246,7 +246,6 @@ class JukeAroundOpponent(Skill):
             move_to_ball.run()
             if not move_to_ball.is_finished(0.01):
                 return
-            move_to_ball.uninitialize()
             defender = self.find_defender()
             if defender is None:
                 self.state = State.CARRY
@@ -256,8 +255,6 @@ class JukeAroundOpponent(Skill):
                     self._start(p.first_technique)
                 else:  # the ball was lost mid-juke: same technique, from its first step
                     self._start(self.technique)
-        elif move_to_ball.is_initialized():
-            move_to_ball.uninitialize()
 
         if self.state in JUKING:
             defender = self._defender()

@@ -173,7 +173,6 @@ class PassToTeammate(Skill):
             if not move_to_ball.is_finished(0.01):
                 self.state, self.holding_since_s = State.GET_BALL, None
                 return
-            move_to_ball.uninitialize()
         # The ball on the dribbler: turn on the spot to the exact aim.
         self.state = State.AIM
         self._settle_on_ball(self.aim_x, self.aim_y)
@@ -199,8 +198,6 @@ class PassToTeammate(Skill):
         self.kicked_at_s = self.frame.time_s
         self.pass_from = (ball.x, ball.y)
         self.state = State.PASSED
-        move_to_ball = self.skill_set.get_skill("move_to_ball")
-        move_to_ball.uninitialize()
 
     def _nearer_us(self) -> bool:
         ball, me, r = self.frame.ball, self.me, self.receiver()

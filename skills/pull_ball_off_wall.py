@@ -188,7 +188,6 @@ class PullBallOffWall(Skill):
             corner.run()
             return
         if self.state is State.CORNER:
-            corner.uninitialize()
             self.state = State.GO_BEHIND
         wall = self.wall()
         self.gap_m = wall.gap_m

@@ -174,8 +174,6 @@ class ReceivePass(Skill):
 
         if held:
             self._enter(State.HOLD)
-            move_to_ball.uninitialize()
-            intercept.uninitialize()
             # Keep the mouth on the ball (the dribbler needs it within its reach) and stop there.
             cmd.set_pose(*point_at(ball.x, ball.y, me.heading, -contact), me.heading)
             cmd.dribble = True
@@ -210,11 +208,9 @@ class ReceivePass(Skill):
         if coming is None and self.pass_seen and ball.speed >= p.slow_ball_speed_mps:
             # It got past (or bounced away): chase it down.
             self._enter(State.CHASE)
-            move_to_ball.uninitialize()
             intercept.configure(target=None)
             intercept.run()
             return
-        intercept.uninitialize()
         if coming is None and self.pass_seen:
             # A pass that stopped short, or a loose ball: go and get it, straight on.
             self._enter(State.COLLECT)
@@ -223,7 +219,6 @@ class ReceivePass(Skill):
             move_to_ball.run()
             cmd.dribble = dist < 0.4
             return
-        move_to_ball.uninitialize()
 
         if coming is None:
             # WAIT: at the spot, facing the ball, dribbler ready.

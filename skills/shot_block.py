@@ -156,8 +156,6 @@ class ShotBlock(Skill):
         cmd.dribble = False
         face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         if shot is None:
-            if self.state is State.DIVE:
-                dive.uninitialize()
             self.state, self.shot_past, self.shot_counted = State.GUARD, False, False
             lead = self.current_lead_time_s()
             tx, ty = self.guard_point(ball.x + ball.vx * lead, ball.y + ball.vy * lead)

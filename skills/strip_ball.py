@@ -199,8 +199,6 @@ class StripBall(Skill):
             if self.state not in (State.APPROACH, State.ATTACK):
                 self._enter(State.APPROACH)
             self._attack_holder(holder)
-        if self.state is not State.COLLECT and intercept.is_initialized():
-            intercept.uninitialize()
 
     def _grab(self) -> None:
         """A loose ball within reach: drive the mouth through it, dribbler on (it catches on contact)."""

@@ -183,14 +183,12 @@ class TurnAndKick(Skill):
         move_to_ball = self.skill_set.get_skill("move_to_ball")
         intercept = self.skill_set.get_skill("intercept_ball")
         if ball.speed > p.rolling_ball_speed_mps + (0.0 if intercept.is_initialized() else 0.1):
-            move_to_ball.uninitialize()
             intercept.configure(target=None)
             intercept.run()
             if self.has_ball(0.01):
                 intercept.uninitialize()
                 return True
             return False
-        intercept.uninitialize()
         dist = distance(ball.x, ball.y, me.x, me.y)
         if self.approach_from is None or dist > 0.45:
             self.approach_from = (me.x, me.y)
@@ -198,7 +196,6 @@ class TurnAndKick(Skill):
         n = distance(ball.x, ball.y, ax, ay) or 1.0
         ux, uy = (ball.x - ax) / n, (ball.y - ay) / n
         if dist > 0.45:
-            move_to_ball.uninitialize()
             cmd.set_pose(ball.x - ux * 0.3, ball.y - uy * 0.3, math.atan2(uy, ux))
             cmd.max_speed_mps = 0.0
             cmd.dribble = False
