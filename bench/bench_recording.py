@@ -10,7 +10,8 @@ time at 60 Hz, with perfect and with realistic vision. For each it measures:
 - the recorder's cost per frame (its frame listener alone, timed by listeners on either side
   of it; target <= 0.2 ms with 12 robots): thread CPU time (mean, 99th percentile; other
   processes do not count) and wall time (median), plus the garbage collector's time during
-  the run (per frame, and its longest pause), which the recorder's kept frames cause;
+  the run (per frame, and its longest pause), which the recorder's kept frames can cause, and
+  the two together (``record_plus_gc_ms_per_frame``: what recording costs the frame loop);
 - the MCAP file of the whole run (target: a minute of 12 robots in a few MB) and the time to
   save and to load it;
 - the memory the recorder keeps, scaled to its 120 s ring buffer.
@@ -122,6 +123,7 @@ def measure(ws: Workspace, ours: int, theirs: int, vision: VisionPreset, seconds
         "record_cpu_ms_per_frame_median": round(cpu_ms[len(cpu_ms) // 2], 4),
         "record_cpu_ms_per_frame_p99": round(cpu_ms[int(len(cpu_ms) * 0.99)], 4),
         "gc_ms_per_frame": round(sum(pauses) * 1000 / frames, 4),
+        "record_plus_gc_ms_per_frame": round(statistics.fmean(cpu_ms) + sum(pauses) * 1000 / frames, 4),
         "gc_max_pause_ms": round(max(pauses, default=0.0) * 1000, 2),
         "step_ms_per_frame": round(step_s * 1000 / frames, 4),
         "file_mb": round(size_mb, 3),
@@ -178,7 +180,7 @@ def main() -> None:
     print()
     head = (
         f"{'case':34s} {'vision':9s} {'cpu ms/frame':>12s} {'p99':>7s} {'wall med':>8s} {'gc ms/fr':>8s} "
-        f"{'gc max':>7s} {'MB/min':>7s} {'save s':>7s} {'load s':>7s}"
+        f"{'+gc':>7s} {'gc max':>7s} {'MB/min':>7s} {'save s':>7s} {'load s':>7s}"
     )
     print(head)
     print("-" * len(head))
@@ -186,7 +188,7 @@ def main() -> None:
         print(
             f"{r['case']:34s} {r['vision']:9s} {r['record_cpu_ms_per_frame_mean']:12.4f} "
             f"{r['record_cpu_ms_per_frame_p99']:7.4f} {r['record_ms_per_frame_median']:8.4f} "
-            f"{r['gc_ms_per_frame']:8.4f} {r['gc_max_pause_ms']:7.2f} "
+            f"{r['gc_ms_per_frame']:8.4f} {r['record_plus_gc_ms_per_frame']:7.4f} {r['gc_max_pause_ms']:7.2f} "
             f"{r['file_mb_per_minute']:7.2f} {r['save_s']:7.2f} {r['load_s']:7.2f}"
         )
     calibration = timeit.timeit("sum(range(1000))", number=2000) / 2000 * 1e6

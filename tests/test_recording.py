@@ -4,6 +4,7 @@ bad files, and the command line (run --record, replay)."""
 from __future__ import annotations
 
 import dataclasses
+import enum
 import json
 import math
 from pathlib import Path
@@ -241,7 +242,18 @@ _JSON_TYPES = {
 
 
 def check_schema(value, schema: dict, where: str) -> None:
-    """A small JSON Schema check: types, required properties, array items (what we use)."""
+    """A small JSON Schema check of what the generated schemas use: types, enums, required and
+    additional properties, array items and fixed-length arrays, anyOf."""
+    if "anyOf" in schema:
+        failures = []
+        for option in schema["anyOf"]:
+            try:
+                check_schema(value, option, where)
+                break
+            except AssertionError as exc:
+                failures.append(str(exc))
+        else:
+            raise AssertionError(f"{where}: {value!r} matches none of anyOf: {failures}")
     kinds = schema.get("type")
     if kinds is not None:
         kinds = [kinds] if isinstance(kinds, str) else kinds
@@ -258,9 +270,163 @@ def check_schema(value, schema: dict, where: str) -> None:
         for key, sub in schema["properties"].items():
             if key in value:
                 check_schema(value[key], sub, f"{where}.{key}")
+    if isinstance(value, dict) and "additionalProperties" in schema:
+        for key, item in value.items():
+            check_schema(item, schema["additionalProperties"], f"{where}[{key!r}]")
     if isinstance(value, list) and "items" in schema:
         for i, item in enumerate(value):
             check_schema(item, schema["items"], f"{where}[{i}]")
+    if isinstance(value, list) and "prefixItems" in schema:
+        count = len(schema["prefixItems"])
+        assert len(value) == count, f"{where}: {value!r} has not {count} items"
+        for i, (item, sub) in enumerate(zip(value, schema["prefixItems"], strict=True)):
+            check_schema(item, sub, f"{where}[{i}]")
+
+
+def test_the_schema_check_fails_on_a_wrong_message() -> None:
+    """check_schema is what the round trips rely on: it must catch a wrong type at any depth."""
+    from workbench.recording.mcap import TOPICS
+
+    good = {"frame_number": 1, "time_s": 0.5, "debug": {"0": {"points": [{"x": 0.0, "y": 1.0, "color": [0, 255, 0]}],
+                                                             "lines": [], "circles": [], "texts": []}}}
+    schema = TOPICS["/debug"].schema
+    check_schema(good, schema, "/debug")
+    bad = json.loads(json.dumps(good))
+    bad["debug"]["0"]["points"][0]["color"] = {"r": 0}
+    with pytest.raises(AssertionError, match="anyOf"):
+        check_schema(bad, schema, "/debug")
+    bad["debug"]["0"]["points"][0] = {"x": "0", "y": 1.0, "color": "red"}
+    with pytest.raises(AssertionError, match="x"):
+        check_schema(bad, schema, "/debug")
+
+
+def _declared_names(cls) -> set[str]:
+    from workbench.recording.codec import declared_fields, wire_name
+
+    return {wire_name(f) for f in declared_fields(cls) if f.metadata.get("recorded", True)}
+
+
+def _schema_objects(schema: dict):
+    """Every object schema inside ``schema`` (with a title: one per declared dataclass)."""
+    if not isinstance(schema, dict):
+        return
+    if schema.get("type") == "object" and "title" in schema:
+        yield schema
+    for key in ("additionalProperties", "items"):
+        if key in schema:
+            yield from _schema_objects(schema[key])
+    for key in ("anyOf", "prefixItems"):
+        for sub in schema.get(key, ()):
+            yield from _schema_objects(sub)
+    for sub in schema.get("properties", {}).values():
+        yield from _schema_objects(sub)
+
+
+def test_each_topic_schema_names_every_field_of_its_declaration() -> None:
+    """The schemas are generated from the declaration: every field of FrameRecord is on a topic,
+    each topic's schema names the frame's head and its fields, and every dataclass inside names
+    all of its own fields (with the docstring as description)."""
+    import dataclasses as dc
+    import typing
+
+    from workbench.recording.codec import declared_fields
+    from workbench.recording.frame import FrameRecord, Marker
+    from workbench.recording.mcap import MARKERS, TOPICS
+
+    frame_fields = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
+    head = {f.name for f in frame_fields if "topic" not in f.metadata}
+    assert head == {"frame_number", "time_s"}
+    on_topics = {f.name for f in frame_fields if "topic" in f.metadata}
+    assert on_topics | head == {f.name for f in dc.fields(FrameRecord)} - {"index"}
+    for f in frame_fields:
+        if "topic" in f.metadata:
+            schema = TOPICS[f.metadata["topic"]].schema
+            assert f.name in schema["properties"] and f.name in schema["required"]
+            assert head <= set(schema["properties"])
+            assert schema["properties"][f.name]["description"] == f.metadata["doc"]
+    assert set(TOPICS[MARKERS].schema["properties"]) == _declared_names(Marker)
+    assert {f.metadata["topic"] for f in frame_fields if "topic" in f.metadata} | {MARKERS} == set(TOPICS)
+
+    # Every declared dataclass (and NamedTuple) reached from the frame is described in full.
+    def classes(tp, seen):
+        for arg in typing.get_args(tp):
+            classes(arg, seen)
+        if isinstance(tp, type) and (dc.is_dataclass(tp) or hasattr(tp, "_fields")) and tp not in seen:
+            seen.add(tp)
+            for f in declared_fields(tp):
+                classes(f.type, seen)
+        return seen
+
+    declared = set()
+    for f in frame_fields:
+        classes(f.type, declared)
+    assert {"RobotState", "VisionFrame", "RobotObservation", "SkillRecord", "DebugRecord", "DebugLine",
+            "Event", "ParamChange", "ValidationStatus", "Destination"} <= {c.__name__ for c in declared}
+    found = {}
+    for topic in TOPICS.values():
+        for obj in _schema_objects(topic.schema):
+            found.setdefault(obj["title"], obj)
+    for cls in declared:
+        obj = found[cls.__name__]
+        assert set(obj["properties"]) == _declared_names(cls), cls.__name__
+        assert obj["required"] == list(obj["properties"])
+    assert found["SkillRecord"]["properties"]["timer_s"]["type"] == ["number", "null"]
+    assert found["SkillRecord"]["properties"]["timer_s"]["description"].startswith("the skill's timer")
+    assert found["RobotState"]["properties"]["team"]["enum"] == ["ours", "theirs"]
+
+
+class _Mood(enum.Enum):
+    CALM = "calm"
+    CROSS = "cross"
+
+
+@dataclasses.dataclass(frozen=True)
+class _Pose:
+    """Where a thing is."""
+
+    x: float
+    y: float
+    seen: bool
+
+
+@dataclasses.dataclass(frozen=True)
+class _Thing:
+    """A thing with a new field."""
+
+    name: str
+    mood: _Mood
+    poses: tuple[_Pose, ...]
+    by_id: dict[int, _Pose]
+    added_m: float | None = dataclasses.field(default=None, metadata={"doc": "a field added later"})
+
+
+def test_a_declared_type_is_its_schema_its_file_form_and_its_reader_at_once() -> None:
+    """The codec of a dataclass nobody wrote a schema, writer or reader for: a new field is in
+    all of them, values of another type are refused, and the compact form reads back."""
+    import dataclasses as dc
+
+    from workbench.recording.codec import DeclarationError, codec_for
+
+    Thing, Pose, Mood = _Thing, _Pose, _Mood
+    codec = codec_for(Thing)
+    assert codec.schema["properties"]["added_m"] == {"type": ["number", "null"], "description": "a field added later"}
+    assert codec.schema["description"] == "A thing with a new field."
+    thing = Thing("a", Mood.CROSS, (Pose(1.0, 2.0, True), Pose(0.1234567, 0.0, False)), {3: Pose(4.0, 5.0, True)}, 7.5)
+    data = json.loads(json.dumps(codec.to_json(thing)))
+    assert data["added_m"] == 7.5 and data["mood"] == "cross" and data["by_id"]["3"]["x"] == 4.0
+    check_schema(data, codec.schema, "thing")
+    assert codec.from_json(data) == thing
+    # Kept in memory: floats to 6 decimals, everything else as it was.
+    back = codec.unpack(codec.pack(thing))
+    assert back.poses[1].x == 0.123457 and back.poses[1].seen is False and back.mood is Mood.CROSS
+    assert dc.replace(back, poses=thing.poses) == thing
+    # A file written before the field existed reads with its default.
+    del data["added_m"]
+    assert codec.from_json(data).added_m is None
+    with pytest.raises(DeclarationError, match=r"poses\.\[1\]\.x: '1' \(str\) is not a float"):
+        codec.to_json(dc.replace(thing, poses=(thing.poses[0], Pose("1", 2.0, True))))
+    with pytest.raises(DeclarationError, match="mood"):
+        codec.to_json(dc.replace(thing, mood="cross"))
 
 
 def test_recording_does_not_change_the_run(ws) -> None:
@@ -513,6 +679,33 @@ def test_a_recording_from_a_newer_version_is_refused(ws, tmp_path: Path) -> None
     with pytest.raises(RecordingError, match="newer") as info:
         load_recording(path)
     assert "9.0.0" in info.value.reason
+
+
+def test_a_recording_from_an_older_format_is_refused_with_the_command_to_record_it_again(ws, tmp_path: Path) -> None:
+    _, recorder = recorded_run(ws)
+    now = recorder.take()
+    old = Recording(dataclasses.replace(now.meta, format_version=FORMAT_VERSION - 1), now._frames, now._markers)
+    path = old.save(tmp_path / "old.mcap")
+    with pytest.raises(RecordingError, match="older") as info:
+        load_recording(path)
+    assert "record it again" in info.value.reason and "workbench run probe --seed 4" in info.value.reason
+
+
+def test_a_value_of_another_type_than_declared_is_refused_when_written(workspace_factory, tmp_path: Path) -> None:
+    """A skill that draws a text that is not a str: the file is not written, and the error
+    names the frame, the topic and the field."""
+    bad = workspace_factory({**FILES, "skills/probe.py": PROBE.replace('f"t={t:.2f}"', "42")}, name="bad")
+    session = new_session(bad)
+    recorder = Recorder().attach(session)
+    for _ in range(3):
+        session.step()
+    assert recorder.frame(0).debug[0].texts[0].text == 42  # kept as drawn: refused when written
+    target = tmp_path / "out" / "bad.mcap"
+    with pytest.raises(RecordingError) as info:
+        recorder.save(target)
+    reason = info.value.reason
+    assert "frame 1" in reason and "/debug" in reason and "texts" in reason and "42 (int) is not a str" in reason
+    assert list(target.parent.iterdir()) == []  # nothing written, no temporary file left
 
 
 # ----- the command line -----------------------------------------------------------------

@@ -1,0 +1,55 @@
+"""Recording and replay: every frame of a run kept in memory, saved to and loaded from MCAP.
+
+A :class:`Recorder` listens to a :class:`~workbench.runtime.runner.Session` (``recorder.attach(session)``)
+and keeps every frame of the current run in a ring buffer (the last ``max_duration_s`` of
+simulated time, 120 s by default); a :class:`Recording` is a saved file loaded, or a snapshot
+taken with :meth:`Recorder.take`. Both offer the same history API (:class:`History`): ``len``,
+``frame(i)``, ``index_of_time``, ``markers``, ``next_marker``/``previous_marker``, ``save``.
+
+The parts:
+
+- ``frame.py``: the recorded frame's declaration (:class:`FrameRecord` and its parts, markers,
+  the metadata), the one description every other form is derived from;
+- ``codec.py``: how a declared type is kept in memory and written (schema, JSON, compact form);
+- ``history.py``: History, Recording, Recorder (the hot path) and markers;
+- ``mcap.py``: save and load (topics, schemas and messages derived from the declaration);
+- ``replay.py``: run from a recorded frame, record trials headless, the terminal summary;
+- ``errors.py``: :class:`RecordingError` (which file, and why).
+"""
+
+from workbench.recording.errors import RecordingError, workbench_version
+from workbench.recording.frame import (
+    FORMAT_VERSION,
+    FrameRecord,
+    Marker,
+    MarkerKind,
+    ParamChange,
+    RecordingMeta,
+    SkillRecord,
+    ValidationInfo,
+)
+from workbench.recording.history import History, Recorder, Recording
+from workbench.recording.mcap import load_recording, save_recording
+from workbench.recording.replay import accepts_keyword, format_recording_summary, record_trials, run_from_here
+
+__all__ = [
+    "FORMAT_VERSION",
+    "FrameRecord",
+    "History",
+    "Marker",
+    "MarkerKind",
+    "ParamChange",
+    "Recorder",
+    "Recording",
+    "RecordingError",
+    "RecordingMeta",
+    "SkillRecord",
+    "ValidationInfo",
+    "accepts_keyword",
+    "format_recording_summary",
+    "load_recording",
+    "record_trials",
+    "run_from_here",
+    "save_recording",
+    "workbench_version",
+]
