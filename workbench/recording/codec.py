@@ -8,12 +8,13 @@ reader at once:
   from the class docstring and ``field(metadata={"doc": ...})``);
 - ``to_json`` / ``from_json``: the value as JSON holds it, and back; ``to_json`` refuses a
   value of another type (:class:`DeclarationError`, naming the field);
-- ``pack`` / ``unpack``: the compact form a Recorder keeps (called in the frame loop, so
-  cheap: floats of dataclasses in a sequence are packed 8 bytes each, robot keys shared
-  between frames, nothing but tuples, strings and numbers, which the garbage collector
-  stops tracking); ``unpack`` rounds measured floats to 6 decimals (1 um, 1 urad, 1 us), so a
-  frame read from memory equals the same frame read back from its file. A field whose
-  metadata says ``exact`` (a frame's time) is kept exactly.
+- ``pack`` / ``unpack``: the compact form a Recorder keeps, plain tuples, lists, dicts and
+  atoms that a frame pickles into one bytes object (called in the frame loop, so each step is
+  a C call where it can be: attribute getters, ``map``, ``struct``; the floats of dataclasses
+  in a sequence are packed by column, 8 bytes each, Enums kept as their values);
+  ``unpack`` rounds measured floats to 6 decimals (1 um, 1 urad, 1 us), so a frame read from
+  memory equals the same frame read back from its file. A field whose metadata says
+  ``exact`` (a frame's time) is kept exactly.
 
 ``pack`` reads a value's declared attributes by name, so it packs a live object (a Session's
 ``BallState``, a skill set's ``DebugDraw``) as well as a recorded one.

@@ -2,12 +2,11 @@
 (a finished one) and :class:`Recorder` (keeps a Session's frames as they happen), with markers.
 
 A frame is kept in the compact form :mod:`workbench.recording.codec` derives from
-:class:`~workbench.recording.frame.FrameRecord`'s declaration: one tuple, a slot per recorded
-field in declared order, each slot the field's packed value (floats of the world, vision and
-Destinations packed into bytes, robot keys shared between frames, everything else small tuples
-of atoms). Frames never change once stored, so a snapshot shares them. Objects
-(:class:`FrameRecord`) are built only when a frame is read; measured values are read to 6
-decimals, exactly what the file holds.
+:class:`~workbench.recording.frame.FrameRecord`'s declaration: its head (``frame_number``,
+``time_s``) and one bytes object, the other fields' packed values pickled in declared order
+(floats of the world, vision and Destinations packed by column). Frames never change once
+stored, so a snapshot shares them. Objects (:class:`FrameRecord`) are built only when a frame
+is read; measured values are read to 6 decimals, exactly what the file holds.
 """
 
 from __future__ import annotations
@@ -54,7 +53,6 @@ DEFAULT_MAX_DURATION_S = 120.0
 # full 120 s buffer does not slow its full collections; and they take half the memory.
 
 _RECORDED = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
-FRAME_FIELDS = tuple(f.name for f in _RECORDED)
 _HEAD = tuple(f.name for f in _RECORDED if "topic" not in f.metadata)
 _BODY = tuple((f.name, field_codec(f)) for f in _RECORDED if "topic" in f.metadata)
 _BODY_NAMES = tuple(name for name, _ in _BODY)
