@@ -420,7 +420,12 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
         unpack_item = item.unpack
         return _identity, lambda c: make(map(unpack_item, c))
     pack_item, unpack_item = item.pack, item.unpack
-    return (lambda v: list(map(pack_item, v))), (lambda c: make(map(unpack_item, c)))
+    pack = functools.partial(_packed_items, pack_item)  # a dict of such sequences maps it in C
+    return pack, (lambda c: make(map(unpack_item, c)))
+
+
+def _packed_items(pack_item: Callable[[Any], Any], v: Any) -> list[Any]:
+    return list(map(pack_item, v))
 
 
 @functools.cache
@@ -572,6 +577,11 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
             return dict(zip(c[0], unpack_values(c[1]), strict=True))
 
         codec.pack, codec.unpack = pack, unpack
+    elif isinstance(pack_value, functools.partial) and pack_value.func is _packed_items:
+        # Sequences of records (skill rows per robot): every step a C call, no Python frame a robot.
+        by_item = functools.partial(map, pack_value.args[0])
+        codec.pack = lambda v: dict(zip(v, map(list, map(by_item, v.values())), strict=True))
+        codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     elif value.packs:
         codec.pack = lambda v: dict(zip(v, map(pack_value, v.values()), strict=True))
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
