@@ -9,7 +9,9 @@ back. A field added here appears in memory, in the schema, in the file and in th
 Field metadata a codec reads: ``topic`` (the MCAP topic the field is written on; the frame's
 ``frame_number`` and ``time_s`` have none and head every message), ``doc`` (its description),
 ``exact`` (a time kept exactly instead of to 6 decimals), ``recorded`` (False: not kept, such
-as a frame's index in its history).
+as a frame's index in its history), ``json`` (a key in the file other than the field's name).
+Types declared elsewhere (BallState, RobotState, VisionFrame, Destination, ValidationStatus,
+Event) are used as they are: their field names are the file's keys.
 """
 
 from __future__ import annotations
