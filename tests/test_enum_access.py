@@ -30,7 +30,7 @@ class Level(enum.IntEnum):
 def test_members_read_as_before() -> None:
     assert State.IDLE is State("idle") is State["IDLE"] and State.IDLE.name == "IDLE"
     assert State.value.value == "clash" and State("clash") is State.value
-    assert Bits.A | Bits.B == Bits(3) and Level.LOW == 1 and Level.LOW + 1 == 2
+    assert Bits(3) == Bits.A | Bits.B and Level.LOW == 1 and Level.LOW + 1 == 2
     assert pickle.loads(pickle.dumps(State.BUSY)) is State.BUSY
     assert list(State) == [State.IDLE, State.BUSY, State.value]
     with pytest.raises(AttributeError):
