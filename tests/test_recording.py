@@ -836,3 +836,47 @@ def test_run_record_with_realistic_vision_writes_every_trial(repo_workspace, tmp
                "--record-failures", str(only), "--workspace", str(repo_workspace.root)) in (0, 1)
     failed = [f.name for f in files if "-failure" in f.name or "-timeout" in f.name]
     assert failed and sorted(f.name for f in only.glob("*.mcap")) == failed
+
+
+def test_a_recording_path_that_is_a_fifo_is_refused_unopened(tmp_path: Path) -> None:
+    import os
+
+    fifo = tmp_path / "run.mcap"
+    os.mkfifo(fifo)
+    with pytest.raises(RecordingError, match="not a regular file"):
+        load_recording(fifo)  # opening a FIFO would wait for a writer forever
+
+
+def test_a_recording_that_unpacks_to_more_than_the_bound_is_refused(saved: Path, monkeypatch) -> None:
+    """A zstd bomb: a small file whose chunks declare (and unpack to) a huge size."""
+    import workbench.recording.mcap as mcap_io
+
+    monkeypatch.setattr(mcap_io, "MAX_UNPACKED_BYTES", 1000)  # a bound the good file passes 1000 times over
+    with pytest.raises(RecordingError, match="unpacks to more than"):
+        load_recording(saved)
+
+
+def test_deeply_nested_json_in_a_recording_is_reported(saved: Path, tmp_path: Path) -> None:
+    from mcap.reader import make_reader
+    from mcap.writer import Writer
+
+    bad = tmp_path / "nested.mcap"
+    with saved.open("rb") as src, bad.open("wb") as out:
+        reader = make_reader(src)
+        writer = Writer(out)
+        writer.start(profile="skill-workbench", library="test")
+        for m in reader.iter_metadata():
+            writer.add_metadata(m.name, dict(m.metadata))
+        ids: dict[str, int] = {}
+        for schema, channel, message in reader.iter_messages():
+            if channel.topic not in ids:
+                sid = writer.register_schema(schema.name, schema.encoding, schema.data)
+                ids[channel.topic] = writer.register_channel(channel.topic, channel.message_encoding, sid)
+            data = message.data
+            if channel.topic == "/world":
+                data = b"[" * 200_000 + b"]" * 200_000  # past any recursion limit
+            writer.add_message(ids[channel.topic], message.log_time, data, message.publish_time)
+        writer.finish()
+    with pytest.raises(RecordingError) as info:
+        load_recording(bad)
+    assert "damaged recording" in str(info.value) or "damaged MCAP" in str(info.value)

@@ -19,6 +19,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import stat
 import struct
 import tempfile
 import zlib
@@ -46,6 +47,10 @@ METADATA_NAME = "skill_workbench"
 PROFILE = "skill-workbench"
 SCHEMA_PREFIX = "skill_workbench."
 MARKERS = "/markers"
+# What a recording file may be: two minutes of 12 robots is about 11 MB.
+MAX_RECORDING_BYTES = 500_000_000
+MAX_RECORD_BYTES = 64 * 1024 * 1024  # one MCAP record (a chunk unpacked): ours are 4 MB
+MAX_UNPACKED_BYTES = 2_000_000_000
 CHUNK_SIZE_BYTES = 4 * 1024 * 1024  # bigger chunks compress better; a minute of 12 robots is ~2 chunks
 _JSON_SCHEMA = "https://json-schema.org/draft/2020-12/schema"
 
@@ -219,6 +224,12 @@ def load_recording(path: str | os.PathLike[str]) -> Recording:
 
     p = Path(path)
     try:
+        info = os.stat(p)
+        if not stat.S_ISREG(info.st_mode):  # a FIFO would block the open forever
+            kind = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file"
+            raise RecordingError(p, f"is {kind}, not a recording")
+        if info.st_size > MAX_RECORDING_BYTES:
+            raise RecordingError(p, f"is {info.st_size / 1e6:.0f} MB; the limit is {MAX_RECORDING_BYTES / 1e6:.0f} MB")
         with p.open("rb") as stream:
             head = stream.read(8)
             if head != b"\x89MCAP0\r\n":
@@ -228,7 +239,9 @@ def load_recording(path: str | os.PathLike[str]) -> Recording:
             topics: dict[int, str] = {}
             messages: list[tuple[str, bytes]] = []
             ended = False
-            for record in StreamReader(stream, validate_crcs=True).records:
+            for record in _bounded_records(
+                StreamReader(stream, validate_crcs=True, emit_chunks=True, record_size_limit=MAX_RECORD_BYTES), p
+            ):
                 if isinstance(record, Message):
                     messages.append((topics.get(record.channel_id, ""), record.data))
                 elif isinstance(record, Channel):
@@ -276,11 +289,31 @@ def load_recording(path: str | os.PathLike[str]) -> Recording:
     try:
         meta = _read_meta(meta_record)
         frames, markers = _read_frames(messages)
-    except (KeyError, ValueError, TypeError, IndexError, AttributeError) as exc:
+    except (KeyError, ValueError, TypeError, IndexError, AttributeError, RecursionError) as exc:
         raise RecordingError(p, f"damaged recording ({_why(exc)})") from None
     if not frames:
         raise RecordingError(p, "the recording has no frames")
     return Recording(meta, frames, markers, path=p)
+
+
+def _bounded_records(reader: Any, path: Path) -> Iterator[Any]:
+    """The reader's records with every chunk unpacked here, after checking the size it declares:
+    no chunk above MAX_RECORD_BYTES, no more than MAX_UNPACKED_BYTES in all (a zstd bomb of a
+    hundred kilobytes once unpacked to 850 MB before it was refused)."""
+    from mcap.records import Chunk
+    from mcap.stream_reader import breakup_chunk
+
+    unpacked = 0
+    for record in reader.records:
+        if isinstance(record, Chunk):
+            unpacked += record.uncompressed_size
+            if record.uncompressed_size > MAX_RECORD_BYTES or unpacked > MAX_UNPACKED_BYTES:
+                raise RecordingError(
+                    path, f"unpacks to more than {MAX_UNPACKED_BYTES / 1e6:.0f} MB (a damaged or hostile file?)"
+                )
+            yield from breakup_chunk(record, validate_crc=True)
+        else:
+            yield record
 
 
 def _why(exc: BaseException) -> str:
