@@ -15,4 +15,5 @@ fi
 bash scripts/install.sh test
 
 .venv/bin/ruff check workbench skills tests bench
+.venv/bin/vulture workbench skills tests bench scripts/vulture_whitelist.py --min-confidence 60  # dead code
 .venv/bin/python -m pytest "$@"

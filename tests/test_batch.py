@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from workbench.plays.play import Play, load_play
-from workbench.runtime.runner import run_trials
+from workbench.runtime.runner import Session
 from workbench.runtime.vision import VisionPreset
 from workbench.trials.batch import (
     Batch,
@@ -83,6 +83,16 @@ def test_params_hash_is_stable_and_sensitive() -> None:
 # ----- same results whatever runs them ----------------------------------------------------
 
 
+def session_results(ws: Workspace, play, *, trials: int, seed: int, vision: VisionPreset) -> list:  # noqa: ANN001
+    """The trials run by hand on one Session, trial i on seed + i: what every pool must agree with."""
+    session = Session(ws, play, seed=seed, vision=vision)
+    out = []
+    for i in range(trials):
+        session.reset(seed + i)
+        out.append(session.run_to_end())
+    return out
+
+
 def test_two_workers_give_the_records_of_one_and_of_the_runner(repo_workspace: Workspace) -> None:
     play = the_play(repo_workspace, "intercept_ball")
     kw = {"trials": 10, "seed": 5, "vision": VisionPreset.REALISTIC}
@@ -90,7 +100,7 @@ def test_two_workers_give_the_records_of_one_and_of_the_runner(repo_workspace: W
     two = run_batch(repo_workspace, play, workers=2, **kw)
     assert [r.seed for r in two.records] == list(range(5, 15))
     assert two.records == one.records
-    assert one.results == run_trials(repo_workspace, play, **kw).results  # the runner's own loop agrees
+    assert one.results == session_results(repo_workspace, play, **kw)  # a Session stepped here agrees
     assert two.to_json()["success_ci"] == [round(x, 4) for x in wilson_interval(two.successes, 10)]
 
 
@@ -235,14 +245,14 @@ def test_bad_pool_options_exit_2_before_any_work(args: tuple[str, ...], expect: 
     assert out.stdout == ""
 
 
-def test_batch_summary_json_is_a_run_summary_json(repo_workspace: Workspace) -> None:
+def test_batch_summary_json_has_the_promised_fields(repo_workspace: Workspace) -> None:
     play = the_play(repo_workspace, "move_to_ball")
     s = run_batch(repo_workspace, play, trials=2, workers=1)
     assert isinstance(s, BatchSummary)
-    ref = run_trials(repo_workspace, play, trials=2).to_json()
     data = s.to_json()
-    assert {k: v for k, v in data.items() if k not in ("trials_detail", "success_ci", "params_hash")} == {
-        k: v for k, v in ref.items() if k != "trials_detail"
-    }
-    for mine, theirs in zip(data["trials_detail"], ref["trials_detail"], strict=True):
-        assert {k: mine[k] for k in theirs} == theirs
+    assert {"play", "trials", "seed", "vision", "successes", "success_rate", "success_ci", "median_time_s",
+            "median_time_ci", "outcomes", "params_hash", "trials_detail", "params"} <= set(data)
+    assert [t["seed"] for t in data["trials_detail"]] == [0, 1]
+    assert [t["outcome"] for t in data["trials_detail"]] == [r.outcome.value for r in session_results(
+        repo_workspace, play, trials=2, seed=0, vision=VisionPreset.PERFECT)]
+    assert all({"error", "reason", "frames", "params", "params_hash"} <= set(t) for t in data["trials_detail"])

@@ -21,7 +21,7 @@ import yaml
 
 from workbench.config.params import ParamsError, param_specs
 from workbench.plays.play import Play, load_play
-from workbench.runtime.runner import Outcome, RunSummary, Session
+from workbench.runtime.runner import Outcome, Session
 from workbench.runtime.vision import VisionPreset
 from workbench.trials.batch import (
     Batch,
@@ -412,7 +412,7 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return 0
 
 
-def format_summary(s: RunSummary) -> str:
+def format_summary(s: BatchSummary) -> str:
     d = s.to_json()
     median = f"{d['median_time_s']:.2f} s" if d["median_time_s"] is not None else "-"
     outcomes = ", ".join(f"{k} {v}" for k, v in d["outcomes"].items() if v)

@@ -12,7 +12,6 @@ from __future__ import annotations
 import enum
 import math
 import queue
-import statistics
 import traceback
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping
@@ -35,7 +34,7 @@ from workbench.runtime.watchdog import Budget
 from workbench.sim.physics import Action, Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["Outcome", "Session", "SkillError", "TrialResult", "run_trials"]
+__all__ = ["Outcome", "Session", "SkillError", "TrialResult"]
 
 _ALWAYS = Mode.ALWAYS  # an Enum member read from its class is a slow lookup (Python 3.11)
 
@@ -558,60 +557,3 @@ class Session:
             self.outcome, self.reason = Outcome.TIMEOUT, "not reached: " + "; ".join(pending)
 
 
-@dataclass(frozen=True, slots=True)
-class RunSummary:
-    play: str
-    seed: int
-    vision: str
-    results: list[TrialResult]
-    params: dict[str, dict[str, Any]]
-
-    @property
-    def successes(self) -> int:
-        return sum(r.outcome is Outcome.SUCCESS for r in self.results)
-
-    def median_time_s(self) -> float | None:
-        times = [r.time_s for r in self.results if r.outcome is Outcome.SUCCESS]
-        return round(statistics.median(times), 4) if times else None
-
-    def to_json(self) -> dict[str, Any]:
-        n = len(self.results)
-        return {
-            "play": self.play,
-            "trials": n,
-            "seed": self.seed,
-            "vision": self.vision,
-            "successes": self.successes,
-            "success_rate": self.successes / n if n else 0.0,
-            "median_time_s": self.median_time_s(),
-            "outcomes": {o.value: sum(r.outcome is o for r in self.results) for o in Outcome},
-            "trials_detail": [r.to_json() for r in self.results],
-            "params": self.params,
-        }
-
-
-def run_trials(
-    workspace: Workspace,
-    play: Play,
-    *,
-    trials: int = 1,
-    seed: int = 0,
-    vision: VisionPreset = VisionPreset.PERFECT,
-    overrides: Mapping[str, Mapping[str, Any]] | None = None,
-    on_trial: Callable[[TrialResult], None] | None = None,
-) -> RunSummary:
-    """Run a play ``trials`` times headless; trial i uses seed ``seed + i``."""
-    session: Session | None = None
-    results = []
-    for i in range(trials):
-        if session is None:
-            session = Session(workspace, play, seed=seed + i, vision=vision, overrides=overrides)
-        else:
-            session.reset(seed + i)
-        result = session.run_to_end()
-        results.append(result)
-        if on_trial is not None:
-            on_trial(result)
-    assert session is not None or trials == 0
-    params = session.params_in_use() if session is not None else {}
-    return RunSummary(play.name, seed, vision.value, results, params)

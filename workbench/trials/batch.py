@@ -41,7 +41,7 @@ from pathlib import Path
 from typing import IO, Any, Protocol
 
 from workbench.plays.play import Play, load_play
-from workbench.runtime.runner import Outcome, RunSummary, Session, TrialResult
+from workbench.runtime.runner import Outcome, Session, TrialResult
 from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
@@ -147,36 +147,43 @@ class TrialRecord:
 
 
 @dataclass(frozen=True, slots=True)
-class BatchSummary(RunSummary):
-    """A :class:`RunSummary` with per-trial records and the success rate's Wilson interval."""
+class BatchSummary:
+    """Trials of one play (one seed range, one vision preset): the per-trial records, sorted by
+    seed, and their statistics (:func:`summarize`); what ``run`` prints and ``run --json`` writes."""
 
+    play: str
+    seed: int
+    vision: str
     records: tuple[TrialRecord, ...] = ()
 
     @property
-    def success_ci(self) -> tuple[float, float]:
-        return wilson_interval(self.successes, len(self.results))
+    def results(self) -> list[TrialResult]:
+        return [rec.result for rec in self.records]
 
     @property
-    def success_rate(self) -> float:
-        return self.successes / len(self.results) if self.results else 0.0
+    def params(self) -> dict[str, dict[str, Any]]:
+        """The params of the first trial (every trial's own are in its record)."""
+        return self.records[0].params if self.records else {}
 
-    def median_time_ci(self) -> tuple[float, float] | None:
-        return median_interval([r.time_s for r in self.results if r.outcome is Outcome.SUCCESS])
+    @property
+    def successes(self) -> int:
+        return sum(rec.result.outcome is Outcome.SUCCESS for rec in self.records)
 
     def to_json(self) -> dict[str, Any]:
-        data = RunSummary.to_json(self)  # zero-argument super() does not work in slotted dataclasses
-        lo, hi = self.success_ci
-        data["success_ci"] = [round(lo, 4), round(hi, 4)]
         hashes = sorted({rec.params_hash for rec in self.records})
-        data["params_hash"] = hashes[0] if len(hashes) == 1 else hashes
-        data["trials_detail"] = [rec.to_json() for rec in self.records]
-        return data
+        return {
+            "play": self.play,
+            "seed": self.seed,
+            "vision": self.vision,
+            **summarize(self.records),
+            "params_hash": hashes[0] if len(hashes) == 1 else hashes,
+            "trials_detail": [rec.to_json() for rec in self.records],
+            "params": self.params,
+        }
 
     @classmethod
     def of(cls, play: str, seed: int, vision: VisionPreset, records: Sequence[TrialRecord]) -> BatchSummary:
-        records = sorted(records, key=lambda rec: rec.seed)
-        params = records[0].params if records else {}
-        return cls(play, seed, vision.value, [rec.result for rec in records], params, tuple(records))
+        return cls(play, seed, vision.value, tuple(sorted(records, key=lambda rec: rec.seed)))
 
 
 def reproduce_command(
@@ -357,14 +364,28 @@ def _probe() -> str:
     return getattr(workbench, "__version__", "?")
 
 
-def _ignore_sigint() -> None:
+def _worker_start(parent_pid: int) -> None:
     """A local worker's start: Ctrl-C is the parent's to handle (it cancels what is queued and
-    reports what finished), and the worker dies with its parent, even a parent killed with -9
-    (Linux's PR_SET_PDEATHSIG; elsewhere the pool's own shutdown is all there is)."""
+    reports what finished), and the worker dies with the process that made the pool, even one
+    killed with -9: a thread checks twice a second that it is still there (a forkserver's worker
+    is that server's child, so the parent-death signal alone would not do), and on Linux the
+    parent-death signal ends a forked worker at once."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if sys.platform.startswith("linux"):
+    if sys.platform.startswith("linux") and os.getppid() == parent_pid:
         pr_set_pdeathsig = 1
         ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, signal.SIGKILL)
+    threading.Thread(target=_exit_when_gone, args=(parent_pid,), name="workbench-parent-watch", daemon=True).start()
+
+
+def _exit_when_gone(pid: int) -> None:
+    while True:
+        time.sleep(0.5)
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            os._exit(1)
+        except PermissionError:  # alive, under another user (the pid was reused): keep going
+            pass
 
 
 # ----- the parent side ---------------------------------------------------------------------
@@ -389,7 +410,7 @@ class Batch:
         vision: VisionPreset = VisionPreset.PERFECT,
         overrides: Overrides | None = None,
     ) -> Batch:
-        """Trial i uses seed ``seed + i``, as in :func:`workbench.runtime.runner.run_trials`."""
+        """Trial i uses seed ``seed + i``."""
         plain = {k: dict(v) for k, v in (overrides or {}).items()}
         return cls(play, tuple(range(seed, seed + trials)), vision, plain)
 
@@ -462,7 +483,8 @@ class _LocalProcesses:
         else:
             ctx = multiprocessing.get_context("forkserver")
             ctx.set_forkserver_preload(["workbench.trials.batch"])
-        self.executor = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_ignore_sigint)
+        self.executor = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_start,
+                                             initargs=(os.getpid(),))
 
     def submit(self, batch: Batch, seeds: tuple[int, ...]) -> Any:
         return self.executor.submit(run_chunk, self.source, batch.play, batch.vision.value, batch.overrides, seeds)
@@ -661,7 +683,7 @@ def run_batch(
     cluster: str | Any | None = None,
     on_record: Callable[[TrialRecord], None] | None = None,
 ) -> BatchSummary:
-    """Like :func:`workbench.runtime.runner.run_trials`, on a pool; trial i uses seed ``seed + i``.
+    """Trials of a play on a pool; trial i uses seed ``seed + i``.
 
     Checks that the play can start first (ParamsError), then opens a pool unless one is given.
     """
