@@ -146,10 +146,11 @@ class SkillSet:
         ran = self.ran
         for skill in ran:
             skill.reset_skill()
-        for skill in self._last_ran_skills:
-            if skill not in ran:
-                skill.uninitialize()
-        self.last_ran = tuple(skill.get_name() for skill in ran)
+        if ran != self._last_ran_skills:  # the same skills as last frame (the usual case): nothing stopped
+            for skill in self._last_ran_skills:
+                if skill not in ran:
+                    skill.uninitialize()
+            self.last_ran = tuple(skill.get_name() for skill in ran)
         self._last_ran_skills = ran
         self.ran = []
 
