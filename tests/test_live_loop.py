@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from test_ui import PARAMS, PLAY, SKILL, free_port, wait_for
+from test_ui import PARAMS, PLAY, SKILL, started, wait_for
 
 from workbench.ui.commands import Pause, Start
 from workbench.ui.server import Workbench
@@ -30,10 +30,7 @@ def app(workspace_factory) -> Iterator[Workbench]:
             "plays/stuck.yaml": PLAY.format(timeout=30).replace("go", "stuck"),
         }
     )
-    wb = Workbench(ws, port=free_port(), play="go").start()
-    notes: list[tuple[str, str]] = []
-    wb.notify = lambda title, body, **_: notes.append((title, body))  # type: ignore[method-assign]
-    wb.notes = notes  # type: ignore[attr-defined]
+    wb = started(ws)
     yield wb
     wb.stop()
 

@@ -108,12 +108,18 @@ def ws(workspace_factory) -> Workspace:
     )
 
 
-@pytest.fixture
-def app(ws: Workspace) -> Iterator[Workbench]:
+def started(ws: Workspace) -> Workbench:
+    """A live Workbench on ``ws`` (play ``go``) whose notifications are kept in ``wb.notes``."""
     wb = Workbench(ws, port=free_port(), play="go").start()
     notes: list[tuple[str, str]] = []
     wb.notify = lambda title, body, **_: notes.append((title, body))  # type: ignore[method-assign]
     wb.notes = notes  # type: ignore[attr-defined]
+    return wb
+
+
+@pytest.fixture
+def app(ws: Workspace) -> Iterator[Workbench]:
+    wb = started(ws)
     yield wb
     wb.stop()
 
