@@ -39,16 +39,12 @@ class ValidationKind:
     optional: dict[str, Any] = field(default_factory=dict)  # name -> default
 
 
-# Bound once: reading an Enum member from its class is a slow lookup in Python 3.11.
-_OURS, _THEIRS = Team.OURS, Team.THEIRS
-
-
 def _robot(s: Session, a: dict[str, Any]):
-    return s.robots[(_OURS, a["robot"])]
+    return s.robots[(Team.OURS, a["robot"])]
 
 
 def _has_ball(s: Session, a: dict[str, Any]) -> bool:
-    return s.sim.possession() == (_OURS, a["robot"])
+    return s.sim.possession() == (Team.OURS, a["robot"])
 
 
 def _near_point(s: Session, a: dict[str, Any]) -> bool:
@@ -72,7 +68,7 @@ def _ball_speed_below(s: Session, a: dict[str, Any]) -> bool:
 
 
 def _ball_in_goal(s: Session, a: dict[str, Any]) -> bool:
-    return s.sim.goal_scored() is (_OURS if a["goal"] == "ours" else _THEIRS)
+    return s.sim.goal_scored() is (Team.OURS if a["goal"] == "ours" else Team.THEIRS)
 
 
 def _faces_point(s: Session, a: dict[str, Any]) -> bool:
@@ -212,7 +208,7 @@ def _ball_clear_of_opponents(s: Session, a: dict[str, Any]) -> bool:
     if b.z > rc.height_m:
         return True  # above every robot
     reach = rc.radius_m + s.system.ball.radius_m + a["margin_m"]
-    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is _THEIRS)
+    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is Team.THEIRS)
 
 
 def _ball_low_near_point(s: Session, a: dict[str, Any]) -> bool:

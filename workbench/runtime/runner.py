@@ -36,9 +36,6 @@ from workbench.workspace import SkillCatalog, Workspace
 
 __all__ = ["Outcome", "Session", "SkillError", "TrialResult"]
 
-_ALWAYS = Mode.ALWAYS  # an Enum member read from its class is a slow lookup (Python 3.11)
-
-
 SKILL_BUDGET_S = 2.0
 
 
@@ -524,7 +521,7 @@ class Session:
         for v, status in self._judged:
             ok = v.holds(self)
             status.holds = ok
-            if v.mode is _ALWAYS:
+            if v.mode is Mode.ALWAYS:
                 if not ok:
                     self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
                     return

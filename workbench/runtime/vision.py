@@ -18,8 +18,6 @@ import numpy as np
 from workbench.model.geometry import wrap_angle
 from workbench.model.world import BallState, RobotState, Team
 
-_OURS = Team.OURS  # an Enum member read from its class is a slow lookup (Python 3.11)
-
 __all__ = ["BallObservation", "RobotObservation", "VisionFrame", "VisionModule", "VisionPreset"]
 
 
@@ -172,7 +170,7 @@ class VisionModule:
         theirs: dict[int, RobotObservation] = {}
         k = 0
         for team, robot_id in keys:
-            (ours if team is _OURS else theirs)[robot_id] = RobotObservation(
+            (ours if team is Team.OURS else theirs)[robot_id] = RobotObservation(
                 team, robot_id, values[k], values[k + 1], values[k + 2], values[k + 3], values[k + 4], values[k + 5]
             )
             k += 6
@@ -239,5 +237,5 @@ class VisionModule:
             obs = RobotObservation(
                 r.team, r.robot_id, track.x, track.y, track.h, track.vx, track.vy, track.w, seen=not drops[i]
             )
-            (frame.ours if r.team is _OURS else frame.theirs)[r.robot_id] = obs
+            (frame.ours if r.team is Team.OURS else frame.theirs)[r.robot_id] = obs
         return frame
