@@ -479,8 +479,7 @@ class Session:
         if event.kind is EventKind.SKILL_ERROR and self.first_error is None and event.robot_id is not None:
             trace = event.traceback or ""
             lines = [line for line in trace.strip().splitlines() if line.strip()]
-            hook = event.message.partition("(")[0].rpartition(".")[2] or "execute"
-            self.first_error = SkillError(event.skill or "?", event.robot_id, hook, self.frame_number,
+            self.first_error = SkillError(event.skill or "?", event.robot_id, event.hook or "?", self.frame_number,
                                           round(event.time_s, 6), lines[-1] if lines else "?", trace)
         self.events.append(event)
         for listener in self._listeners:
@@ -510,6 +509,7 @@ class Session:
                     robot_id=robot_id,
                     skill=skill.get_name(),
                     traceback=skill.last_error or traceback.format_exc(),
+                    hook=hook,
                 )
             )
         me = self.vision.current.ours[robot_id]

@@ -56,6 +56,7 @@ class Event:
     robot_id: int | None = None
     skill: str | None = None
     traceback: str | None = None
+    hook: str | None = None  # a skill error's: execute, evaluate or update
 
 
 class VisionTimer:

@@ -164,6 +164,7 @@ class SkillSet:
                 robot_id=self.robot_id,
                 skill=skill.get_name(),
                 traceback=skill.last_error,
+                hook=hook,
             )
         )
         return skill
