@@ -226,9 +226,8 @@ def run_recorded(
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    """``replay FILE``: check a recording; show it in the browser if the UI offers a replay view,
-    else (or with --summary) print what it holds."""
-    from workbench.recording import RecordingError, accepts_keyword, format_recording_summary, load_recording
+    """``replay FILE``: check a recording; show it in the browser, or with --summary print what it holds."""
+    from workbench.recording import RecordingError, format_recording_summary, load_recording
 
     try:
         recording = load_recording(Path(args.file))
@@ -239,17 +238,10 @@ def cmd_replay(args: argparse.Namespace) -> int:
     if play not in ws.play_names():
         raise UsageError(f"{args.file}: the recorded play {play!r} is not in {ws.plays_dir}")
     if not args.summary:
-        try:
-            from workbench.ui import server
-        except ImportError:
-            server = None
-        serve_replay = getattr(server, "serve_replay", None)
-        if serve_replay is not None:
-            extra: dict[str, Any] = {"workspace": ws} if accepts_keyword(serve_replay, "workspace") else {}
-            check_host(args.host)
-            if accepts_keyword(serve_replay, "token"):
-                extra["token"] = server_token(args)
-            return serve_replay(recording, host=args.host, port=args.port, **extra)
+        from workbench.ui.server import serve_replay
+
+        check_host(args.host)
+        return serve_replay(recording, host=args.host, port=args.port, workspace=ws, token=server_token(args))
     print(format_recording_summary(recording))
     return 0
 

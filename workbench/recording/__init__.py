@@ -30,7 +30,7 @@ from workbench.recording.frame import (
 )
 from workbench.recording.history import History, Recorder, Recording
 from workbench.recording.mcap import load_recording, save_recording
-from workbench.recording.replay import accepts_keyword, format_recording_summary, record_trials, run_from_here
+from workbench.recording.replay import format_recording_summary, record_trials, run_from_here
 
 __all__ = [
     "FORMAT_VERSION",
@@ -45,7 +45,6 @@ __all__ = [
     "RecordingMeta",
     "SkillRecord",
     "ValidationInfo",
-    "accepts_keyword",
     "format_recording_summary",
     "load_recording",
     "record_trials",

@@ -8,7 +8,6 @@ each; :func:`format_recording_summary` is what ``workbench replay --summary`` pr
 
 from __future__ import annotations
 
-import inspect
 import os
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -25,7 +24,7 @@ if TYPE_CHECKING:
     from workbench.trials.batch import TrialRecord
     from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["accepts_keyword", "format_recording_summary", "record_trials", "run_from_here"]
+__all__ = ["format_recording_summary", "record_trials", "run_from_here"]
 
 
 def run_from_here(
@@ -138,12 +137,3 @@ def format_recording_summary(history: History) -> str:
     if len(shown) > 20:
         lines.append(f"  ... and {len(shown) - 20} more")
     return "\n".join(lines)
-
-
-def accepts_keyword(fn: Callable[..., Any], name: str) -> bool:
-    """Whether ``fn`` takes a keyword argument ``name`` (for optional hooks such as serve_replay)."""
-    try:
-        params = inspect.signature(fn).parameters
-    except (TypeError, ValueError):
-        return False
-    return name in params or any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values())
