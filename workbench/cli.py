@@ -10,7 +10,6 @@ import errno
 import json
 import os
 import re
-import socket
 import sys
 import tempfile
 from collections.abc import Callable
@@ -109,17 +108,10 @@ def check_writable(path: Path, option: str) -> None:
 
 def check_host(host: str) -> None:
     """Fail now on a ``--host`` that is not an address of this machine (not 'port in use' later)."""
-    try:
-        infos = socket.getaddrinfo(host, None, type=socket.SOCK_STREAM)
-    except (socket.gaierror, UnicodeError):
-        raise UsageError(f"--host {host[:60]!r}: not an address or a name this machine can resolve") from None
-    family, _, _, _, address = infos[0]
-    with socket.socket(family, socket.SOCK_STREAM) as probe:
-        try:
-            probe.bind((address[0], 0))
-        except OSError as exc:
-            raise UsageError(f"--host {host}: cannot listen there ({exc.strerror}): not an address of this "
-                             "machine") from None
+    from workbench.ui.server import listen_problem
+
+    if problem := listen_problem(host, 0):
+        raise UsageError(problem)
 
 
 def check_pool_args(args: argparse.Namespace) -> None:

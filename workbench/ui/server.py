@@ -19,6 +19,7 @@ Threads:
 from __future__ import annotations
 
 import contextlib
+import errno
 import gc
 import math
 import queue
@@ -68,6 +69,7 @@ __all__ = [
     "Workbench",
     "collect_between_frames",
     "freeze_startup_objects",
+    "listen_problem",
     "port_is_free",
     "serve",
     "serve_replay",
@@ -94,20 +96,28 @@ class _LoopState:
     frames_t0: int = 0  # the frame number at fps_t0
 
 
-def port_is_free(host: str, port: int) -> bool:
-    """Can we listen on (host, port)? viser would silently take the next port if not."""
+def listen_problem(host: str, port: int) -> str | None:
+    """Why the server could not listen on (host, port), in words for the user; None if it can.
+    (viser would silently take the next port if this one is taken.) Port 0 checks the host alone."""
     try:
         infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
-    except socket.gaierror:
-        return False
+    except (socket.gaierror, UnicodeError):
+        return f"--host {host[:60]!r} is not an address or a name this machine can resolve"
     for family, kind, proto, _, addr in infos:
         with socket.socket(family, kind, proto) as sock:
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the server will
             try:
                 sock.bind(addr)
-            except OSError:
-                return False
-    return True
+            except OSError as exc:
+                if exc.errno == errno.EADDRINUSE:
+                    return "the port is in use (choose another with --port)"
+                return f"cannot listen there ({exc.strerror}): --host {host} is not an address of this machine"
+    return None
+
+
+def port_is_free(host: str, port: int) -> bool:
+    """Can we listen on (host, port)?"""
+    return listen_problem(host, port) is None
 
 
 class Workbench:
@@ -722,9 +732,8 @@ def serve(
     vision: VisionPreset = VisionPreset.PERFECT,
 ) -> int:
     """Run the browser workbench until Ctrl-C; the exit status (2: the port is taken)."""
-    if not port_is_free(host, port):
-        print(f"workbench: error: cannot listen on {host}:{port}: the port is in use (choose another with --port)",
-              file=sys.stderr)
+    if problem := listen_problem(host, port):
+        print(f"workbench: error: cannot listen on {host}:{port}: {problem}", file=sys.stderr)
         return 2
     try:
         app = Workbench(ws, host=host, port=port, token=token, play=play, seed=seed, vision=vision)
@@ -860,9 +869,8 @@ class ReplayServer:
 def serve_replay(recording: Recording, host: str = "127.0.0.1", port: int = 8080,
                  workspace: Workspace | None = None, token: str | None = None) -> int:
     """Show a saved recording in the browser (the Timeline view) until Ctrl-C; the exit status."""
-    if not port_is_free(host, port):
-        print(f"workbench: error: cannot listen on {host}:{port}: the port is in use (choose another with --port)",
-              file=sys.stderr)
+    if problem := listen_problem(host, port):
+        print(f"workbench: error: cannot listen on {host}:{port}: {problem}", file=sys.stderr)
         return 2
     try:
         app = ReplayServer(recording, host=host, port=port, token=token, workspace=workspace)
