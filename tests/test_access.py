@@ -195,14 +195,17 @@ def test_serve_off_loopback_prints_a_url_with_a_token_and_refuses_without_it(tmp
     try:
         assert proc.stdout is not None
         url = None
+        seen: list[str] = []
         deadline = time.monotonic() + 60
         while url is None and time.monotonic() < deadline:
             line = proc.stdout.readline()
             if not line:
                 break
+            seen.append(line)
             if m := re.search(r"Skill Workbench: (http://\S+)", line):
                 url = m.group(1)
-        assert url is not None and (m := re.fullmatch(rf"http://127\.0\.0\.1:{port}/\?token=([\w-]+)", url)), url
+        assert url is not None, "".join(seen)
+        assert (m := re.fullmatch(rf"http://127\.0\.0\.1:{port}/\?token=([\w-]+)", url)), url
         token = m.group(1)
         assert refused_status(port, origin=None) == 403
         assert len(first_message(port, origin=None, path=f"/?token={token}")) > 0

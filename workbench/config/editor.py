@@ -32,6 +32,7 @@ from workbench.config.params import (
     atomic_write_text,
     build_params,
     param_specs,
+    read_text_file,
     read_yaml_mapping,
 )
 from workbench.config.yaml_edit import apply_values
@@ -113,10 +114,10 @@ class ParamsEditor:
         return self._specs[skill]
 
     def read(self, skill: str) -> str | None:
-        """The file's text on disk now (None: missing or unreadable)."""
+        """The file's text on disk now (None: missing, unreadable, or not a small UTF-8 text file)."""
         try:
-            return self.path(skill).read_text(encoding="utf-8")
-        except OSError:
+            return read_text_file(self.path(skill))
+        except ParamsError:
             return None
 
     def known(self, skill: str) -> str | None:
