@@ -19,6 +19,7 @@ import viser
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
+from workbench.recording import live_frame
 from workbench.runtime.runner import Session
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, SelectPlay, SetSpeed, SetVision, Start, Step
@@ -230,7 +231,7 @@ def test_commands_are_frozen_values_each_run_by_its_own_handler(app: Workbench) 
 def test_state_table(app: Workbench) -> None:
     app.command(Step())
     wait_for(lambda: app.session.frame_number == 1, "one step")
-    md = skill_state_markdown(app.session)
+    md = skill_state_markdown(live_frame(app.session))
     assert "**Robot 0**" in md and "| | go |" in md
     for row in ("initialized", "has_been_run", "timer s", "is_valid", "evaluate", "frustrated for s",
                 "is_finished", "state", "speed_in_use_mps"):
@@ -294,7 +295,7 @@ def test_timeline_scrub_save_run_from_here_and_replay(app: Workbench, ws: Worksp
     wait_for(lambda: app.session.frame_number > 60 or app.session.outcome is not None, "the run goes on")
     app.command(Pause())
     wait_for(lambda: not app.running, "paused")
-    live_timer = _timer(skill_state_markdown(app.session))
+    live_timer = _timer(skill_state_markdown(live_frame(app.session)))
     # Scrub back: the skill panel shows the recorded frame, with an earlier timer.
     app.timeline._go(lambda h, i: 3)
     wait_for(lambda: app.timeline.index == 3 and "timer s" in app.state._last, "scrubbed to frame 3")
@@ -367,13 +368,15 @@ def test_plot_shows_the_recorded_values_before_the_scrubbed_frame(app: Workbench
     timer = next(k for k in app.plot.known if k.endswith(" timer s"))
     app.plot.pickers[0].value = timer
     app.timeline._go(lambda h, i: 30)
-    wait_for(lambda: app.plot._shown is not None and app.plot._shown[1] == 30, "the plot follows the timeline")
+    wait_for(lambda: app.timeline.history is not None, "scrubbing")
     h = app.timeline.history
+    wait_for(lambda: app.plot._shown is not None and app.plot._shown[:2] == (id(h), h.frame_number(30)),
+             "the plot follows the timeline")
     t, ys = app.plot.plot.data[0], app.plot.plot.data[1]
     assert t[-1] == pytest.approx(h.time_s(30)) and len(t) == 31  # the window before frame 30, from the history
     assert ys[-1] == pytest.approx(h.frame(30).skills[next(iter(h.frame(30).skills))][0].timer_s)
-    app.timeline.leave()  # live again: the live samples
-    wait_for(lambda: app.plot._shown is None, "back to live samples")
+    app.timeline.leave()  # live again: the live history's newest frame
+    wait_for(lambda: app.plot._shown is not None and app.plot._shown[0] == id(app.recorder), "back to the live history")
 
 
 def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
@@ -457,7 +460,7 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
     server = viser.ViserServer(port=free_port(), verbose=False)
     try:
         scene = FieldScene(server, session.system, _NoDrag())
-        scene.attach(session)
+        scene.attach(session.system, session.robot_list, session.play.validations)
         height = session.system.robot.height_m
 
         def check() -> None:
@@ -491,14 +494,14 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
 
         for _ in range(5):
             session.step()
-        scene.update(session)
+        scene.update(live_frame(session))
         check()
         session.move_robot((Team.OURS, 10), 1.0, -1.0, 0.5)  # moved between frames: everything follows
-        scene.update(session)
+        scene.update(live_frame(session))
         assert scene._poses[(Team.OURS, 10)] == pytest.approx((1.0, -1.0, 0.5))
         for _ in range(3):
             session.step()
-        scene.update(session)
+        scene.update(live_frame(session))
         check()
     finally:
         server.stop()
@@ -553,36 +556,39 @@ def _timers(md: str) -> list[float]:
     return [float(t) for t in re.findall(r"\| timer s \| ([0-9.]+) \|", md)]
 
 
-def test_state_table_built_in_parts(workspace_factory) -> None:
-    """The table is built a slice of the robots at a time and shown, whole, once the last slice is built."""
+def test_state_panel_shows_the_frame_it_is_given(workspace_factory) -> None:
+    """The Skills panel draws a frame value: the live one reads as the Session's skills now, a
+    recorded one as they were, and a new session's frame shows its robots only."""
+    from workbench.recording import Recorder
     from workbench.ui.panels import StatePanel
 
     ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/four.yaml": PLAY_FOUR})
     session = Session(ws, load_play(ws.play_file("four"), skill_names=set(ws.skills().classes)), seed=0)
+    recorder = Recorder().attach(session)
     server = viser.ViserServer(port=free_port(), verbose=False)
     try:
         panel = StatePanel(server)
         for _ in range(3):
             session.step()
-        panel.update(session, 0, 3)
-        panel.update(session, 1, 3)
-        assert panel.table.content == "_waiting for the first frame_"  # nothing shown before the last part
-        panel.update(session, 2, 3)
-        assert panel.table.content == skill_state_markdown(session)  # every robot, as one table would show it
+        panel.update(live_frame(session))
         first = _timers(panel.table.content)
         assert len(first) == 4 and [f"**Robot {i}**" in panel.table.content for i in (1, 2, 5, 7)] == [True] * 4
-        # The next refresh, a frame between the parts: every robot's timer moved on, each as read at its part.
-        for part in range(3):
+        assert panel.table.content == skill_state_markdown(recorder.frame(-1))  # live and recorded read alike
+        assert first == pytest.approx([a.skill.timer.elapsed_s() for a in session.assignments.values()], abs=1e-3)
+        for _ in range(3):
             session.step()
-            panel.update(session, part, 3)
+        panel.update(live_frame(session))
         later = _timers(panel.table.content)
         assert all(b > a for a, b in zip(first, later, strict=True))
-        assert later[-1] == pytest.approx(_timers(skill_state_markdown(session))[-1])
-        # A new session: its robots only, never the old session's blocks.
-        other = Session(ws, load_play(ws.play_file("four"), skill_names=set(ws.skills().classes)), seed=1)
+        panel.update(recorder.frame(0))  # a recorded frame: the timers as they were then
+        assert _timers(panel.table.content) == pytest.approx(_timers(skill_state_markdown(recorder.frame(0))))
+        assert _timers(panel.table.content)[0] < later[0]
+        other_play = PLAY_FOUR.replace("  - {id: 5, position: [-2.0, -1.0], heading_deg: 0, skill: go}\n", "")
+        (ws.root / "plays" / "three.yaml").write_text(other_play)
+        other = Session(ws, load_play(ws.play_file("three"), skill_names=set(ws.skills().classes)), seed=1)
         other.step()
-        panel.update(other, 2, 3)  # the last part alone builds what it lacks
-        assert panel.table.content == skill_state_markdown(other)
+        panel.update(live_frame(other))
+        assert "**Robot 5**" not in panel.table.content and "**Robot 7**" in panel.table.content
     finally:
         server.stop()
 

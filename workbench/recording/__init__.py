@@ -11,7 +11,8 @@ The parts:
 - ``frame.py``: the recorded frame's declaration (:class:`FrameRecord` and its parts, markers,
   the metadata), the one description every other form is derived from;
 - ``codec.py``: how a declared type is kept in memory and written (schema, JSON, compact form);
-- ``history.py``: History, Recording, Recorder (the hot path) and markers;
+- ``history.py``: History, Recording, Recorder (the hot path) and markers; ``live_frame``, a
+  Session's frame now as the same value (what the browser draws live);
 - ``mcap.py``: save and load (topics, schemas and messages derived from the declaration);
 - ``replay.py``: run from a recorded frame, record trials headless, the terminal summary;
 - ``errors.py``: :class:`RecordingError` (which file, and why).
@@ -28,7 +29,7 @@ from workbench.recording.frame import (
     SkillRecord,
     ValidationInfo,
 )
-from workbench.recording.history import History, Recorder, Recording
+from workbench.recording.history import History, Recorder, Recording, live_frame
 from workbench.recording.mcap import load_recording, save_recording
 from workbench.recording.replay import format_recording_summary, record_trials, run_from_here
 
@@ -46,6 +47,7 @@ __all__ = [
     "SkillRecord",
     "ValidationInfo",
     "format_recording_summary",
+    "live_frame",
     "load_recording",
     "record_trials",
     "run_from_here",

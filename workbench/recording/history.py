@@ -40,7 +40,10 @@ from workbench.recording.frame import (
 from workbench.runtime.runner import Session
 from workbench.runtime.skill import Event, EventKind, Skill
 
-__all__ = ["DEFAULT_MAX_DURATION_S", "History", "Recorder", "Recording", "pack_frame", "unpack_frame"]
+__all__ = [
+    "DEFAULT_MAX_DURATION_S", "History", "Recorder", "Recording", "frame_values", "live_frame", "pack_frame",
+    "unpack_frame",
+]
 
 DEFAULT_MAX_DURATION_S = 120.0
 
@@ -551,12 +554,6 @@ class Recorder(History):
                         self._mark(seq, MarkerKind.FRUSTRATED, fn, t, f"{name} frustrated (robot {rid})", rid, name)
             if rows:
                 skills[rid] = rows
-        debug = {}
-        for rid, skill_set in session.skill_sets.items():
-            d = skill_set.debug
-            if d.points or d.lines or d.circles or d.texts:
-                debug[rid] = d
-
         events: tuple[Event, ...] = ()
         if self._pending_events:
             got = []
@@ -590,24 +587,7 @@ class Recorder(History):
             self._outcome_seen = True
             self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {session.reason}")
 
-        frames.append(
-            pack_frame(
-                frame_number=fn,
-                time_s=t,
-                ball=session.ball,
-                robot_list=session.robot_list,
-                vision=vf,
-                destinations=session.destinations,
-                skills=skills,
-                stopped=[rid for rid, a in session.assignments.items() if a.stopped],
-                validation_status=session.validation_status,
-                debug=debug,
-                outcome=outcome,
-                reason=session.reason,
-                events=events,
-                param_changes=changes,
-            )
-        )
+        frames.append(pack_frame(**frame_values(session, skills, events, changes)))
 
     def _add_shown(self, shown: list[_Shown], assigned: Skill | None, skill: Skill) -> None:
         """A skill ran for the first time: show it from now on, in the panel's order."""
@@ -632,6 +612,56 @@ class Recorder(History):
             self._known_params = now
             self._noted = {}
 
+
+
+def frame_values(session: Session, skills: Mapping[int, Sequence[Any]],
+                 events: tuple[Event, ...] = (), param_changes: tuple[ParamChange, ...] = ()) -> dict[str, Any]:
+    """The session's frame as it stands, by :class:`FrameRecord`'s field names (live objects:
+    pack them at once). ``skills`` are the panel's rows per robot (SkillRecords or ``_Shown``)."""
+    debug = {}
+    for rid, skill_set in session.skill_sets.items():
+        d = skill_set.debug
+        if d.points or d.lines or d.circles or d.texts:
+            debug[rid] = d
+    return {
+        "frame_number": session.frame_number,
+        "time_s": session.time_s,
+        "ball": session.ball,
+        "robot_list": session.robot_list,
+        "vision": session.vision.current,
+        "destinations": session.destinations,
+        "skills": skills,
+        "stopped": [rid for rid, a in session.assignments.items() if a.stopped],
+        "validation_status": session.validation_status,
+        "debug": debug,
+        "outcome": session.outcome,
+        "reason": session.reason,
+        "events": events,
+        "param_changes": param_changes,
+    }
+
+
+def live_frame(session: Session) -> FrameRecord:
+    """The session's frame now, as the value a recording would hold (what the browser draws live).
+
+    Built on demand, through the same compact form a Recorder keeps (so a live frame and a
+    recorded one read alike, to the decimal), with the rows the panel shows: each robot's
+    assigned skill first, then the others that ran last frame, are initialized or raised, in
+    the catalog's order. Valid between frames (after ``reset``, a step, or a paused edit);
+    the headless loop never builds one.
+    """
+    vt = session.vision.current.time_s
+    order = {name: i for i, name in enumerate(session.catalog.classes)}
+    skills: dict[int, list[_Shown]] = {}
+    for rid, skill_set in session.skill_sets.items():
+        assigned = session.assigned_skill(rid)
+        ran = skill_set.last_ran
+        shown = [s for name, s in skill_set.skills.items()
+                 if s is assigned or name in ran or s.initialized or s.last_error]
+        shown.sort(key=lambda s: (s is not assigned, order.get(s.get_name(), len(order))))
+        if shown:
+            skills[rid] = [_Shown(s).read(s.get_name() in ran, vt) for s in shown]
+    return unpack_frame(pack_frame(**frame_values(session, skills)), 0)
 
 _MISSING = object()
 _EVENT_MARKERS = {

@@ -19,7 +19,7 @@ import queue
 import statistics
 import threading
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
@@ -32,8 +32,8 @@ from workbench.config.editor import EditConflict, ParamsEditor
 from workbench.config.params import ParamsError, ParamSpec, Problem, load_params_file, params_to_dict
 from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import Team
-from workbench.recording import MarkerKind
-from workbench.runtime.skill import Event, Skill
+from workbench.recording import FrameRecord, History, MarkerKind
+from workbench.runtime.skill import Event
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, Reset, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.viser_writes import set_markdown, set_prop
@@ -51,7 +51,6 @@ __all__ = [
     "StatePanel",
     "Tally",
     "problem_line",
-    "robot_state_block",
     "skill_state_markdown",
 ]
 
@@ -106,14 +105,6 @@ def _fmt_other(value: Any) -> str:
             return "∞" if value > 0 else "-∞"
         return f"{value:.3f}"
     return str(value).replace("|", "\\|").replace("\n", " ")
-
-
-def _call(fn: Callable[[], Any]) -> Any:
-    """A skill's query for display; a raising one shows as its exception's name."""
-    try:
-        return fn()
-    except Exception as exc:
-        return f"raised {type(exc).__name__}"
 
 
 # ----- run controls, outcome and tally ---------------------------------------------------
@@ -199,13 +190,14 @@ class ControlsPanel:
     def update_status(self, text: str) -> None:
         set_markdown(self.status, text)
 
-    def show_outcome(self, session: Session | None) -> None:
-        if session is None or session.outcome is None:
+    def show_outcome(self, frame: FrameRecord | None) -> None:
+        """The run's outcome as of ``frame`` (nothing while it runs)."""
+        if frame is None or frame.outcome is None:
             self.outcome.content = ""
             return
-        icon = {"success": "✓", "failure": "✗", "timeout": "⌛"}.get(session.outcome.value, "")
+        icon = {"success": "✓", "failure": "✗", "timeout": "⌛"}.get(frame.outcome.value, "")
         self.outcome.content = (
-            f"### {icon} {session.outcome.value.upper()} at {session.time_s:.2f} s\n{_fmt(session.reason)}"
+            f"### {icon} {frame.outcome.value.upper()} at {frame.time_s:.2f} s\n{_fmt(frame.reason)}"
         )
 
     def record(self, session: Session) -> None:
@@ -223,13 +215,14 @@ class ControlsPanel:
             f"| this session | {t.runs} | {t.successes} | {f'{median:.2f} s' if median is not None else '–'} |"
         )
 
-    def update_validations(self, session: Session | None) -> None:
-        if session is None:
+    def update_validations(self, validations: Sequence[Any], frame: FrameRecord | None) -> None:
+        """The play's validations (``label``s) with their status in ``frame``."""
+        if frame is None:
             self.validations.content = ""
             return
         rows = ["| | validation |", "|---|---|"]
-        for v, s in zip(session.play.validations, session.validation_status, strict=False):
-            if session.frame_number == 0:
+        for v, s in zip(validations, frame.validation_status, strict=False):
+            if frame.frame_number == 0:
                 mark = "–"  # not judged before the first frame
             else:
                 mark = "**done**" if s.satisfied else ("holds" if s.holds else "**fails**")
@@ -240,115 +233,56 @@ class ControlsPanel:
 # ----- live skill state ------------------------------------------------------------------
 
 
-def _shown_skills(session: Session, robot_id: int, ran_all: dict[int, tuple[str, ...]] | None = None) -> list[Skill]:
-    """The robot's assigned skill first, then every other skill that ran or is active.
-
-    ``ran_all``: ``session.ran_last_frame``, when the caller has it (it is built anew on each read).
-    """
-    skill_set = session.skill_sets[robot_id]
-    assigned = session.assigned_skill(robot_id)
-    if ran_all is None:
-        ran_all = getattr(session, "ran_last_frame", {})
-    ran = ran_all.get(robot_id, ())
-    out = [assigned] if assigned is not None else []
-    for name, skill in skill_set.skills.items():
-        if skill is not assigned and (name in ran or skill.initialized or skill.last_error):
-            out.append(skill)
-    return out
-
-
-_STATE_ROWS = ("initialized", "has_been_run", "timer s", "is_valid", "evaluate", "frustrated for s", "is_finished",
-               "state")
 _NO_SKILLS = "_no robot runs a skill in this play_"
 
 
-def robot_state_block(session: Session, robot_id: int, ran_all: dict[int, tuple[str, ...]] | None = None) -> str:
-    """One robot's part of the live state panel: its title, its table, its skills' errors ("" if no skill shows)."""
-    if ran_all is None:
-        ran_all = getattr(session, "ran_last_frame", {})
-    skills = _shown_skills(session, robot_id, ran_all)
-    if not skills:
-        return ""
-    a = session.assignments.get(robot_id)
-    stopped = " · **stopped by an error**" if a is not None and a.stopped else ""
-    ran = ran_all.get(robot_id, ())
-    exposed = [_call(s.exposed_values) for s in skills]
-    keys: list[str] = []
-    for ex in exposed:
-        if isinstance(ex, dict):
-            keys += [k for k in ex if k not in keys]
-    fmt = _fmt
-    columns: list[list[str]] = []  # one a skill: its cells, down the rows
-    for s, ex in zip(skills, exposed, strict=True):
-        init = s.initialized
-        column = [
-            fmt(init),
-            fmt(s.get_name() in ran),
-            fmt(s.timer.elapsed_s() if init else None),
-            fmt(_call(s.is_valid)),
-            fmt(s.last_evaluation),
-            fmt(s.frustrated_for_s if init else None),
-            fmt(_call(s.is_finished) if s.params is not None else None),
-            fmt(s.state),
-        ]
-        if keys:
-            column += [fmt(ex.get(k)) for k in keys] if isinstance(ex, dict) else [fmt(ex)] * len(keys)
-        columns.append(column)
-    lines = ["| | " + " | ".join(s.get_name() for s in skills) + " |", "|---|" + "---|" * len(skills)]
-    rows = zip((*_STATE_ROWS, *keys), *columns, strict=True)
-    lines += [f"| {label} | {' | '.join(cells)} |" for label, *cells in rows]
-    parts = [f"**Robot {robot_id}**{stopped}", "\n".join(lines)]
-    for s in skills:
-        if s.last_error:
-            parts.append(f"**{s.get_name()} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
-    return "\n\n".join(parts)
+def skill_state_markdown(frame: FrameRecord) -> str:
+    """The skill state of a frame (live or recorded), one table per robot (skills as columns)."""
+    parts: list[str] = []
+    for robot_id in sorted(frame.skills):
+        skills = frame.skills[robot_id]
+        if not skills:
+            continue
+        stopped = " · **stopped by an error**" if robot_id in frame.stopped else ""
+        parts.append(f"**Robot {robot_id}**{stopped}")
+        keys: list[str] = []
+        for s in skills:
+            if isinstance(s.exposed, dict):
+                keys += [k for k in s.exposed if k not in keys]
+        rows = ["| | " + " | ".join(s.name for s in skills) + " |", "|---|" + "---|" * len(skills)]
 
+        def row(label: str, values: list[Any], rows: list[str] = rows) -> None:
+            rows.append(f"| {label} | " + " | ".join(_fmt(v) for v in values) + " |")
 
-def _join_blocks(blocks: list[str]) -> str:
-    text = "\n\n".join(b for b in blocks if b)
-    return text or _NO_SKILLS
-
-
-def skill_state_markdown(session: Session) -> str:
-    """The live state of every robot's skills, one table per robot (skills as columns)."""
-    ran_all = getattr(session, "ran_last_frame", {})
-    return _join_blocks([robot_state_block(session, rid, ran_all) for rid in sorted(session.skill_sets)])
+        row("initialized", [s.initialized for s in skills])
+        row("has_been_run", [s.has_been_run for s in skills])
+        row("timer s", [s.timer_s for s in skills])
+        row("is_valid", [s.is_valid for s in skills])
+        row("evaluate", [s.last_evaluation for s in skills])
+        row("frustrated for s", [s.frustrated_for_s for s in skills])
+        row("is_finished", [s.is_finished for s in skills])
+        row("state", [s.state for s in skills])
+        for k in keys:
+            row(k, [s.exposed.get(k) if isinstance(s.exposed, dict) else s.exposed for s in skills])
+        parts.append("\n".join(rows))
+        for s in skills:
+            if s.last_error:
+                parts.append(f"**{s.name} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
+    return "\n\n".join(parts) if parts else _NO_SKILLS
 
 
 class StatePanel:
-    """The Skills tab: live skill state (refreshed by the loop at 10 Hz) and recent events.
-
-    The loop builds the state table in parts (``update(session, part, parts)``: a slice of the
-    robots each, on consecutive frames, so no frame pays for the whole table) and shows it when
-    the last part is built: one message a refresh, its robots read at most ``parts - 1`` frames
-    apart.
-    """
+    """The Skills tab: the skill state of the frame shown (live, at 10 Hz, or the timeline's) and recent events."""
 
     def __init__(self, server: viser.ViserServer) -> None:
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
         self._last = ""
-        self._session: Session | None = None  # whose robots _blocks holds
-        self._blocks: dict[int, str] = {}  # robot id -> its block, as last built
 
-    def update(self, session: Session | None, part: int = 0, parts: int = 1) -> None:
-        """Build the table for robots ``part`` of ``parts`` (slices of the robot ids); show it after the last."""
-        if session is None:
-            self._session, self._blocks = None, {}
-            self.show_text("_no session: see the Run tab_")
-            return
-        if session is not self._session:
-            self._session, self._blocks = session, {}
-        ids = sorted(session.skill_sets)
-        ran_all = getattr(session, "ran_last_frame", {})
-        blocks = self._blocks
-        n = len(ids)
-        for rid in ids[part * n // parts : (part + 1) * n // parts]:
-            blocks[rid] = robot_state_block(session, rid, ran_all)
-        if part == parts - 1:
-            self.show_text(_join_blocks([blocks[rid] if rid in blocks else robot_state_block(session, rid, ran_all)
-                                         for rid in ids]))
+    def update(self, frame: FrameRecord | None) -> None:
+        """Show a frame's skill state (None: no session)."""
+        self.show_text("_no session: see the Run tab_" if frame is None else skill_state_markdown(frame))
 
     def show_text(self, text: str) -> None:
         """Show ``text`` (the live state, or a recorded frame's) unless it is shown already."""
@@ -366,35 +300,29 @@ class StatePanel:
 
 
 class PlotPanel:
-    """Values the user picks, over the last seconds, with a marker where a param changed."""
+    """Values the user picks, over the last seconds before the frame shown, with a marker where
+    a param changed: drawn from a history (the live Recorder, or the timeline's snapshot or file),
+    so the live plot and a recorded one are the same plot."""
 
     NONE = "(none)"
     SLOTS = 3
     COLORS = ("#1f77b4", "#d62728", "#2ca02c")
+    MAX_POINTS = 240  # frames drawn per window at most (evenly spread, param changes always)
 
-    def __init__(self, server: viser.ViserServer, *, window_s: float = 10.0, rate_hz: float = 60.0) -> None:
+    def __init__(self, server: viser.ViserServer, *, window_s: float = 10.0) -> None:
         self.server = server
         self.window_s = window_s
-        n = max(int(window_s * rate_hz), 10)
-        self._t: deque[float] = deque(maxlen=n)
-        self._rows: deque[dict[str, float]] = deque(maxlen=n)
-        self._marks: deque[bool] = deque(maxlen=n)
-        self._columns: dict[str, deque[float]] = {}  # the picked series, kept as they are sampled
-        self._mark_pending = False
-        self._lock = threading.Lock()
         self._known: list[str] = []
         self._known_keys: set[str] = set()
-        self._names: dict[tuple[int, str], tuple[str, ...]] = {}  # (robot, assigned skill) -> its series' names
-        self._exposed_names: dict[tuple[int, str], dict[str, str]] = {}  # (robot, skill) -> exposed key -> name
         gui = server.gui
         self.pickers = [
             gui.add_dropdown(f"Plot {i + 1}", options=[self.NONE], initial_value=self.NONE) for i in range(self.SLOTS)
         ]
         self.folder = gui.add_folder("Plot", expand_by_default=True)
         self._selection: tuple[str, ...] = ()
-        self._hist: Any = None  # the history the timeline shows, and its rows by frame index
-        self._hist_rows: dict[int, dict[str, float]] = {}
-        self._shown: Any = None  # (history id, index, selection) last drawn from a history
+        self._run: Any = None  # the run (its metadata) whose rows _rows holds, by frame number
+        self._rows: dict[int, dict[str, float]] = {}
+        self._shown: Any = None  # (history id, newest frame number, selection) last drawn
         self.plot: Any = None
         self._rebuild(())
 
@@ -408,81 +336,49 @@ class PlotPanel:
         self._known = names
         self._known_keys = set(names)
 
-    def clear(self) -> None:
-        with self._lock:
-            self._t.clear()
-            self._rows.clear()
-            self._marks.clear()
-            for column in self._columns.values():
-                column.clear()
+    def attach(self, frame: FrameRecord) -> None:
+        """A new run: offer its series (those of its first frame) before it has a history."""
+        self._run, self._rows, self._shown = None, {}, None
+        self.known = sorted(frame_row(frame))
 
-    def mark_param_change(self) -> None:
-        """A parameter changed: the next sample carries a marker."""
-        self._mark_pending = True
-
-    def attach(self, session: Session) -> None:
-        """A new session: forget the old samples; offer its series before the first frame."""
-        self.clear()
-        self.known = sorted(self._row(session))
-
-    def sample(self, session: Session) -> None:
-        """Record this frame's values (every frame, on the loop thread)."""
-        row = self._row(session)
-        with self._lock:
-            self._t.append(session.time_s)
-            self._rows.append(row)
-            self._marks.append(self._mark_pending)
-            self._mark_pending = False
-            for k, column in self._columns.items():
-                column.append(row.get(k, math.nan))
-        if not self._known_keys.issuperset(row):
-            self.known = sorted(self._known_keys.union(row))
-
-    def _row(self, session: Session) -> dict[str, float]:
-        row: dict[str, float] = {}
-        ball = session.ball  # the true world, read once a frame by the Session
-        bx, by = ball.x, ball.y
-        row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
-        row["ball height m"] = ball.z
-        ran_all = getattr(session, "ran_last_frame", {})
-        robots = session.robots
-        names = self._names  # the series' names, built once (this runs every frame)
-        exposed_names = self._exposed_names
-        hypot, nan, ours = math.hypot, math.nan, Team.OURS
-        for robot_id, a in session.assignments.items():
-            s = a.skill
-            skill_name = s.get_name()
-            n = names.get((robot_id, skill_name))
-            if n is None:
-                prefix = f"r{robot_id} {skill_name}"
-                n = (f"{prefix} evaluate", f"{prefix} timer s", f"{prefix} frustrated s",
-                     f"r{robot_id} distance to ball m", f"r{robot_id} speed m/s")
-                names[(robot_id, skill_name)] = n
-            evaluation = s.last_evaluation
-            row[n[0]] = nan if evaluation is None else float(bool(evaluation))
-            if s.initialized:
-                row[n[1]] = s.timer.elapsed_s()
-                row[n[2]] = s.frustrated_for_s
-            else:
-                row[n[1]], row[n[2]] = nan, 0.0
-            me = robots.get((ours, robot_id))
-            if me is not None:
-                row[n[3]] = hypot(me.x - bx, me.y - by)
-                row[n[4]] = hypot(me.vx, me.vy)
-            for skill in _shown_skills(session, robot_id, ran_all):
-                values = _call(skill.exposed_values)
-                if isinstance(values, dict):
-                    shown = skill.get_name()
-                    by_key = exposed_names.get((robot_id, shown))
-                    if by_key is None:
-                        by_key = exposed_names[(robot_id, shown)] = {}
-                    for k, v in values.items():
-                        if isinstance(v, (int, float)):  # bools too: plotted as 0/1
-                            name = by_key.get(k)
-                            if name is None:
-                                name = by_key[k] = f"r{robot_id} {shown}.{k}"
-                            row[name] = float(v)
+    def _row(self, history: History, index: int) -> dict[str, float]:
+        number = history.frame_number(index)
+        row = self._rows.get(number)
+        if row is None:
+            row = self._rows[number] = frame_row(history.frame(index))
+            if not self._known_keys.issuperset(row):
+                self.known = sorted(self._known_keys.union(row))
         return row
+
+    def show(self, history: History, index: int) -> None:
+        """Draw the picked series over the window before frame ``index`` of ``history``.
+
+        Rows are cached by frame number for the run (cheap to call every tick: nothing is sent
+        unless the frame or the picks changed)."""
+        if history.meta is not self._run:
+            self._run, self._rows = history.meta, {}
+            self._shown = None
+        row = self._row(history, index)
+        selection = self._pick()
+        key = (id(history), history.frame_number(index), selection)
+        if key == self._shown:
+            return
+        self._shown = key
+        t_end = history.time_s(index)
+        first = max(0, min(history.index_of_time(t_end - self.window_s), index))
+        param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE) if first <= m.index <= index}
+        step = max(1, (index - first + 1) // self.MAX_POINTS)
+        idx = sorted(set(range(index, first - 1, -step)) | param)
+        if len(idx) < 2:
+            t = np.array([t_end - 1e-3, t_end])
+            ys = [np.full(2, row.get(k, math.nan)) for k in selection]
+            set_prop(self.plot, "data", (t, *ys, np.array([0.0, float(index in param)])))
+            return
+        rows = [self._row(history, i) for i in idx]
+        t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
+        ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
+        marks = np.array([float(i in param) for i in idx], dtype=np.float64)
+        set_prop(self.plot, "data", (t, *ys, marks))  # fresh float64 arrays: viser's casts would copy them
 
     def _pick(self) -> tuple[str, ...]:
         """Offer the known series in the pickers; (re)build the plot for the picked ones."""
@@ -498,60 +394,9 @@ class PlotPanel:
             self._rebuild(selection)
         return selection
 
-    def update(self) -> None:
-        """Push the picked live series to the browser (called at the panel refresh rate)."""
-        self._shown = None  # live again: the live samples
-        self._hist, self._hist_rows = None, {}
-        selection = self._pick()
-        with self._lock:
-            t = np.array(self._t, dtype=np.float64)
-            ys = [np.array(self._columns[k], dtype=np.float64) for k in selection]
-            marks = np.array(self._marks, dtype=np.float64)
-        if len(t) < 2:
-            return
-        set_prop(self.plot, "data", (t, *ys, marks))  # fresh float64 arrays: viser's casts would copy them
-
-    def show_history(self, history: Any, index: int) -> None:
-        """The timeline shows a frame: the picked series recorded over the window before it.
-
-        Built from ``history`` (rows cached per frame), with its param-change markers; cheap to
-        call every tick (nothing is sent unless the frame or the picks changed).
-        """
-        if history is not self._hist:
-            self._hist, self._hist_rows = history, {}
-        rows = self._hist_rows
-        if index not in rows:
-            rows[index] = frame_row(history.frame(index))
-        if not self._known_keys.issuperset(rows[index]):
-            self.known = sorted(self._known_keys.union(rows[index]))
-        selection = self._pick()
-        key = (id(history), index, selection)
-        if key == self._shown:
-            return
-        self._shown = key
-        t_end = history.time_s(index)
-        first = history.index_of_time(t_end - self.window_s)
-        idx = range(max(0, min(first, index)), index + 1)
-        for i in idx:
-            if i not in rows:
-                rows[i] = frame_row(history.frame(i))
-        param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE)}
-        t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
-        if len(t) < 2:
-            t = np.array([t_end - 1e-3, t_end])
-            ys = [np.full(2, rows[index].get(k, math.nan)) for k in selection]
-            self.plot.data = (t, *ys, np.array([0.0, float(index in param)]))
-            return
-        ys = [np.array([rows[i].get(k, math.nan) for i in idx], dtype=np.float64) for k in selection]
-        marks = np.array([float(i in param) for i in idx], dtype=np.float64)
-        self.plot.data = (t, *ys, marks)
-
     def _rebuild(self, selection: tuple[str, ...]) -> None:
         self._shown = None
         self._selection = selection
-        with self._lock:  # the picked series' columns, from the rows kept so far
-            n = self._rows.maxlen
-            self._columns = {k: deque((r.get(k, math.nan) for r in self._rows), maxlen=n) for k in selection}
         if self.plot is not None:
             self.plot.remove()
         series: list[Any] = [viser.uplot.Series(label="t (s)")]
@@ -559,10 +404,7 @@ class PlotPanel:
             series.append(viser.uplot.Series(label=name, stroke=self.COLORS[i % len(self.COLORS)], width=2))
         series.append(viser.uplot.Series(label="param change", stroke="#ff9800", width=1, scale="mark",
                                          fill="rgba(255,152,0,0.15)"))
-        with self._lock:
-            t = np.array(self._t, dtype=np.float64) if len(self._t) >= 2 else np.array([0.0, 1.0])
-            n = len(t)
-        data = (t, *[np.full(n, math.nan) for _ in selection], np.zeros(n))
+        data = (np.array([0.0, 1.0]), *[np.full(2, math.nan) for _ in selection], np.zeros(2))
         with self.folder:
             self.plot = self.server.gui.add_uplot(
                 data,
@@ -572,8 +414,8 @@ class PlotPanel:
             )
 
 
-def frame_row(frame: Any) -> dict[str, float]:
-    """A recorded frame's plot values, named like :meth:`PlotPanel._row` names the live ones."""
+def frame_row(frame: FrameRecord) -> dict[str, float]:
+    """A frame's plot values, by series name."""
     row: dict[str, float] = {}
     ball = frame.ball
     row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
@@ -652,12 +494,11 @@ class ParamsPanel:
     """
 
     def __init__(self, server: viser.ViserServer, hooks: Hooks, catalog: SkillCatalog, params_dir: Path,
-                 *, on_param_change: Callable[[], None] | None = None,
+                 *,
                  on_edit: Callable[[str, str, Any, Any], None] | None = None) -> None:
         self.server = server
         self.hooks = hooks
         self.params_dir = params_dir
-        self.on_param_change = on_param_change or (lambda: None)
         self.on_edit = on_edit or (lambda file, key, old, new: None)
         self._lock = threading.RLock()
         self._ops: queue.SimpleQueue[Callable[[], None] | None] = queue.SimpleQueue()
@@ -787,7 +628,6 @@ class ParamsPanel:
 
     def reload_all(self, session: Session) -> None:
         """The Reload params button: ``reload_params()`` on every SkillSet."""
-        changed = False
         with self._lock:  # no browser edit writes between reading the files and recording them
             texts = {name: self.editor.read(name) for name in self.skills}
             problems = session.reload_params()
@@ -798,9 +638,7 @@ class ParamsPanel:
             for name, st in self.skills.items():
                 if name not in by_skill:
                     self.editor.loaded(name, texts[name])
-                changed |= bool(self._after_load(st, in_use.get(name), by_skill.get(name, []), external=True))
-        if changed:
-            self.on_param_change()
+                self._after_load(st, in_use.get(name), by_skill.get(name, []), external=True)
         bad = sorted(self._rel(Path(f)) for f in {p.file for p in problems})
         if bad:
             self._notify_problems(problems)
@@ -835,8 +673,6 @@ class ParamsPanel:
         elif external and diff:
             body = ", ".join(f"{k} = {_fmt(v)}" for k, v in diff.items())
             self.hooks.notify(f"Reloaded {self._rel(st.path)}", body + " (in use from the next frame)", kind="ok")
-        if diff:
-            self.on_param_change()
         self._show_status(session.play.skill)
 
     def _after_load(self, st: _SkillParams, values: dict[str, Any] | None, problems: list[Problem],

@@ -14,7 +14,7 @@ goes through the :class:`Interaction` the server hands in (which submits it to t
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -26,7 +26,8 @@ from workbench.model.world import Team
 from workbench.ui.viser_writes import set_position, set_scene_props
 
 if TYPE_CHECKING:
-    from workbench.runtime.runner import Session
+    from workbench.model.world import RobotState
+    from workbench.recording.frame import FrameRecord
 
 __all__ = ["DrawOptions", "FieldScene", "Interaction", "parse_color"]
 
@@ -255,6 +256,7 @@ class FieldScene:
         self._ball_xy = (0.0, 0.0)
         self._poses: dict[tuple[Team, int], tuple[float, float, float]] = {}
         self._session_nodes: list[Any] = []
+        self._validations: tuple[Any, ...] = ()
         self._sent: dict[tuple[int, str], Any] = {}
         self._pending: dict[int, tuple[Any, dict[str, Any]]] = {}  # node id -> (node, fields to send)
         self._order: list[tuple[Team, int]] = []
@@ -350,20 +352,23 @@ class FieldScene:
         self._ball_drag_bound = False
         self._bind_ball()
 
-    def attach(self, session: Session) -> None:
-        """(Re)create the per-session nodes: robots, their labels and destinations."""
-        if session.system != self.system:
-            self.system = session.system
-            self._build_static(session.system)
+    def attach(self, system: SystemParams, robots: Sequence[RobotState], validations: Sequence[Any]) -> None:
+        """(Re)create the per-run nodes: robots, their labels and destinations.
+
+        ``robots``: the run's robots (a frame's ``robot_list``); ``validations``: the play's (or a
+        recording's ValidationInfo: label, kind, args), drawn with each frame's status."""
+        if system != self.system:
+            self.system = system
+            self._build_static(system)
+        self._validations = tuple(validations)
         for node in self._session_nodes:
             node.remove()
         self._session_nodes = []
         self._sent.clear()
         self.arrows, self._n_arrows, self.dest_ghosts, self.ids = None, 0, None, None
         self._teams = {Team.OURS: _Team(), Team.THEIRS: _Team()}
-        rob = session.system.robot
+        rob = system.robot
         verts, faces = robot_mesh(rob.radius_m, rob.front_distance_m, rob.height_m)
-        robots = session.robot_list
         for team, rgb in ((Team.OURS, OURS_RGB), (Team.THEIRS, THEIRS_RGB)):
             mine = sorted((r for r in robots if r.team is team), key=lambda r: r.robot_id)
             t = self._teams[team]
@@ -471,7 +476,7 @@ class FieldScene:
         pts[..., 1] += poses[owner, 1][:, None]
         return pts
 
-    def _update_robots_partly(self, session: Session, robots: dict) -> None:
+    def _update_robots_partly(self, robots: dict) -> None:
         for team, t in self._teams.items():
             if t.body is None:
                 continue
@@ -488,18 +493,18 @@ class FieldScene:
         if self.ids is not None:
             self._put(self.ids, "visible", False, False)
 
-    def update(self, session: Session) -> None:
-        """Draw the session's current world (call inside ``server.atomic()``)."""
+    def update(self, frame: FrameRecord) -> None:
+        """Draw a frame: the live one or a recorded one alike (call inside ``server.atomic()``)."""
         try:
-            self._draw(session)
+            self._draw(frame)
         finally:
             self._flush()
 
-    def _draw(self, session: Session) -> None:
+    def _draw(self, frame: FrameRecord) -> None:
         opts = self.options
-        rob = session.system.robot
-        ball = session.ball  # the true world, read once a frame by the Session
-        r = session.system.ball.radius_m
+        rob = self.system.robot
+        ball = frame.ball
+        r = self.system.ball.radius_m
         self._ball_xy = (ball.x, ball.y)
         put = self._put
         put(self.ball, "position", (round(ball.x, 4), round(ball.y, 4), round(ball.z, 4)), (ball.x, ball.y, r + ball.z))
@@ -507,7 +512,7 @@ class FieldScene:
         put(self.ball_marker, "visible", airborne, airborne)
         if airborne:
             put(self.ball_marker, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.0015))
-        robots = session.robots
+        robots = frame.robots
         # Every robot's pose in one array (the teams' instance order, ours first), keys as bytes:
         # one comparison per node instead of a tuple of rounded floats.
         states = [robots.get((team, rid)) for team, t in self._teams.items() for rid in t.keys]
@@ -537,13 +542,13 @@ class FieldScene:
                 if show_ids:
                     put(self.ids, "points", xy_key, lambda: self._id_points(poses))
                     put(self.ids, "colors", len(self._id_owner), self._id_colors)
-        else:  # a robot without a state (cannot happen in a Session): draw the teams that are whole
-            self._update_robots_partly(session, robots)
-        self._update_destinations(session, robots)
-        self._update_debug(session)
-        self._update_validations(session, robots)
+        else:  # a robot without a state (a recording missing one): draw the teams that are whole
+            self._update_robots_partly(robots)
+        self._update_destinations(frame, robots)
+        self._update_debug(frame)
+        self._update_validations(frame, robots)
 
-    def _update_destinations(self, session: Session, robots: dict) -> None:
+    def _update_destinations(self, frame: FrameRecord, robots: dict) -> None:
         ours = self._teams[Team.OURS].keys
         show = self.options.destinations and bool(ours)
         put = self._put
@@ -555,7 +560,7 @@ class FieldScene:
             return
         rows, colors, segs = [], [], []
         for rid in ours:
-            d = session.destinations.get(rid)
+            d = frame.destinations.get(rid)
             me = robots.get((Team.OURS, rid))
             if d is None or me is None:
                 rows.append((0.0, 0.0, -1.0, 0.0))
@@ -580,12 +585,11 @@ class FieldScene:
 
             put(self.dest_lines, "points", path.round(4).tobytes(), paths)
 
-    def _update_debug(self, session: Session) -> None:
+    def _update_debug(self, frame: FrameRecord) -> None:
         opts = self.options
         put = self._put
         points, lines, circles, texts = [], [], [], []
-        for ss in session.skill_sets.values():
-            d = ss.debug
+        for d in frame.debug.values():
             if opts.points:
                 points += d.points
             if opts.lines:
@@ -626,17 +630,19 @@ class FieldScene:
             else:
                 put(label, "visible", False, False)
 
-    def _update_validations(self, session: Session, robots: dict) -> None:
-        show = self.options.validations and bool(session.play.validations)
+    def _update_validations(self, frame: FrameRecord, robots: dict) -> None:
+        validations = self._validations
+        show = self.options.validations and bool(validations)
         put = self._put
         if not show:
             put(self.validation_lines, "visible", False, False)
             return
-        ball = session.ball
+        ball = frame.ball
+        unjudged = frame.frame_number == 0
         # Only the validations that follow the ball or a robot move; the others change colour only.
         key_parts: list[Any] = []
-        for v, status in zip(session.play.validations, session.validation_status, strict=False):
-            key_parts.append((status.holds, status.satisfied, session.frame_number == 0))
+        for v, status in zip(validations, frame.validation_status, strict=False):
+            key_parts.append((status.holds, status.satisfied, unjudged))
             if v.kind in _FOLLOWS_BALL:
                 key_parts.append((round(ball.x, 3), round(ball.y, 3)))
             if v.kind in _FOLLOWS_ROBOT and (me := robots.get((Team.OURS, v.args.get("robot")))) is not None:
@@ -645,16 +651,14 @@ class FieldScene:
         if self._sent.get((id(self.validation_lines), "key")) == key:
             return
         self._sent[(id(self.validation_lines), "key")] = key
-        f = session.system.field
+        f = self.system.field
+        rr = self.system.robot.radius_m
         segs, colors = [], []
-        for v, status in zip(session.play.validations, session.validation_status, strict=False):
-            geo = _validation_geometry(v.kind, v.args, session, robots, ball, f)
+        for v, status in zip(validations, frame.validation_status, strict=False):
+            geo = _validation_geometry(v.kind, v.args, rr, robots, ball, f)
             if geo is None:
                 continue
-            if session.frame_number == 0:
-                rgb = UNJUDGED_RGB
-            else:
-                rgb = DONE_RGB if status.satisfied else PASS_RGB if status.holds else FAIL_RGB
+            rgb = UNJUDGED_RGB if unjudged else DONE_RGB if status.satisfied else PASS_RGB if status.holds else FAIL_RGB
             segs.append(geo)
             colors.append(np.broadcast_to(np.array(rgb, np.uint8), geo.shape))
         put(self.validation_lines, "visible", bool(segs), bool(segs))
@@ -762,11 +766,10 @@ class FieldScene:
                 handler(float(x), float(y))
 
 
-def _validation_geometry(kind: str, a: dict, session: Session, robots: dict, ball: Any, f: Any) -> np.ndarray | None:
-    """Line segments showing one validation on the field, or None if it has no place."""
+def _validation_geometry(kind: str, a: dict, rr: float, robots: dict, ball: Any, f: Any) -> np.ndarray | None:
+    """Line segments showing one validation on the field (``rr``: the robot radius), or None if it has no place."""
     z = _VALIDATION_Z
     robot = robots.get((Team.OURS, a.get("robot"))) if "robot" in a else None
-    rr = session.system.robot.radius_m
     if kind in ("robot_near_point", "ball_near_point"):
         return _circle(a["point"][0], a["point"][1], a["distance_m"], z)
     if kind == "robot_near_ball":

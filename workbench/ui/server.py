@@ -40,7 +40,7 @@ from workbench.config.params import ParamsError
 from workbench.config.watcher import FileChange, Watcher
 from workbench.model.world import Team
 from workbench.plays.play import load_play
-from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
+from workbench.recording import FrameRecord, History, Recorder, Recording, RecordingError, live_frame, run_from_here
 from workbench.runtime.runner import Session
 from workbench.runtime.skill import Event, EventKind
 from workbench.runtime.vision import VisionPreset
@@ -60,7 +60,7 @@ from workbench.ui.commands import (
 )
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
 from workbench.ui.scene import FieldScene
-from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
+from workbench.ui.timeline import TimelinePanel
 from workbench.ui.tune_panel import TunePanel
 from workbench.workspace import Workspace
 
@@ -79,9 +79,8 @@ _SCENE_PERIOD_S = 1 / 75  # under 1/60: a frame arriving a little early is still
 _PANEL_PERIOD_S = 1 / 10
 _MAX_LAG_S = 0.25  # behind real time by more than this: drop the backlog instead of racing
 _FAST_SLICE_S = 0.03  # "as fast as possible": step this long between draws
-_TABLE_PARTS = 3  # the skill state table is built in this many parts (slices of the robots)
 _LOOP_ERRORS_BEFORE_PAUSE = 50  # failed passes in a row (a second or more) before the run is paused
-_PANEL_PARTS = range(_TABLE_PARTS + 2)  # see Workbench._refresh_panels: 5 parts, in the 6 frames of a refresh
+_PANEL_PARTS = range(3)  # see Workbench._refresh_panels: 3 parts, in the 6 frames of a refresh
 
 
 @dataclass(slots=True)
@@ -158,6 +157,9 @@ class Workbench:
         self._recent_events: dict[str, float] = {}
         # Measured, shown in the status line.
         self.step_ms = 0.0
+        self._frame: FrameRecord | None = None  # the live frame, once built this pass (see _live)
+        self._frame_of: Session | None = None
+        self._scene_of: Session | Recording | None = None  # whose robots and validations the scene has
         self.draw_ms = 0.0
         self.shown_fps = 0.0
         self.frames_per_s = 0.0
@@ -180,7 +182,6 @@ class Workbench:
             self.plot = PlotPanel(self.server)
         with tabs.add_tab("Params", viser.Icon.ADJUSTMENTS):
             self.params = ParamsPanel(self.server, self, self.catalog, ws.params_dir,
-                                      on_param_change=self.plot.mark_param_change,
                                       on_edit=self.recorder.note_param_change)
         with tabs.add_tab("Tune", viser.Icon.ADJUSTMENTS_ALT):
             self.tune = TunePanel(self.server, ws, play=lambda: self.play_name, vision=lambda: self.vision,
@@ -324,12 +325,13 @@ class Workbench:
         self.session = session
         self.play_name = session.play.name
         self.seed = session.seed
-        self.scene.attach(session)
+        frame = self._live(session)
+        self._attach_scene(session, frame)
         self.params.attach(session)
-        self.plot.attach(session)
-        self.controls.show_outcome(session)
+        self.plot.attach(frame)
+        self.controls.show_outcome(frame)
         self.controls.show_tally(session.play.name)
-        self.controls.update_validations(session)
+        self.controls.update_validations(session.play.validations, frame)
         self._anchor()
         self._dirty = True
 
@@ -442,14 +444,17 @@ class Workbench:
                 s.apply_pending()
             if frames:
                 self.step_ms = 0.9 * self.step_ms + 0.1 * (time.perf_counter() - t0) * 1000 / frames
+            self._frame = None  # stepped, or changed between frames: the live frame is built anew
             if self.running and s.outcome is not None:
                 self._ended(s)
         now = time.perf_counter()
         if s is not None and (frames or self._dirty) and now >= st.next_scene:
             self._dirty = False
             t0 = time.perf_counter()
+            frame = self._live(s)
+            self._attach_scene(s, frame)
             with self.server.atomic():
-                self.scene.update(s)
+                self.scene.update(frame)
             self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
             st.next_scene = now + _SCENE_PERIOD_S
             st.shown += 1
@@ -486,14 +491,13 @@ class Workbench:
             return False
         h, i = self.timeline.cursor()
         if h is not None and i is not None:
-            self.plot.show_history(h, i)  # the recorded values before the frame under the cursor
+            self.plot.show(h, i)  # the recorded values before the frame under the cursor
         if changed:
             opened = self._opened
-            shown = opened is not None and h is opened and opened.meta is not None
-            view = FrameView(frame, s.system, opened.meta.validations if shown else s.play.validations)  # type: ignore[union-attr]
+            self._attach_scene(opened if opened is not None and h is opened and opened.meta is not None else s, frame)
             with self.server.atomic():
-                self.scene.update(view)  # type: ignore[arg-type]
-            self.state.show_text(frame_skill_markdown(frame))
+                self.scene.update(frame)
+            self.state.update(frame)
             self.controls.update_status(
                 f"**timeline** · recorded t = {frame.time_s:.2f} s · frame {frame.frame_number} · live run paused at "
                 f"t = {s.time_s:.2f} s (Start, Step or Reset goes back to it)")
@@ -507,7 +511,6 @@ class Workbench:
             n = 0
             while s.outcome is None and time.perf_counter() < end:
                 s.step()
-                self.plot.sample(s)
                 n += 1
             self._anchor()
             return n
@@ -519,7 +522,6 @@ class Workbench:
         n = 0
         while n < due and s.outcome is None:
             s.step()
-            self.plot.sample(s)
             n += 1
         return n
 
@@ -539,8 +541,9 @@ class Workbench:
     def _ended(self, s: Session) -> None:
         self.running = False
         self.controls.record(s)
-        self.controls.show_outcome(s)
-        self.controls.update_validations(s)
+        frame = self._live(s)
+        self.controls.show_outcome(frame)
+        self.controls.update_validations(s.play.validations, frame)
         assert s.outcome is not None
         kind = "ok" if s.outcome.value == "success" else "error" if s.outcome.value == "failure" else "info"
         self.notify(f"{s.play.name}: {s.outcome.value} at {s.time_s:.2f} s", s.reason, kind=kind)
@@ -575,7 +578,6 @@ class Workbench:
         s = self.session
         if s is not None and s.outcome is None:
             s.step()
-            self.plot.sample(s)
             self._dirty = True
             if s.outcome is not None:
                 self.running = True  # so the loop records the end like any other
@@ -635,18 +637,38 @@ class Workbench:
         self.notify("Run from here", f"a new run of {new.play.name} from the chosen frame: press Start")
 
     def _refresh_panels(self, s: Session | None, parts: range = _PANEL_PARTS) -> None:
-        """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 to 3 the skill
-        state table (a third of the robots each; shown after the last); 4 the plot. The running
-        loop does one part a frame, so no frame pays for all."""
+        """Refresh the panels' ``parts``: 0 the status, validations and timeline; 1 the skill
+        state; 2 the plot (from the live history). The running loop does one part a frame, so
+        no frame pays for all."""
         if s is None:
             return
         for part in parts:
             if part == 0:
                 self._refresh_status(s)
-            elif part <= _TABLE_PARTS:
-                self.state.update(s, part - 1, _TABLE_PARTS)
-            else:
-                self.plot.update()
+            elif part == 1:
+                self.state.update(self._live(s))
+            elif (rec := self.recorder).session is s and len(rec) and rec.frame_number(-1) == s.frame_number:
+                self.plot.show(rec, len(rec) - 1)
+
+    def _attach_scene(self, source: Session | Recording, frame: FrameRecord) -> None:
+        """Give the scene the robots and validations of what it draws (the live run, or an opened
+        file), when that changes."""
+        if self._scene_of is source:
+            return
+        self._scene_of = source
+        if isinstance(source, Session):
+            self.scene.attach(source.system, frame.robot_list, source.play.validations)
+        else:
+            assert source.meta is not None
+            self.scene.attach(self.scene.system, source.frame(0).robot_list, source.meta.validations)
+
+    def _live(self, s: Session) -> FrameRecord:
+        """The live frame: built once per frame (or per change between frames), for every part that draws it."""
+        frame = self._frame
+        if frame is None or self._frame_of is not s:
+            frame = self._frame = live_frame(s)
+            self._frame_of = s
+        return frame
 
     def _refresh_status(self, s: Session) -> None:
         state = "ended" if s.outcome is not None else "running" if self.running else "paused"
@@ -657,7 +679,7 @@ class Workbench:
             f"<small>step {self.step_ms:.2f} ms/frame · draw {self.draw_ms:.2f} ms · "
             f"{self.frames_per_s:.0f} frames/s · shown {self.shown_fps:.0f}/s</small>"
         )
-        self.controls.update_validations(s)
+        self.controls.update_validations(s.play.validations, self._live(s))
         if self.recorder.session is s:
             self.timeline.follow(len(self.recorder), s.time_s)
 
@@ -802,7 +824,7 @@ class ReplayServer:
                                           wake=self._wake.set, on_open=self._open)
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
             self.state = StatePanel(self.server)
-        self.scene.attach(self._view(recording.frame(0)))  # type: ignore[arg-type]
+        self._attached: Recording | None = None  # whose robots the scene has (see _loop)
         self.timeline.show(recording, 0)
         self._thread = threading.Thread(target=self._loop, name="workbench-replay-loop", daemon=True)
 
@@ -833,9 +855,6 @@ class ReplayServer:
         self._wake.set()
         self.notify("Recording opened", f"{meta.play} · {len(recording)} frames", client=client)
 
-    def _view(self, frame: Any) -> FrameView:
-        return FrameView(frame, self.system, self.validations)
-
     def notify(self, title: str, body: str, *, kind: str = "info", client: Any = None) -> None:
         clients = [client] if client is not None else list(self.server.get_clients().values())
         for c in clients:
@@ -858,9 +877,13 @@ class ReplayServer:
                 if frame is None:  # never leaves the timeline: back to the start
                     self.timeline.show(self.recording, 0)
                 elif changed:
+                    recording = self.recording
+                    if recording is not self._attached:  # a file opened: its robots, its validations
+                        self._attached = recording
+                        self.scene.attach(self.system, recording.frame(0).robot_list, self.validations)
                     with self.server.atomic():
-                        self.scene.update(self._view(frame))  # type: ignore[arg-type]
-                    self.state.show_text(frame_skill_markdown(frame))
+                        self.scene.update(frame)
+                    self.state.update(frame)
             except Exception:
                 traceback.print_exc()
             self._wake.wait(_SCENE_PERIOD_S if self.timeline.playing else _PANEL_PERIOD_S)

@@ -2,8 +2,8 @@
 
 The panel only keeps the history snapshot and the index under the cursor; whoever owns it (the
 live loop, or the replay server's loop) calls :meth:`TimelinePanel.tick` 10-75 times a second
-and draws the frame it returns (a :class:`FrameView`, which reads like the Session the scene
-and the skill panel draw). Widget writes happen at most at the panel period (~10 Hz).
+and draws the frame it returns (a :class:`~workbench.recording.FrameRecord`, drawn by the scene
+and the panels as they draw the live frame). Widget writes happen at most at the panel period (~10 Hz).
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable
-from types import SimpleNamespace
 from typing import Any
 
 import viser
@@ -22,7 +21,7 @@ import viser
 from workbench.recording import FrameRecord, History, MarkerKind, Recording, RecordingError, load_recording
 from workbench.ui.panels import _fmt
 
-__all__ = ["FrameView", "TimelinePanel", "frame_skill_markdown", "REPLAY_SPEEDS"]
+__all__ = ["TimelinePanel", "REPLAY_SPEEDS"]
 
 REPLAY_SPEEDS = ("0.1x", "0.25x", "0.5x", "1x", "2x", "3x")
 _WIDGET_PERIOD_S = 0.1
@@ -49,25 +48,6 @@ def marker_strip(h: History, marks: list[Any], width: int = _STRIP_WIDTH) -> str
     return f"`{''.join(cells)}`\n\n<small>{legend}</small>"
 
 
-class FrameView:
-    """A recorded frame dressed as the Session that :class:`FieldScene.update` reads."""
-
-    def __init__(self, frame: FrameRecord, system: Any, validations: Any) -> None:
-        self.frame = frame
-        self.system = system
-        self.ball = frame.ball
-        self.robot_list = frame.robot_list
-        self.robots = frame.robots
-        self.destinations = frame.destinations
-        self.validation_status = frame.validation_status
-        self.frame_number = frame.frame_number
-        self.time_s = frame.time_s
-        self.outcome = frame.outcome
-        self.reason = frame.reason
-        self.play = SimpleNamespace(validations=tuple(validations))
-        self.skill_sets = {rid: SimpleNamespace(debug=d) for rid, d in frame.debug.items()}
-
-
 def load_upload(name: str, content: bytes) -> Recording:
     """A recording from an uploaded file's bytes (through a temporary file); RecordingError if bad."""
     fd, tmp = tempfile.mkstemp(suffix=".mcap", prefix="workbench-upload-")
@@ -84,41 +64,6 @@ def load_upload(name: str, content: bytes) -> Recording:
     finally:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
-
-
-def frame_skill_markdown(frame: FrameRecord) -> str:
-    """The skill-state tables of a recorded frame (the live panel's layout)."""
-    parts: list[str] = []
-    for robot_id in sorted(frame.skills):
-        skills = frame.skills[robot_id]
-        if not skills:
-            continue
-        stopped = " · **stopped by an error**" if robot_id in frame.stopped else ""
-        parts.append(f"**Robot {robot_id}**{stopped}")
-        keys: list[str] = []
-        for s in skills:
-            if isinstance(s.exposed, dict):
-                keys += [k for k in s.exposed if k not in keys]
-        rows = ["| | " + " | ".join(s.name for s in skills) + " |", "|---|" + "---|" * len(skills)]
-
-        def row(label: str, values: list[Any], rows: list[str] = rows) -> None:
-            rows.append(f"| {label} | " + " | ".join(_fmt(v) for v in values) + " |")
-
-        row("initialized", [s.initialized for s in skills])
-        row("has_been_run", [s.has_been_run for s in skills])
-        row("timer s", [s.timer_s for s in skills])
-        row("is_valid", [s.is_valid for s in skills])
-        row("evaluate", [s.last_evaluation for s in skills])
-        row("frustrated for s", [s.frustrated_for_s for s in skills])
-        row("is_finished", [s.is_finished for s in skills])
-        row("state", [s.state for s in skills])
-        for k in keys:
-            row(k, [s.exposed.get(k) if isinstance(s.exposed, dict) else s.exposed for s in skills])
-        parts.append("\n".join(rows))
-        for s in skills:
-            if s.last_error:
-                parts.append(f"**{s.name} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
-    return "\n\n".join(parts) if parts else "_no robot runs a skill in this frame_"
 
 
 class TimelinePanel:
