@@ -159,7 +159,7 @@ void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls
  * not libm's hypot, which rounds differently in about 1 case in 7000: scaled by a power of
  * two, squared exactly (Veltkamp-Dekker split), summed with compensation, and the square root
  * corrected once. Skills measure distances with math.hypot: motion control rounds as they do
- * (tests/test_motion.py compares the two on 200,000 pairs). */
+ * (tests/runtime/test_motion.py compares the two on 200,000 pairs). */
 static inline void exact_square_part(double x, double y, double *hi, double *lo) {
     double t = x * 134217729.0; /* 2**27 + 1 */
     double xh = t - (t - x);

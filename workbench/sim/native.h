@@ -4,7 +4,7 @@
  * this file, without its preprocessor lines, to cffi's cdef), so the C code and Python see
  * the same layouts. Chipmunk is reached through function pointers taken from pymunk's own
  * library (workbench/sim/pymunk_edge.py); the mirrors of Chipmunk's structs below are checked
- * field by field against pymunk's declarations (tests/test_pymunk_edge.py and at import).
+ * field by field against pymunk's declarations (tests/sim/test_pymunk_edge.py and at import).
  *
  * Only declarations, no preprocessor logic beyond the include guard: cffi parses the rest.
  */

@@ -15,7 +15,7 @@ hands Chipmunk pointers to its C code (:mod:`workbench.sim.native`). That rests 
 - the layout of ``cpVect`` and ``cpContactPointSet``, mirrored by ``native.h`` (checked field
   by field at import, :func:`struct_fields`).
 
-pyproject.toml pins pymunk's range; ``tests/test_pymunk_edge.py`` fails if an upgrade breaks any
+pyproject.toml pins pymunk's range; ``tests/sim/test_pymunk_edge.py`` fails if an upgrade breaks any
 of this. Nothing else in the workbench touches pymunk's private names.
 """
 

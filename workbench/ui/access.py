@@ -21,7 +21,7 @@ viser has no hook for this: its websocket server is started inside a closure
 :func:`start_viser` makes the server with that ``serve`` swapped, for the length of the
 construction only, for a subclass that puts the check in front of viser's own
 ``process_request``; if viser ever starts its server another way, :func:`start_viser` raises
-rather than serve unchecked (and ``tests/test_access.py`` fails on the upgrade).
+rather than serve unchecked (and ``tests/ui/test_access.py`` fails on the upgrade).
 """
 
 from __future__ import annotations

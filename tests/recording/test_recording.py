@@ -781,7 +781,7 @@ def test_a_kick_is_marked(repo_workspace) -> None:
         assert kicks and kicks[-1].label.startswith(f"{team.value} {robot_id} ")
 
 
-_REPO_WS = Workspace(Path(__file__).resolve().parents[1])
+_REPO_WS = Workspace(Path(__file__).resolve().parents[2])
 _ROUND_TRIP_FRAMES = 150  # 2.5 s: past the kicks, passes and first contacts of every play
 
 

@@ -30,7 +30,7 @@ from workbench.trials.batch import (
 )
 from workbench.workspace import Workspace
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def workbench(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:

@@ -16,7 +16,7 @@ from workbench.model.world import RobotCommand, RobotKey, RobotState, Team
 from workbench.sim import native, native_build
 from workbench.sim.physics import Simulator, _robot_vertices
 
-SYSTEM = load_system(Path(__file__).parents[1] / "params" / "system.yaml")
+SYSTEM = load_system(Path(__file__).parents[2] / "params" / "system.yaml")
 RC = SYSTEM.robot
 BC = SYSTEM.ball
 FIELD = SYSTEM.field

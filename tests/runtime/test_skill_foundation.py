@@ -9,7 +9,7 @@ from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def play_session(workspace_factory, skill: str, text: str, **overrides: float) -> Session:

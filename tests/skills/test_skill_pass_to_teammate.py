@@ -14,7 +14,7 @@ from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Outcome, Session
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 SKILLS = ("pass_to_teammate", "receive_pass", "move_to_ball", "intercept_ball")
 
 PLAY = """

@@ -9,7 +9,7 @@ from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 LINE_X = -3.9  # the goalie's line: where it stands when the dive starts
 
 PLAY = """\

@@ -25,7 +25,7 @@ from workbench.api import (
 )
 from workbench.model.system import load_system
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.parametrize(

@@ -1,6 +1,6 @@
 """The browser workbench in a real headless Chromium, against a real ``workbench serve`` process.
 
-Run: ``pytest -m browser tests/test_browser.py`` (about half a minute). They need Debian's
+Run: ``pytest -m browser tests/ui/test_browser.py`` (about half a minute). They need Debian's
 Chromium at /usr/bin/chromium (installed here with apt-get when missing and we are root)
 and Python playwright; never ``playwright install`` (FACTS.md). Every wait is on page state,
 with a bound.
@@ -133,7 +133,7 @@ def wait_until(pred, bound_s: float, what: str):
 
 @pytest.fixture(scope="module")
 def workspace(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    repo = Path(__file__).resolve().parents[1]
+    repo = Path(__file__).resolve().parents[2]
     root = tmp_path_factory.mktemp("browser") / "workspace"
     for sub in ("skills", "params", "plays"):
         shutil.copytree(repo / sub, root / sub, ignore=shutil.ignore_patterns("__pycache__"))

@@ -17,7 +17,7 @@ from workbench.runtime.skill import EventKind
 from workbench.runtime.vision import VisionPreset
 from workbench.workspace import Workspace
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 WORKSPACE = Workspace(REPO)
 CATALOG = WORKSPACE.skills()
 SKILLS = sorted(CATALOG.classes)

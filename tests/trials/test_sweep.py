@@ -16,7 +16,7 @@ from workbench.trials.batch import TrialPool, check_batch
 from workbench.trials.sweep import SweepError, parse_param_range, rank_key, run_sweep, sweep_report_html
 from workbench.workspace import Workspace
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def workbench(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:

@@ -147,7 +147,7 @@ def test_an_alias_bomb_in_a_play_description_is_refused(tmp_path: Path) -> None:
 def test_check_and_run_report_a_hostile_params_file_in_one_line(copied_repo_workspace: Path) -> None:
     """The command line: exit status and one line naming the file, not a traceback."""
     (copied_repo_workspace / "params" / "move_to_ball.yaml").write_bytes(BOMB.encode())
-    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
     for args, code in ((["check"], 1), (["run", "move_to_ball"], 2)):
         done = subprocess.run(
             [sys.executable, "-m", "workbench.cli", *args, "--workspace", str(copied_repo_workspace)],

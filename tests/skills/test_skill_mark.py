@@ -8,7 +8,7 @@ from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 PLAY = """\
 skill: mark

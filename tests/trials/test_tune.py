@@ -19,7 +19,7 @@ from workbench.trials.batch import TrialPool, check_batch, run_batch, summarize
 from workbench.trials.tune import Candidate, Sampler, TuneError, Tuner, TuneResult, parse_tuned_params, score_of
 from workbench.workspace import Workspace
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 PARAMS = "move_to_ball.approach_speed_mps,move_to_ball.clearance_m"
 
 
