@@ -27,6 +27,7 @@ from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup, placement_problems
 from workbench.plays.validation import Mode
 from workbench.runtime.motion import MotionBatch
+from workbench.runtime.navigation import NavigationBatch, flags_of
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
@@ -237,6 +238,8 @@ class Session:
             dt=self._frame_dt_s,
             out=sim.drive_commands,
         )
+        # Navigation beneath every Destination: it rewrites the motion inputs' targets each frame.
+        self.navigation = NavigationBatch(self._robot_keys, system, motion_inputs=self.motion.inputs)
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
@@ -247,10 +250,11 @@ class Session:
         # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
         index, offsets = self.motion.index, self.motion.offsets
         ours = [(index[(Team.OURS, rid)], rid, dest) for rid, dest in self.destinations.items()]
-        self._our_inputs = [(offsets[i], i, rid, dest) for i, rid, dest in ours]
+        nav_offsets = self.navigation.offsets
+        self._our_inputs = [(offsets[i], nav_offsets[i], i, rid, dest) for i, rid, dest in ours]
         theirs = [(index[(Team.THEIRS, rid)], rid, opponent) for rid, opponent in self.opponents.items()]
         self._their_inputs = [
-            (offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
+            (offsets[i], nav_offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
             for i, rid, opponent in theirs
         ]
         # Every robot is one of ours or an opponent: each has a Destination to pack every frame.
@@ -328,33 +332,42 @@ class Session:
             listener(self)
 
     def _drive(self, frame: VisionFrame, time_s: float) -> None:
-        """Motion control and physics of the frame: every robot's seen pose and Destination
-        packed into one array, one call for all controllers (into the simulator's drive), the
-        dribblers and kicks handed to the simulator as its actions, one physics step."""
-        motion = self.motion
+        """Navigation, motion control and physics of the frame: every robot's seen pose and
+        Destination packed into one array (and its velocity and navigation flags beside it),
+        one call to plan every path (navigation.py), one for all controllers (into the
+        simulator's drive), the dribblers and kicks handed to the simulator as its actions, one
+        physics step. A Destination's kick and its navigation flags hold for one frame."""
+        motion, navigation = self.motion, self.navigation
         pack, inputs = motion.pack, motion.inputs
+        nav_pack, nav_inputs = navigation.pack, navigation.inputs
         actions: list[Action] = []
         seen = frame.ours
-        for offset, index, robot_id, dest in self._our_inputs:
+        for offset, nav_offset, index, robot_id, dest in self._our_inputs:
             o = seen[robot_id]
             pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+            nav_pack(nav_inputs, nav_offset, o.vx, o.vy, flags_of(dest))
+            dest.avoid_robots, dest.avoid_ball, dest.avoid_defense_areas = True, False, False
             if dest.dribble or dest.kick_speed_mps or dest.chip:  # the kick is a one-shot: consumed
                 actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
                 dest.kick_speed_mps = 0.0
                 dest.chip = False
         if self._their_inputs:
             sim, ball, robots, seen = self.sim, self.ball, self.robots, frame.theirs
-            for offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
+            for offset, nav_offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
                 holds_ball = needs_holds_ball and sim.ball_in_mouth(key)
                 dest = decide(robots[key], ball, holds_ball=holds_ball, time_s=time_s)
                 o = seen[robot_id]
                 pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+                nav_pack(nav_inputs, nav_offset, o.vx, o.vy, 0)
                 if dest.dribble or dest.kick_speed_mps or dest.chip:
                     actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
                     dest.kick_speed_mps = 0.0
                     dest.chip = False
             if len(actions) > 1:
                 actions.sort()
+        b = frame.ball
+        navigation.set_ball(b.x, b.y, b.vx, b.vy)
+        navigation.run()
         motion.run()
         self.sim.step(actions)
 

@@ -295,3 +295,225 @@ void motion_control(const MotionLimits *m, int count, const double *in, double *
         o[2] = w;
     }
 }
+
+/* ------------------------------------------------------------------------- navigation */
+
+/* Seconds to cover d metres from rest to rest under v_max and a_max (bang-bang). */
+static double rest_to_rest_s(double d, double v_max, double a_max) {
+    if (d * a_max > v_max * v_max) return d / v_max + v_max / a_max;
+    return 2.0 * sqrt(d / a_max);
+}
+
+static double clamp_to(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths. */
+static void keep_in_field(const NavLimits *n, double *x, double *y) {
+    *x = clamp_to(*x, -n->box_x, n->box_x);
+    *y = clamp_to(*y, -n->box_y, n->box_y);
+    if (fabs(*y) < n->goal_mouth_y) *x = clamp_to(*x, -n->goal_line_x, n->goal_line_x);
+}
+
+/* (x, y) moved out of the grown defense areas, to the nearest of their front and side edges
+ * (never towards the goal line). */
+static void keep_out_of_defense(const NavLimits *n, double *x, double *y) {
+    if (fabs(*x) <= n->defense_x || fabs(*y) >= n->defense_y) return;
+    double to_front = fabs(*x) - n->defense_x;
+    double to_side = n->defense_y - fabs(*y);
+    if (to_front <= to_side) {
+        *x = copysign(n->defense_x, *x);
+    } else {
+        *y = copysign(n->defense_y, *y);
+    }
+}
+
+/* Whether the segment a-b meets a grown defense area (Liang-Barsky on the two boxes
+ * defense_x <= |x| <= box_x + 1, |y| <= defense_y); a start inside one leaves it freely. */
+static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, double by) {
+    for (int side = -1; side <= 1; side += 2) {
+        double lo_x = side > 0 ? n->defense_x : -(n->box_x + 1.0);
+        double hi_x = side > 0 ? n->box_x + 1.0 : -n->defense_x;
+        if (ax >= lo_x && ax <= hi_x && fabs(ay) <= n->defense_y) continue; /* leaving it */
+        double dx = bx - ax, dy = by - ay, t0 = 0.0, t1 = 1.0;
+        double p[4] = {-dx, dx, -dy, dy};
+        double q[4] = {ax - lo_x, hi_x - ax, ay + n->defense_y, n->defense_y - ay};
+        int hit = 1;
+        for (int k = 0; k < 4 && hit; k++) {
+            if (p[k] == 0.0) {
+                if (q[k] < 0.0) hit = 0;
+            } else {
+                double r = q[k] / p[k];
+                if (p[k] < 0.0) {
+                    if (r > t1) hit = 0; else if (r > t0) t0 = r;
+                } else {
+                    if (r < t0) hit = 0; else if (r < t1) t1 = r;
+                }
+            }
+        }
+        if (hit) return side > 0 ? -2 : -3;
+    }
+    return -1;
+}
+
+/* The first obstacle robot i meets driving from a (at time t0) to b (at t1), or -1: every robot
+ * (NAV_ROBOTS) and the ball (NAV_BALL, index count) predicted along its velocity up to the
+ * horizon, tested in the obstacle's frame (the robot's motion relative to it is the segment
+ * between the two relative positions). *first_t is where along the segment it is met. An
+ * obstacle the robot starts inside of and moves away from is no obstacle; on the last leg
+ * (last = 1) neither is one the destination is inside of (the skill wants to be there). */
+static int first_obstacle(const NavLimits *n, int i, int count, const double *motion, const double *nav,
+                          const double *ball, int flags, double ax, double ay, double bx, double by, double t0,
+                          double t1, int last, double *first_t) {
+    double h0 = t0 < n->horizon ? t0 : n->horizon;
+    double h1 = t1 < n->horizon ? t1 : n->horizon;
+    int found = -1;
+    double best = 2.0;
+    for (int j = 0; j <= count; j++) {
+        double px, py, vx, vy, reach;
+        if (j == count) {
+            if (!(flags & NAV_BALL)) break;
+            px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
+        } else {
+            if (j == i || !(flags & NAV_ROBOTS)) continue;
+            px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
+            reach = n->robot_reach;
+        }
+        double sx = ax - (px + vx * h0), sy = ay - (py + vy * h0);
+        double ex = bx - (px + vx * h1), ey = by - (py + vy * h1);
+        double dx = ex - sx, dy = ey - sy;
+        double r2 = reach * reach;
+        if (sx * sx + sy * sy < r2 && sx * dx + sy * dy >= 0.0) continue; /* inside, moving away */
+        if (last && ex * ex + ey * ey < r2) continue;                      /* the skill goes there */
+        double len2 = dx * dx + dy * dy;
+        double t = len2 > 0.0 ? -(sx * dx + sy * dy) / len2 : 0.0;
+        t = clamp_to(t, 0.0, 1.0);
+        double cx = sx + t * dx, cy = sy + t * dy;
+        if (cx * cx + cy * cy < r2 && t < best) {
+            best = t;
+            found = j;
+        }
+    }
+    if (found < 0 && (flags & NAV_DEFENSE_AREAS)) {
+        found = crosses_defense(n, ax, ay, bx, by);
+        best = 0.5;
+    }
+    *first_t = best;
+    return found;
+}
+
+/* Candidate intermediate points a blocked robot tries, around what blocks it. */
+#define NAV_CANDIDATES 20
+
+void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
+    static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
+                                     -0.9599310885968813, 2.181661564992912, -2.181661564992912};
+    for (int i = 0; i < count; i++) {
+        int flags = (int)nav[3 * i + 2];
+        double *r = motion + 7 * i;
+        double *v = via + 5 * i;
+        if (!(flags & NAV_PLAN)) continue;
+        double gx = r[3], gy = r[4];
+        if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
+        keep_in_field(n, &gx, &gy);
+        r[3] = v[3] = gx;
+        r[4] = v[4] = gy;
+        int had_via = v[2] != 0.0;
+        v[2] = 0.0;
+        if (!(flags & (NAV_ROBOTS | NAV_BALL | NAV_DEFENSE_AREAS))) continue;
+        double v_max = r[6] > 0.0 && r[6] < n->v_max ? r[6] : n->v_max;
+        double sx = r[0], sy = r[1];
+        double dx = gx - sx, dy = gy - sy;
+        double d = sqrt(dx * dx + dy * dy);
+        if (d < 1e-6) continue;
+        double t_all = rest_to_rest_s(d, v_max, n->a_max);
+        double hit_t;
+        int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
+        if (blocker == -1) continue; /* the straight way is free */
+        /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
+         * be when the robot gets there) at six angles from the way, two distances out; beside
+         * the way, half and one metre off; a defense area's four grown corners. */
+        double ux = dx / d, uy = dy / d;
+        double cand[NAV_CANDIDATES][2];
+        int k = 0;
+        if (had_via) {
+            cand[k][0] = v[0];
+            cand[k][1] = v[1];
+            k++;
+        }
+        if (blocker >= 0) {
+            double px, py, vx, vy, reach;
+            if (blocker == count) {
+                px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
+            } else {
+                px = motion[7 * blocker], py = motion[7 * blocker + 1];
+                vx = nav[3 * blocker], vy = nav[3 * blocker + 1], reach = n->robot_reach;
+            }
+            double when = hit_t * t_all < n->horizon ? hit_t * t_all : n->horizon;
+            px += vx * when;
+            py += vy * when;
+            for (int a = 0; a < 6; a++) {
+                double c = cos(angles[a]), s = sin(angles[a]);
+                double wx = ux * c - uy * s, wy = ux * s + uy * c;
+                for (int m = 0; m < 2; m++) {
+                    double out = m == 0 ? reach * 1.3 + 0.03 : reach * 2.0 + 0.15;
+                    cand[k][0] = px + wx * out;
+                    cand[k][1] = py + wy * out;
+                    k++;
+                }
+            }
+        } else {
+            double fx = copysign(n->defense_x + 0.05, blocker == -2 ? 1.0 : -1.0);
+            double bxx = copysign(n->box_x, fx);
+            for (int m = 0; m < 2; m++) {
+                double cx = m == 0 ? fx : bxx;
+                cand[k][0] = cx, cand[k][1] = n->defense_y + 0.05, k++;
+                cand[k][0] = cx, cand[k][1] = -n->defense_y - 0.05, k++;
+            }
+        }
+        double along = hit_t * d;
+        for (int m = 0; m < 4; m++) {
+            double off = m < 2 ? 0.5 : 1.0;
+            double side = m % 2 ? -1.0 : 1.0;
+            cand[k][0] = sx + ux * along - uy * off * side;
+            cand[k][1] = sy + uy * along + ux * off * side;
+            k++;
+        }
+        double best_cost = INFINITY, best_x = gx, best_y = gy;
+        int best_first_free = 0;
+        for (int c = 0; c < k; c++) {
+            double cx = cand[c][0], cy = cand[c][1];
+            keep_in_field(n, &cx, &cy);
+            if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            if (l1 < 0.02) continue; /* no way through a point the robot is on */
+            double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
+            double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
+            double ignored;
+            double cost = l1 + l2;
+            if (had_via && c == 0) cost -= n->via_bonus;
+            if (cost >= best_cost) continue;
+            int first_free =
+                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &ignored) == -1;
+            if (!first_free) continue;
+            if (first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &ignored) != -1) {
+                cost += 5.0; /* a first leg that is free makes progress; a free second one is better */
+                if (cost >= best_cost) continue;
+            }
+            best_cost = cost;
+            best_x = cx;
+            best_y = cy;
+            best_first_free = 1;
+        }
+        if (!best_first_free) continue; /* nothing better than straight on: contact decides */
+        v[0] = best_x;
+        v[1] = best_y;
+        v[2] = 1.0;
+        /* Drive at the intermediate point without braking for it: the point to drive at lies
+         * along the first leg, as far as the whole path is long. */
+        double lx = best_x - sx, ly = best_y - sy;
+        double l1 = sqrt(lx * lx + ly * ly);
+        double total = l1 + sqrt((gx - best_x) * (gx - best_x) + (gy - best_y) * (gy - best_y));
+        r[3] = sx + lx / l1 * total;
+        r[4] = sy + ly / l1 * total;
+    }
+}

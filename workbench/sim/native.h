@@ -67,4 +67,25 @@ double python_hypot(double x, double y);
 void motion_control(const MotionLimits *m, int count, const double *in, double *velocity, double *sent,
                     int *sent_count, double *out);
 
+/* Navigation's constants, the same for every robot of a session (workbench/runtime/navigation.py). */
+typedef struct {
+    double robot_reach;  /* centre to centre a robot keeps from another: two radii and a clearance */
+    double ball_reach;   /* centre to ball centre a robot keeps from the ball when it avoids it */
+    double v_max, a_max; /* the robot's limits, for the time along a path */
+    double horizon;      /* seconds a moving obstacle is predicted ahead, at most */
+    double box_x, box_y; /* a robot's centre keeps within |x| <= box_x, |y| <= box_y */
+    double goal_line_x, goal_mouth_y; /* within |y| < goal_mouth_y, within |x| <= goal_line_x */
+    double defense_x, defense_y; /* defense areas grown by a robot's reach: |x| >= defense_x, |y| <= defense_y */
+    double via_bonus;    /* metres of path the last frame's intermediate point is preferred by */
+} NavLimits;
+
+/* The bits of a robot's navigation flags: planned (one of ours), and what its path avoids. */
+enum { NAV_PLAN = 1, NAV_ROBOTS = 2, NAV_BALL = 4, NAV_DEFENSE_AREAS = 8 };
+
+/* Every robot's path, one call a frame, before motion_control: motion[7 i ...] as motion_control
+ * reads it (its destination x, y rewritten to the point to drive at), nav[3 i ...] = vx, vy,
+ * flags (NAV_* bits), ball[4] = x, y, vx, vy; via[5 i ...] = the intermediate point, 1 when
+ * the path goes through it (read as last frame's, written), and the target kept in the field. */
+void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via);
+
 #endif

@@ -1,0 +1,139 @@
+"""Navigation: the path beneath every Destination, planned each frame for each of our robots.
+
+A skill says *where* (its :class:`~workbench.model.destination.Destination`'s pose) and *what
+to keep clear of* (``avoid_robots``, ``avoid_ball``, ``avoid_defense_areas``); this module, run
+by the Session between the skills and motion control, decides *how*: it keeps the target inside
+the field and its run-off (and out of the defense areas when asked), checks the straight way
+against every robot, ours and theirs, and the ball, and when something is in the way picks an
+intermediate point to go through. Motion control (:mod:`workbench.runtime.motion`) then drives
+at that point within the robot's speed and acceleration limits. Opponents are not planned:
+they keep their play's simple behaviour, and are obstacles for ours.
+
+The planner is the one most SSL teams run, after TIGERs Mannheim's and ER-Force's trajectory
+planners: bang-bang (time-optimal, acceleration-limited) motion to the target, checked against
+the obstacles *moving on their velocities*, and, only when that straight trajectory is blocked,
+a handful of sampled intermediate points, each tried as a two-leg path (to the point, then on
+to the target), the shortest free one kept; last frame's point is tried first and preferred by
+a few centimetres, so the choice holds from frame to frame instead of flickering. It was chosen
+over ERRT/RRT (CMDragons' and the 2002 system's family) and over potential fields because it
+costs one straight-line test per obstacle in the common case, samples only when blocked, needs
+no tree or grid, and yields paths that are already dynamically feasible; an RRT replanned
+every frame wanders, and fields have local minima between two robots.
+
+How a moving obstacle is tested: the robot's leg, at its bang-bang time, is a straight segment
+in the obstacle's own frame (from where the robot starts relative to the obstacle to where it
+ends relative to where the obstacle will then be, predicted at most ``HORIZON_S`` ahead); the
+leg is blocked if that segment passes closer than the two bodies' reach. A robot that starts
+inside an obstacle's reach and moves away from it is free to (it was pushed there); on the last
+leg an obstacle that covers the target is ignored (the skill asked to be there: a tackle, a
+screen, a ball by a robot), so contact is decided by physics.
+
+The field boundary is said here, once: every one of our robots' targets and intermediate points
+are kept within the field lines plus ``run_off_m`` (what a robot needs of the run-off to reach a
+ball lying at the wall), and out of the goals. Skills do not each clamp their own targets.
+
+The work is ``navigate`` in ``native.c`` (one call a frame for every robot, before
+``motion_control``): the Session packs each robot's velocity and flags beside the motion
+inputs, and navigation rewrites the motion inputs' destination to the point to drive at.
+"""
+
+from __future__ import annotations
+
+import struct
+from typing import Any
+
+from workbench.model.destination import Destination
+from workbench.model.system import SystemParams
+from workbench.sim.native import ffi, lib
+
+__all__ = ["HORIZON_S", "NavigationBatch", "flags_of", "run_off_m"]
+
+ROBOT_CLEARANCE_M = 0.03  # between two robots' surfaces on a planned path
+BALL_CLEARANCE_M = 0.05  # between a robot's surface and the ball's, when a skill avoids it
+DEFENSE_CLEARANCE_M = 0.03  # between a robot's surface and a defense area's edge
+HORIZON_S = 1.0  # moving obstacles are predicted at most this far ahead
+VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless this much shorter
+WALL_GAP_M = 0.01  # a robot's surface keeps this far from the wall
+
+PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
+
+
+def run_off_m(system: SystemParams) -> float:
+    """How far beyond the field lines a robot's centre may go: to a robot radius (and a
+    centimetre) short of the nearer wall, which lets it reach a ball lying against the wall."""
+    f, r = system.field, system.robot.radius_m
+    return min(f.boundary_width_m, f.goal_boundary_width_m) - r - WALL_GAP_M
+
+
+def flags_of(dest: Destination) -> int:
+    """The navigation flags of one of our robots' Destination (always planned)."""
+    return PLAN | (ROBOTS if dest.avoid_robots else 0) | (BALL if dest.avoid_ball else 0) | (
+        DEFENSE_AREAS if dest.avoid_defense_areas else 0
+    )
+
+
+class NavigationBatch:
+    """Navigation of every robot of a session, once a frame, in one call (``navigate`` in C).
+
+    Each frame, for robot ``i`` (in the motion batch's ``keys`` order), :meth:`pack` its
+    velocity and flags (:func:`flags_of`; 0 for an opponent: not planned, an obstacle only) into
+    ``inputs`` at ``offsets[i]`` and set the ball with :meth:`set_ball`; :meth:`run` then
+    rewrites each planned robot's destination in ``motion_inputs`` (the packed inputs of
+    :class:`~workbench.runtime.motion.MotionBatch`, already holding its pose and Destination)
+    to the point motion control should drive at. :meth:`path` is the planned path of a robot.
+    """
+
+    _INPUT = struct.Struct("3d")
+
+    def __init__(self, keys: list[Any], system: SystemParams, *, motion_inputs: Any) -> None:
+        self.keys = list(keys)
+        self.index = {key: i for i, key in enumerate(self.keys)}
+        n = len(self.keys)
+        f, rc = system.field, system.robot
+        reach = 2 * rc.radius_m
+        grown = rc.radius_m + DEFENSE_CLEARANCE_M
+        run_off = run_off_m(system)
+        self._limits = ffi.new(
+            "NavLimits *",
+            {
+                "robot_reach": reach + ROBOT_CLEARANCE_M,
+                "ball_reach": rc.radius_m + system.ball.radius_m + BALL_CLEARANCE_M,
+                "v_max": rc.max_speed_mps,
+                "a_max": rc.max_acceleration_mps2,
+                "horizon": HORIZON_S,
+                "box_x": f.half_length_m + run_off,
+                "box_y": f.half_width_m + run_off,
+                "goal_line_x": f.half_length_m,
+                "goal_mouth_y": f.goal_width_m / 2 + rc.radius_m,
+                "defense_x": f.half_length_m - f.defense_area_depth_m - grown,
+                "defense_y": f.defense_area_width_m / 2 + grown,
+                "via_bonus": VIA_BONUS_M,
+            },
+        )
+        self._inputs = ffi.new("double[]", 3 * n)
+        self.inputs = ffi.buffer(self._inputs)
+        self.offsets = [self._INPUT.size * i for i in range(n)]
+        self.pack = self._INPUT.pack_into  # pack(inputs, offsets[i], vx, vy, flags)
+        self._ball = ffi.new("double[4]")
+        self._via = ffi.new("double[]", 5 * n)
+        self._motion = ffi.cast("double *", ffi.from_buffer(motion_inputs))
+        self._motion_keep = motion_inputs
+        self._args = (self._limits, n, self._motion, self._inputs, self._ball, self._via)
+
+    def set_ball(self, x: float, y: float, vx: float, vy: float) -> None:
+        b = self._ball
+        b[0], b[1], b[2], b[3] = x, y, vx, vy
+
+    def run(self) -> None:
+        """Plan every robot from the packed inputs: rewrite the motion inputs' destinations."""
+        lib.navigate(*self._args)
+
+    def path(self, key: object) -> list[tuple[float, float]]:
+        """The robot's planned path as last run: from where it was seen, through the
+        intermediate point if the straight way was blocked, to its (kept-in-field) target."""
+        i = self.index[key]
+        m, v = self._motion, self._via[5 * i : 5 * i + 5]
+        start = (m[7 * i], m[7 * i + 1])
+        if v[2] != 0.0:
+            return [start, (v[0], v[1]), (v[3], v[4])]
+        return [start, (v[3], v[4])]
