@@ -113,13 +113,23 @@ class MotionBatch:
         return v[3 * i], v[3 * i + 1], v[3 * i + 2]
 
 
-def time_to_distance(distance_m: float, speed_mps: float, max_speed_mps: float, max_accel_mps2: float) -> float:
+def time_to_distance(
+    distance_m: float,
+    speed_mps: float,
+    max_speed_mps: float,
+    max_accel_mps2: float,
+    *,
+    final_speed_mps: float | None = None,
+) -> float:
     """Least time to cover ``distance_m`` (>= 0) along a line, starting at ``speed_mps``.
 
     ``speed_mps`` is the starting speed along the line (negative: moving away). Bang-bang with
-    a speed cap, arriving at any speed (as an intercept wants).
+    a speed cap. ``final_speed_mps`` None: arriving at any speed (flying through); a number:
+    arriving no faster than that (0: at rest), braking included (see :func:`_time_to_arrive`).
     """
     a, v_max = max_accel_mps2, max_speed_mps
+    if final_speed_mps is not None:
+        return _time_to_arrive(distance_m, speed_mps, final_speed_mps, v_max, a)
     t = 0.0
     d = distance_m
     v = speed_mps
@@ -138,11 +148,49 @@ def time_to_distance(distance_m: float, speed_mps: float, max_speed_mps: float, 
     return t + t_acc + (d - d_acc) / v_max
 
 
-def time_to_reach(robot: RobotObservation, x: float, y: float, limits: RobotConstants) -> float:
+def _time_to_arrive(d: float, v: float, v_final: float, v_max: float, a: float) -> float:
+    """Least time to cover ``d`` >= 0 from speed ``v`` (negative: moving away), arriving at
+    ``v_final`` or slower: accelerate, cruise at ``v_max`` if there is room, brake.
+
+    Too fast to brake in time, the robot overshoots and comes back: stopping, then the way
+    back from rest. Too short to reach ``v_final``, it accelerates all the way.
+    """
+    t = 0.0
+    if v < 0:  # brake to zero first, which carries the robot further away
+        t += -v / a
+        d += v * v / (2 * a)
+        v = 0.0
+    if v_max < v:
+        v = v_max
+    vf = v_final if v_final < v_max else v_max
+    if v > vf and (v * v - vf * vf) / (2 * a) > d:  # cannot brake in time: overshoot, come back
+        over = v * v / (2 * a) - d
+        return t + v / a + _time_to_arrive(over, 0.0, vf, v_max, a)
+    if v * v + 2 * a * d <= vf * vf:  # accelerating all the way stays at or under v_final
+        return t + (-v + _sqrt(v * v + 2 * a * d)) / a
+    peak2 = a * d + (v * v + vf * vf) / 2  # accelerate to the peak, brake to v_final: d in all
+    if peak2 <= v_max * v_max:
+        peak = _sqrt(peak2)
+        return t + (peak - v) / a + (peak - vf) / a
+    d_acc = (v_max * v_max - v * v) / (2 * a)
+    d_dec = (v_max * v_max - vf * vf) / (2 * a)
+    return t + (v_max - v) / a + (v_max - vf) / a + (d - d_acc - d_dec) / v_max
+
+
+def time_to_reach(
+    robot: RobotObservation,
+    x: float,
+    y: float,
+    limits: RobotConstants,
+    *,
+    final_speed_mps: float | None = None,
+) -> float:
     """Estimated time for ``robot`` to reach (x, y) under its limits, from its current velocity.
 
     The velocity along the line to the target helps or hurts; the part across it must be
-    braked away, which is taken as happening at the same time.
+    braked away, which is taken as happening at the same time. ``final_speed_mps`` None: the
+    robot may fly through (x, y) at any speed; a number: it arrives no faster (0: at rest, as
+    a robot that must stand there and receive), braking included.
     """
     dx, dy = x - robot.x, y - robot.y
     d = _hypot(dx, dy)
@@ -153,6 +201,10 @@ def time_to_reach(robot: RobotObservation, x: float, y: float, limits: RobotCons
     v = vx * ux + vy * uy  # along the line
     across = abs(-vx * uy + vy * ux)
     a, v_max = limits.max_acceleration_mps2, limits.max_speed_mps
+    if final_speed_mps is not None:
+        t = _time_to_arrive(d, v, final_speed_mps, v_max, a)
+        braking = across / a
+        return braking if braking > t else t
     # time_to_distance(d, v, v_max, a) written out (skills call this in searches, many times
     # a frame): the same operations in the same order.
     t = 0.0

@@ -67,6 +67,17 @@ class SkillError:
         return {"skill": self.skill, "robot_id": self.robot_id, "hook": self.hook, "frame": self.frame,
                 "time_s": self.time_s, "exception": self.exception, "traceback": self.traceback}
 
+    @property
+    def where(self) -> str:
+        """The traceback's innermost ``File "...", line N, in f`` line: where it raised."""
+        places = [line.strip() for line in self.traceback.splitlines() if line.lstrip().startswith('File "')]
+        return places[-1] if places else "?"
+
+    def brief_json(self) -> dict[str, Any]:
+        """One entry of a trial's ``errors`` list: robot, skill, hook, exception, where, frame."""
+        return {"robot_id": self.robot_id, "skill": self.skill, "hook": self.hook, "exception": self.exception,
+                "where": self.where, "frame": self.frame, "time_s": self.time_s}
+
 
 @dataclass(frozen=True, slots=True)
 class TrialResult:
@@ -76,11 +87,13 @@ class TrialResult:
     frames: int
     reason: str
     error: SkillError | None = None  # the first skill error of the run, if any
+    errors: tuple[SkillError, ...] = ()  # every skill error of the run, in order
 
     def to_json(self) -> dict[str, Any]:
         """The trial as ``run --json`` prints it."""
         return {"seed": self.seed, "outcome": self.outcome.value, "time_s": self.time_s, "frames": self.frames,
-                "reason": self.reason, "error": None if self.error is None else self.error.to_json()}
+                "reason": self.reason, "error": None if self.error is None else self.error.to_json(),
+                "errors": [e.brief_json() for e in self.errors]}
 
 
 @dataclass(slots=True)
@@ -156,6 +169,7 @@ class Session:
         self.params = ParamSource(workspace.params_dir, merged)
         self.events: deque[Event] = deque(maxlen=500)
         self.first_error: SkillError | None = None  # the first skill that raised in this run
+        self.errors: list[SkillError] = []  # every skill that raised in this run
         # Wall-clock seconds a frame's skills may take before the one running is stopped (a
         # frame takes well under a millisecond; a skill past this never returns).
         self.skill_budget = Budget(SKILL_BUDGET_S)
@@ -174,6 +188,7 @@ class Session:
         if seed is not None:
             self.seed = seed
         self.first_error = None
+        self.errors = []
         system = self.system
         setup = draw_setup(self.play, np.random.default_rng(self.seed))
         self.sim = Simulator(system)
@@ -379,7 +394,7 @@ class Session:
         if self.outcome is None:
             self.outcome, self.reason = Outcome.TIMEOUT, "stopped before the play ended"
         return TrialResult(self.seed, self.outcome, round(self.time_s, 6), self.frame_number, self.reason,
-                           self.first_error)
+                           self.first_error, tuple(self.errors))
 
     # ----- changes between frames ----------------------------------------------------------
 
@@ -489,11 +504,14 @@ class Session:
         return robot_list
 
     def _report(self, event: Event) -> None:
-        if event.kind is EventKind.SKILL_ERROR and self.first_error is None and event.robot_id is not None:
+        if event.kind is EventKind.SKILL_ERROR and event.robot_id is not None:
             trace = event.traceback or ""
             lines = [line for line in trace.strip().splitlines() if line.strip()]
-            self.first_error = SkillError(event.skill or "?", event.robot_id, event.hook or "?", self.frame_number,
-                                          round(event.time_s, 6), lines[-1] if lines else "?", trace)
+            error = SkillError(event.skill or "?", event.robot_id, event.hook or "?", self.frame_number,
+                               round(event.time_s, 6), lines[-1] if lines else "?", trace)
+            self.errors.append(error)
+            if self.first_error is None:
+                self.first_error = error
         self.events.append(event)
         for listener in self._listeners:
             listener(event)

@@ -713,6 +713,8 @@ def summarize(records: Sequence[TrialRecord]) -> dict[str, Any]:
         "median_time_s": round(statistics.median(times), 4) if times else None,
         "median_time_ci": None if mci is None else [round(mci[0], 4), round(mci[1], 4)],
         "outcomes": {o.value: sum(rec.result.outcome is o for rec in records) for o in Outcome},
+        "errors": sum(len(rec.result.errors) for rec in records),  # skill errors over all trials
+        "trials_with_errors": sum(bool(rec.result.errors) for rec in records),
     }
 
 
