@@ -405,7 +405,8 @@ def format_summary(s: BatchSummary) -> str:
         f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%){ci}, "
         f"median time {median}, {s.vision} vision, seed {s.seed} ({outcomes})"
     ]
-    lines[0] += f", skill errors in {d['trials_with_errors']} trials" + (f" ({d['errors']} in all)" if d["errors"] else "")
+    in_all = f" ({d['errors']} in all)" if d["errors"] else ""
+    lines[0] += f", skill errors in {d['trials_with_errors']} trials{in_all}"
     for r in s.results:
         if r.outcome.value != "success" and len(s.results) <= 10:
             lines.append(f"  seed {r.seed}: {r.outcome.value} at {r.time_s:.2f} s: {r.reason}")
