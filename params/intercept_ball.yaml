@@ -8,7 +8,12 @@ lead_time_s: 0.2            # arrive this long before the ball; raise it if the 
 lead_time_step_s: 0.1       # added to the lead time after each miss; 0 turns adaptation off
 max_lead_time_s: 0.8        # the adapted lead time stays below this
 search_steps_count: 5       # bisection steps along the ball's path; more is more precise, slower
+path_samples_count: 16      # points tried along the ball's path (the first one in time is then bisected)
+arrive_speed_mps: 0.0       # arrive at the meeting point standing; raise it to meet the ball on the run
+keep_slack_s: 0.1           # keep last frame's meeting point while at most this late for it (no jumping)
 receive_radius_frac: 0.7    # on the ball's line within this many robot radii: receive
+receive_exit_frac: 2.0      # and keep receiving until this many radii off it (drift while braking)
+field_margin_m: 0.05        # meeting and chase points stay this far inside the field lines
 cushion_m: 0.05             # gives back this far as the ball arrives; raise it if the ball bounces off
 chase_lookahead_s: 0.3      # chases where a fleeing ball will be; raise it for fast balls
 miss_distance_m: 0.15       # the ball this far past the robot counts as a miss

@@ -1,9 +1,16 @@
 """Intercept ball: meet a moving ball on its path and take it into the mouth.
 
 After the 2002 system's InterceptBall: below a ball speed threshold it runs move_to_ball; if
-the ball flees it chases; otherwise it bisects the ball's path for the nearest point the robot
-reaches ``lead_time_s`` before the ball (using the trajectory time estimate), and once it is
-on the ball's line it receives: faces the ball with the dribbler on and gives with it.
+the ball flees it chases; otherwise it looks along the ball's path for the nearest point the
+robot reaches, at rest, ``lead_time_s`` before the ball (the trajectory estimate with braking,
+``time_to_reach(..., final_speed_mps=...)``), and once it is on the ball's line it receives:
+faces the ball with the dribbler on and gives with it.
+
+The meeting point holds from frame to frame: last frame's point is kept while the robot can
+still make it (``keep_slack_s``), so it does not jump between a near point and the far end of
+the path; the robot arrives standing, not sliding across the line; and it stays receiving
+until it is ``receive_exit_frac`` robot radii off the line, not at the first centimetre of
+drift. Every point it aims at is inside the field lines: a ball that leaves is not followed.
 """
 
 from __future__ import annotations
@@ -12,7 +19,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_diff, angle_to, in_frame, param, time_to_reach
+from workbench.api import Skill, angle_diff, angle_to, clamp_point, in_frame, param, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -26,8 +33,21 @@ class InterceptBallParams:
     lead_time_step_s: float = param(doc="lead time added after each missed intercept", min=0.0, max=0.5, step=0.01)
     max_lead_time_s: float = param(doc="lead time never grows past this", min=0.0, max=2.0, step=0.05)
     search_steps_count: int = param(doc="bisection steps along the ball's path", min=1, max=20, step=1)
+    path_samples_count: int = param(
+        doc="points tried along the ball's path before the bisection", min=2, max=60, step=1
+    )
+    arrive_speed_mps: float = param(doc="reach the meeting point no faster than this", min=0.0, max=3.0, step=0.05)
+    keep_slack_s: float = param(
+        doc="keep last frame's meeting point while the robot is at most this late for it", min=0.0, max=1.0, step=0.01
+    )
     receive_radius_frac: float = param(
         doc="receive once this many robot radii off the ball's line", min=0.1, max=3.0, step=0.05
+    )
+    receive_exit_frac: float = param(
+        doc="stop receiving only beyond this many robot radii off the ball's line", min=0.1, max=6.0, step=0.05
+    )
+    field_margin_m: float = param(
+        doc="meeting and chase points stay this far inside the field lines", min=-0.2, max=1.0, step=0.01
     )
     cushion_m: float = param(doc="gives back this far along the ball's path as it arrives", min=0.0, max=0.3, step=0.01)
     chase_lookahead_s: float = param(
@@ -57,6 +77,9 @@ class InterceptBall(Skill):
         self.meet_x = self.meet_y = 0.0
         self.off_line_m = 0.0
         self.missed = False
+        self.meeting: tuple[float, float] | None = None  # last frame's meeting point on the path
+        self.receive_along_m = 0.0
+        self.receive_s = (0.0, 0.0)  # where on the ball's line the robot's centre stands to receive
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
         """``target``: the point to face once the ball is still (default: their goal)."""
@@ -69,6 +92,7 @@ class InterceptBall(Skill):
         self.state = State.INTERCEPT
         self.missed = False
         self.approached = False
+        self.meeting = None
 
     def current_lead_time_s(self) -> float:
         return self.params.lead_time_s if self.lead_time_s is None else self.lead_time_s
@@ -81,6 +105,7 @@ class InterceptBall(Skill):
         if speed < slow:
             self.state = State.GET_SLOW_BALL
             self.missed = False
+            self.meeting = None
             move_to_ball.configure(target=self.target)
             move_to_ball.run()
             return
@@ -101,20 +126,33 @@ class InterceptBall(Skill):
         cmd.max_speed_mps = 0.0
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         facing_ball = heading + math.pi
+        f = self.system.field
         if fleeing and along <= 0:
             self.state = State.CHASE
+            self.meeting = None
             cmd.dribble = False
             ahead = p.chase_lookahead_s
             tx, ty = ball.x + ball.vx * ahead, ball.y + ball.vy * ahead
+            tx, ty = clamp_point(tx, ty, f.half_length_m - p.field_margin_m, f.half_width_m - p.field_margin_m)
             cmd.set_pose(tx - ux * contact, ty - uy * contact, heading)
             self.meet_x, self.meet_y = tx, ty
             return
-        if along > 0 and off_line < p.receive_radius_frac * self.system.robot.radius_m:
+        band = p.receive_exit_frac if self.state is State.RECEIVE else p.receive_radius_frac
+        if along > 0 and off_line < band * self.system.robot.radius_m:
+            if self.state is not State.RECEIVE:
+                # Where on the line to stand: the meeting point (if any) or here, fixed, so the
+                # robot brakes to it instead of sliding along the path with its own projection.
+                self.receive_along_m = along if self.meeting is None else max(
+                    in_frame(self.meeting[0], self.meeting[1], ball.x, ball.y, ux, uy)[0] + contact, contact
+                )
+                self.receive_s = (ball.x + ux * self.receive_along_m, ball.y + uy * self.receive_along_m)
             self.state = State.RECEIVE
+            self.meeting = None
+            stand = max(in_frame(self.receive_s[0], self.receive_s[1], ball.x, ball.y, ux, uy)[0], contact)
             # On the line: stand with the mouth on it, facing the ball, and give as it arrives.
-            gap = along - contact
+            gap = stand - contact
             give = p.cushion_m if gap < 0.3 else 0.0
-            px, py = ball.x + ux * (along + give), ball.y + uy * (along + give)
+            px, py = ball.x + ux * (stand + give), ball.y + uy * (stand + give)
             cmd.set_pose(px, py, facing_ball)
             cmd.dribble = True
             self.meet_x, self.meet_y = px, py
@@ -123,42 +161,68 @@ class InterceptBall(Skill):
         s = self._meeting_distance(ball.x, ball.y, ux, uy, speed)
         mx, my = ball.x + ux * s, ball.y + uy * s
         self.meet_x, self.meet_y = mx, my
+        self.meeting = (mx, my)
         cmd.set_pose(mx + ux * contact, my + uy * contact, facing_ball)
         cmd.dribble = True
         self.debug.line(ball.x, ball.y, mx, my, "cyan")
         self.debug.circle(mx, my, 0.05, "cyan")
 
     def _meeting_distance(self, bx: float, by: float, ux: float, uy: float, speed: float) -> float:
-        """Nearest distance along the ball's path the robot reaches lead time before the ball."""
+        """Distance along the ball's path of the nearest point the robot reaches, arriving no
+        faster than ``arrive_speed_mps``, lead time before the ball; last frame's point while the
+        robot is still (nearly) in time for it; the point it is least late for if there is none."""
+        p = self.params
         decel = self.system.ball.rolling_deceleration_mps2
         f = self.system.field
         s_stop = speed * speed / (2 * decel) if decel > 0 else 20.0
-        # Keep the search inside the field: where the path meets a field line.
+        # Keep the search inside the field: where the path meets a field line (less the margin).
         limits = [s_stop]
-        for u, b, half in ((ux, bx, f.half_length_m), (uy, by, f.half_width_m)):
+        for u, b, half in ((ux, bx, f.half_length_m - p.field_margin_m), (uy, by, f.half_width_m - p.field_margin_m)):
             if abs(u) > 1e-9:
                 limits.append(max((math.copysign(half, u) - b) / u, 0.0))
         s_max = min(limits)
-        lead = self.current_lead_time_s()
-        me, limits_robot = self.me, self.system.robot
+        if self.meeting is not None:
+            along, left = in_frame(self.meeting[0], self.meeting[1], bx, by, ux, uy)
+            on_path = 0.0 < along <= s_max and abs(left) < 0.05
+            if on_path and self._slack(along, bx, by, ux, uy, speed) >= -p.keep_slack_s:
+                return along
+        # The first point along the path the robot is in time for, among evenly spaced samples,
+        # then bisected between it and the sample before.
+        samples = p.path_samples_count
+        best_s, best_slack = s_max, -math.inf
+        lo = 0.0
+        for k in range(1, samples + 1):
+            s = s_max * k / samples
+            slack = self._slack(s, bx, by, ux, uy, speed)
+            if slack >= 0:
+                hi = s
+                for _ in range(p.search_steps_count):
+                    mid = (lo + hi) / 2
+                    if self._slack(mid, bx, by, ux, uy, speed) >= 0:
+                        hi = mid
+                    else:
+                        lo = mid
+                return hi
+            if slack > best_slack:
+                best_s, best_slack = s, slack
+            lo = s
+        return best_s
 
-        def slack(s: float) -> float:
+    def _slack(self, s: float, bx: float, by: float, ux: float, uy: float, speed: float) -> float:
+        """Seconds to spare for a meeting ``s`` along the ball's path: the ball's time to get there
+        less the robot's (at most ``arrive_speed_mps`` when it gets there) less the lead time."""
+        decel = self.system.ball.rolling_deceleration_mps2
+        if decel > 0:
             v2 = speed * speed - 2 * decel * s
-            t_ball = (speed - math.sqrt(v2)) / decel if decel > 0 and v2 > 0 else (s / speed if decel <= 0 else s_stop)
-            reach = s + limits_robot.front_distance_m  # the robot's front on the path at s
-            t_robot = time_to_reach(me, bx + ux * reach, by + uy * reach, limits_robot)
-            return t_ball - t_robot - lead
-
-        if slack(s_max) < 0:
-            return s_max
-        lo, hi = 0.0, s_max
-        for _ in range(self.params.search_steps_count):
-            mid = (lo + hi) / 2
-            if slack(mid) >= 0:
-                hi = mid
-            else:
-                lo = mid
-        return hi
+            t_ball = (speed - math.sqrt(v2)) / decel if v2 > 0 else speed / decel
+        else:
+            t_ball = s / speed
+        robot = self.system.robot
+        reach = s + robot.front_distance_m + self.system.ball.radius_m  # the robot's centre, mouth on the path
+        t_robot = time_to_reach(
+            self.me, bx + ux * reach, by + uy * reach, robot, final_speed_mps=self.params.arrive_speed_mps
+        )
+        return t_ball - t_robot - self.current_lead_time_s()
 
     def evaluate(self) -> bool:
         """Frustrated while the ball is getting away past the robot (a missed intercept)."""

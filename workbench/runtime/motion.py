@@ -23,6 +23,7 @@ __all__ = ["MotionBatch", "time_to_distance", "time_to_reach"]
 _POSITION_GAIN_PER_S = 6.0
 _ANGLE_GAIN_PER_S = 8.0
 _ARRIVED_M = 0.002  # closer than this, the robot is there: no translation
+BRAKING_RESERVE = 1.25  # a braking estimate allows this much more than the acceleration limit
 _hypot, _sqrt = math.hypot, math.sqrt
 
 
@@ -152,8 +153,11 @@ def _time_to_arrive(d: float, v: float, v_final: float, v_max: float, a: float) 
     """Least time to cover ``d`` >= 0 from speed ``v`` (negative: moving away), arriving at
     ``v_final`` or slower: accelerate, cruise at ``v_max`` if there is room, brake.
 
-    Too fast to brake in time, the robot overshoots and comes back: stopping, then the way
-    back from rest. Too short to reach ``v_final``, it accelerates all the way.
+    A robot on its braking curve needs a little more than ``a`` now and then (motion control
+    brakes from where it is seen, a frame late): up to ``BRAKING_RESERVE`` times ``a`` it is
+    taken to brake that hard, so the estimate does not jump as the robot rides the curve. Faster
+    still, it overshoots and comes back: stopping, then the way back from rest. Too short to
+    reach ``v_final``, it accelerates all the way.
     """
     t = 0.0
     if v < 0:  # brake to zero first, which carries the robot further away
@@ -163,8 +167,10 @@ def _time_to_arrive(d: float, v: float, v_final: float, v_max: float, a: float) 
     if v_max < v:
         v = v_max
     vf = v_final if v_final < v_max else v_max
-    if v > vf and (v * v - vf * vf) / (2 * a) > d:  # cannot brake in time: overshoot, come back
-        over = v * v / (2 * a) - d
+    if v > vf and (v * v - vf * vf) / (2 * a) > d:  # cannot brake in time at a
+        if (v * v - vf * vf) / (2 * BRAKING_RESERVE * a) <= d:  # it can, braking a little harder
+            return t + 2 * d / (v + vf)
+        over = v * v / (2 * a) - d  # overshoot, come back
         return t + v / a + _time_to_arrive(over, 0.0, vf, v_max, a)
     if v * v + 2 * a * d <= vf * vf:  # accelerating all the way stays at or under v_final
         return t + (-v + _sqrt(v * v + 2 * a * d)) / a
