@@ -40,6 +40,9 @@ class InterceptBallParams:
     keep_slack_s: float = param(
         doc="keep last frame's meeting point while the robot is at most this late for it", min=0.0, max=1.0, step=0.01
     )
+    late_frames_count: int = param(
+        doc="look for a new meeting point after this many frames running too late", min=1, max=30, step=1
+    )
     receive_radius_frac: float = param(
         doc="receive once this many robot radii off the ball's line", min=0.1, max=3.0, step=0.05
     )
@@ -78,7 +81,7 @@ class InterceptBall(Skill):
         self.off_line_m = 0.0
         self.missed = False
         self.meeting: tuple[float, float] | None = None  # last frame's meeting point on the path
-        self.receive_along_m = 0.0
+        self.late_frames = 0  # frames in a row the robot was too late for the meeting point
         self.receive_s = (0.0, 0.0)  # where on the ball's line the robot's centre stands to receive
 
     def configure(self, *, target: tuple[float, float] | list[float] | None = None) -> None:
@@ -140,12 +143,9 @@ class InterceptBall(Skill):
         band = p.receive_exit_frac if self.state is State.RECEIVE else p.receive_radius_frac
         if along > 0 and off_line < band * self.system.robot.radius_m:
             if self.state is not State.RECEIVE:
-                # Where on the line to stand: the meeting point (if any) or here, fixed, so the
-                # robot brakes to it instead of sliding along the path with its own projection.
-                self.receive_along_m = along if self.meeting is None else max(
-                    in_frame(self.meeting[0], self.meeting[1], ball.x, ball.y, ux, uy)[0] + contact, contact
-                )
-                self.receive_s = (ball.x + ux * self.receive_along_m, ball.y + uy * self.receive_along_m)
+                # Where on the line to stand: here, fixed, so the robot brakes to it instead of
+                # sliding along the path with its own projection.
+                self.receive_s = (ball.x + ux * along, ball.y + uy * along)
             self.state = State.RECEIVE
             self.meeting = None
             stand = max(in_frame(self.receive_s[0], self.receive_s[1], ball.x, ball.y, ux, uy)[0], contact)
@@ -175,24 +175,36 @@ class InterceptBall(Skill):
         decel = self.system.ball.rolling_deceleration_mps2
         f = self.system.field
         s_stop = speed * speed / (2 * decel) if decel > 0 else 20.0
-        # Keep the search inside the field: where the path meets a field line (less the margin).
+        # Keep the search inside the field: the robot's centre (contact beyond the meeting point)
+        # short of where the path meets a field line, less the margin.
+        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         limits = [s_stop]
         for u, b, half in ((ux, bx, f.half_length_m - p.field_margin_m), (uy, by, f.half_width_m - p.field_margin_m)):
             if abs(u) > 1e-9:
-                limits.append(max((math.copysign(half, u) - b) / u, 0.0))
+                limits.append(max((math.copysign(half, u) - b) / u - contact, 0.0))
         s_max = min(limits)
         if self.meeting is not None:
+            # As far along the path as last frame's point (the seen path turns a little from
+            # frame to frame with vision noise; a bounce turns it a lot).
             along, left = in_frame(self.meeting[0], self.meeting[1], bx, by, ux, uy)
-            on_path = 0.0 < along <= s_max and abs(left) < 0.05
-            if on_path and self._slack(along, bx, by, ux, uy, speed) >= -p.keep_slack_s:
+            on_path = 0.0 < along <= s_max and abs(left) < 0.5
+            # Late for a few frames running, not once: a seen velocity is noisy.
+            late = on_path and self._slack(along, bx, by, ux, uy, speed) < -p.keep_slack_s
+            self.late_frames = self.late_frames + 1 if late else 0
+            if on_path and self.late_frames < p.late_frames_count:
                 return along
+            # Too late for it: the new point lies further along (the robot is on its way there,
+            # it does not turn back toward the ball).
+            start = min(max(along, 0.0), s_max) if on_path else 0.0
+        else:
+            start = 0.0
         # The first point along the path the robot is in time for, among evenly spaced samples,
         # then bisected between it and the sample before.
         samples = p.path_samples_count
         best_s, best_slack = s_max, -math.inf
-        lo = 0.0
+        lo = start
         for k in range(1, samples + 1):
-            s = s_max * k / samples
+            s = start + (s_max - start) * k / samples
             slack = self._slack(s, bx, by, ux, uy, speed)
             if slack >= 0:
                 hi = s

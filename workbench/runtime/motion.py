@@ -168,10 +168,12 @@ def _time_to_arrive(d: float, v: float, v_final: float, v_max: float, a: float) 
         v = v_max
     vf = v_final if v_final < v_max else v_max
     if v > vf and (v * v - vf * vf) / (2 * a) > d:  # cannot brake in time at a
-        if (v * v - vf * vf) / (2 * BRAKING_RESERVE * a) <= d:  # it can, braking a little harder
+        hard = BRAKING_RESERVE * a
+        if (v * v - vf * vf) / (2 * hard) <= d:  # it can, braking a little harder
             return t + 2 * d / (v + vf)
-        over = v * v / (2 * a) - d  # overshoot, come back
-        return t + v / a + _time_to_arrive(over, 0.0, vf, v_max, a)
+        # Overshoot braking that hard, and come back (the same time at the boundary: no jump).
+        over = v * v / (2 * hard) - d
+        return t + v / hard + _time_to_arrive(over, 0.0, vf, v_max, a)
     if v * v + 2 * a * d <= vf * vf:  # accelerating all the way stays at or under v_final
         return t + (-v + _sqrt(v * v + 2 * a * d)) / a
     peak2 = a * d + (v * v + vf * vf) / 2  # accelerate to the peak, brake to v_final: d in all
