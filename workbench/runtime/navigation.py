@@ -53,14 +53,14 @@ BALL_CLEARANCE_M = 0.05  # between a robot's surface and the ball's, when a skil
 DEFENSE_CLEARANCE_M = 0.03  # between a robot's surface and a defense area's edge
 HORIZON_S = 1.0  # moving obstacles are predicted at most this far ahead
 VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless this much shorter
-WALL_GAP_M = 0.01  # a robot's surface keeps this far from the wall
+WALL_GAP_M = 0.03  # a robot's surface keeps this far from the wall (what an overshoot needs)
 
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 
 
 def run_off_m(system: SystemParams) -> float:
     """How far beyond the field lines a robot's centre may go: to a robot radius (and a
-    centimetre) short of the nearer wall, which lets it reach a ball lying against the wall."""
+    3 cm) short of the nearer wall, which lets it reach a ball lying against the wall."""
     f, r = system.field, system.robot.radius_m
     return min(f.boundary_width_m, f.goal_boundary_width_m) - r - WALL_GAP_M
 

@@ -403,14 +403,38 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
 /* Candidate intermediate points a blocked robot tries, around what blocks it. */
 #define NAV_CANDIDATES 20
 
+/* A robot moving toward an edge of the box faster than it can stop before it (braking at
+ * two thirds of its limit: the acceleration is shared with the motion along the edge, and
+ * vision is late) drives at where it is across that edge: motion control brakes that first. */
+static void brake_at_box(const NavLimits *n, double *r, double vx, double vy) {
+    double two_a = 2.0 * n->a_max * 0.667;
+    if ((vx > 0.0 && vx * vx > two_a * (n->box_x - r[0])) || (vx < 0.0 && vx * vx > two_a * (r[0] + n->box_x)))
+        r[3] = r[0];
+    if ((vy > 0.0 && vy * vy > two_a * (n->box_y - r[1])) || (vy < 0.0 && vy * vy > two_a * (r[1] + n->box_y)))
+        r[4] = r[1];
+}
+
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
+                     double *via);
+
 void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
+    for (int i = 0; i < count; i++) {
+        if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
+        plan_one(n, i, count, motion, nav, ball, via);
+        brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1]);
+    }
+}
+
+/* One robot's path: the target kept in the field (and out of the defense areas), the straight
+ * way tested, and, when it is blocked, the best intermediate point. */
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
+                     double *via) {
     static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
                                      -0.9599310885968813, 2.181661564992912, -2.181661564992912};
-    for (int i = 0; i < count; i++) {
+    {
         int flags = (int)nav[3 * i + 2];
         double *r = motion + 7 * i;
         double *v = via + 5 * i;
-        if (!(flags & NAV_PLAN)) continue;
         double gx = r[3], gy = r[4];
         if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
         keep_in_field(n, &gx, &gy);
@@ -418,16 +442,16 @@ void navigate(const NavLimits *n, int count, double *motion, const double *nav, 
         r[4] = v[4] = gy;
         int had_via = v[2] != 0.0;
         v[2] = 0.0;
-        if (!(flags & (NAV_ROBOTS | NAV_BALL | NAV_DEFENSE_AREAS))) continue;
+        if (!(flags & (NAV_ROBOTS | NAV_BALL | NAV_DEFENSE_AREAS))) return;
         double v_max = r[6] > 0.0 && r[6] < n->v_max ? r[6] : n->v_max;
         double sx = r[0], sy = r[1];
         double dx = gx - sx, dy = gy - sy;
         double d = sqrt(dx * dx + dy * dy);
-        if (d < 1e-6) continue;
+        if (d < 1e-6) return;
         double t_all = rest_to_rest_s(d, v_max, n->a_max);
         double hit_t;
         int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
-        if (blocker == -1) continue; /* the straight way is free */
+        if (blocker == -1) return; /* the straight way is free */
         /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
          * be when the robot gets there) at six angles from the way, two distances out; beside
          * the way, half and one metre off; a defense area's four grown corners. */
@@ -504,7 +528,7 @@ void navigate(const NavLimits *n, int count, double *motion, const double *nav, 
             best_y = cy;
             best_first_free = 1;
         }
-        if (!best_first_free) continue; /* nothing better than straight on: contact decides */
+        if (!best_first_free) return; /* nothing better than straight on: contact decides */
         v[0] = best_x;
         v[1] = best_y;
         v[2] = 1.0;
