@@ -230,6 +230,27 @@ KINDS["ball_low_near_point"] = ValidationKind(
 )
 
 
+# ----- crowds (every robot running a skill) -----------------------------------------------------
+
+
+def _robots_in_field(s: Session, a: dict[str, Any]) -> bool:
+    f, margin = s.system.field, a["margin_m"]
+    return all(f.in_field(r.x, r.y, margin) for r in s.robot_list if r.team is Team.OURS)
+
+
+def _no_skill_error(s: Session, a: dict[str, Any]) -> bool:
+    return not s.errors
+
+
+KINDS["robots_in_field"] = ValidationKind(
+    "every one of our robots inside the field lines, grown by margin_m (the run-off a robot may use: 0.2)",
+    _robots_in_field,
+    {},
+    {"margin_m": 0.2},
+)
+KINDS["no_skill_error"] = ValidationKind("no skill of any robot has raised", _no_skill_error, {})
+
+
 @dataclass(frozen=True, slots=True)
 class Validation:
     """One line of a play's ``validations:``."""

@@ -377,8 +377,15 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
             px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
             reach = n->robot_reach;
         }
-        double sx = ax - (px + vx * h0), sy = ay - (py + vy * h0);
-        double ex = bx - (px + vx * h1), ey = by - (py + vy * h1);
+        /* Where it will be, along its velocity but never through the field's box (the wall). */
+        double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
+        double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
+        if (j < count) { /* a robot already beyond the box stays where it is */
+            if (fabs(px) > n->box_x) qx0 = qx1 = px;
+            if (fabs(py) > n->box_y) qy0 = qy1 = py;
+        }
+        double sx = ax - qx0, sy = ay - qy0;
+        double ex = bx - qx1, ey = by - qy1;
         double dx = ex - sx, dy = ey - sy;
         double r2 = reach * reach;
         if (sx * sx + sy * sy < r2 && sx * dx + sy * dy >= 0.0) continue; /* inside, moving away */
@@ -403,15 +410,19 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
 /* Candidate intermediate points a blocked robot tries, around what blocks it. */
 #define NAV_CANDIDATES 20
 
-/* A robot moving toward an edge of the box faster than it can stop before it (braking at
- * two thirds of its limit: the acceleration is shared with the motion along the edge, and
- * vision is late) drives at where it is across that edge: motion control brakes that first. */
+/* A robot moving toward an edge of the box faster than it could stop before it braking at two
+ * thirds of its limit drives at where it is: motion control brakes it at its full limit (a
+ * target across the edge alone would share the acceleration with the motion along it).
+ * Braking along its velocity, it covers |v_n| |v| / 2a across the edge before it stops. */
 static void brake_at_box(const NavLimits *n, double *r, double vx, double vy) {
     double two_a = 2.0 * n->a_max * 0.667;
-    if ((vx > 0.0 && vx * vx > two_a * (n->box_x - r[0])) || (vx < 0.0 && vx * vx > two_a * (r[0] + n->box_x)))
+    double speed = sqrt(vx * vx + vy * vy);
+    double ax = fabs(vx) * speed, ay = fabs(vy) * speed;
+    if ((vx > 0.0 && ax > two_a * (n->box_x - r[0])) || (vx < 0.0 && ax > two_a * (r[0] + n->box_x)) ||
+        (vy > 0.0 && ay > two_a * (n->box_y - r[1])) || (vy < 0.0 && ay > two_a * (r[1] + n->box_y))) {
         r[3] = r[0];
-    if ((vy > 0.0 && vy * vy > two_a * (n->box_y - r[1])) || (vy < 0.0 && vy * vy > two_a * (r[1] + n->box_y)))
         r[4] = r[1];
+    }
 }
 
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
@@ -438,6 +449,23 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double gx = r[3], gy = r[4];
         if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
         keep_in_field(n, &gx, &gy);
+        if (flags & NAV_ROBOTS) {
+            /* A target on a team-mate moves out to its reach: ours do not shove each other
+             * (an opponent on the target is contact the skill asked for). */
+            for (int j = 0; j < count; j++) {
+                if (j == i || !((int)nav[3 * j + 2] & NAV_PLAN)) continue;
+                double px = motion[7 * j], py = motion[7 * j + 1];
+                double ox = gx - px, oy = gy - py, o = sqrt(ox * ox + oy * oy);
+                if (o >= n->robot_reach) continue;
+                if (o < 1e-9) {
+                    ox = r[0] - px, oy = r[1] - py, o = sqrt(ox * ox + oy * oy);
+                    if (o < 1e-9) continue;
+                }
+                gx = px + ox / o * n->robot_reach;
+                gy = py + oy / o * n->robot_reach;
+            }
+            keep_in_field(n, &gx, &gy);
+        }
         r[3] = v[3] = gx;
         r[4] = v[4] = gy;
         int had_via = v[2] != 0.0;
@@ -504,7 +532,10 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double best_cost = INFINITY, best_x = gx, best_y = gy;
         int best_first_free = 0;
         for (int c = 0; c < k; c++) {
-            double cx = cand[c][0], cy = cand[c][1];
+            /* Intermediate points keep a robot radius inside the box: they are driven through
+             * at speed, not stopped at. */
+            double cx = clamp_to(cand[c][0], -n->box_x + 0.1, n->box_x - 0.1);
+            double cy = clamp_to(cand[c][1], -n->box_y + 0.1, n->box_y - 0.1);
             keep_in_field(n, &cx, &cy);
             if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
             double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
@@ -528,7 +559,15 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             best_y = cy;
             best_first_free = 1;
         }
-        if (!best_first_free) return; /* nothing better than straight on: contact decides */
+        if (!best_first_free) {
+            /* No way round: a team-mate in the way is waited for (ours do not shove each
+             * other), anything else is driven at (contact decides). */
+            if (blocker >= 0 && blocker < count && ((int)nav[3 * blocker + 2] & NAV_PLAN)) {
+                r[3] = sx;
+                r[4] = sy;
+            }
+            return;
+        }
         v[0] = best_x;
         v[1] = best_y;
         v[2] = 1.0;

@@ -1,0 +1,31 @@
+# Crowd play: 6 v 6 on Division B (12 robots). Every robot is one of ours, each running a skill that goes
+# for the same ball (the bench_sim crowd): robots crowd the ball as in a game. For 60 s no
+# robot may leave the field and its run-off (0.2 m, what a robot needs to reach a ball by the
+# wall), and no skill may raise; navigation keeps them off each other and inside the field.
+description: 12 robots, every one running a skill, 60 s on Division B
+skill: move_to_ball
+division: B
+timeout_s: 61
+ball:
+  position: [[-1.0, 1.0], [-1.0, 1.0]]
+  speed_mps: [0.5, 2.5]
+  direction_deg: [-180, 180]
+ours:
+  - {id: 0, position: [-3.90, -2.40], heading_deg: [-180, 180], skill: move_to_ball, args: {target: [4.5, 0.0]}}
+  - {id: 1, position: [-2.34, -2.40], heading_deg: [-180, 180], skill: intercept_ball}
+  - {id: 2, position: [-0.78, -2.40], heading_deg: [-180, 180], skill: simple_kick}
+  - {id: 3, position: [0.78, -2.40], heading_deg: [-180, 180], skill: dribble_point, args: {target: [1.5, 0.5]}}
+  - {id: 4, position: [2.34, -2.40], heading_deg: [-180, 180], skill: acquire_possession}
+  - {id: 5, position: [3.90, -2.40], heading_deg: [-180, 180], skill: receive_pass}
+  - {id: 6, position: [-3.90, 2.40], heading_deg: [-180, 180], skill: turn_and_kick}
+  - {id: 7, position: [-2.34, 2.40], heading_deg: [-180, 180], skill: rotate_around_ball}
+  - {id: 8, position: [-0.78, 2.40], heading_deg: [-180, 180], skill: move_to_ball}
+  - {id: 9, position: [0.78, 2.40], heading_deg: [-180, 180], skill: intercept_ball}
+  - {id: 10, position: [2.34, 2.40], heading_deg: [-180, 180], skill: acquire_possession, args: {target: [-2.0, 1.0]}}
+  - {id: 11, position: [3.90, 2.40], heading_deg: [-180, 180], skill: move_to_ball, args: {target: [4.5, 0.0]}}
+validations:
+  - always: robots_in_field
+    margin_m: 0.2
+  - always: no_skill_error
+  - eventually: no_skill_error
+    hold_s: 60
