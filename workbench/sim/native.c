@@ -360,11 +360,27 @@ static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, 
  * between the two relative positions). *first_t is where along the segment it is met. An
  * obstacle the robot starts inside of and moves away from is no obstacle; on the last leg
  * (last = 1) neither is one the destination is inside of (the skill wants to be there). */
+/* Where along the relative segment s -> e (0..1) it first comes within sqrt(r2) of the origin,
+ * as the point of closest approach, or -1 when it never does. */
+static double closest_within(double sx, double sy, double ex, double ey, double r2) {
+    double dx = ex - sx, dy = ey - sy;
+    double len2 = dx * dx + dy * dy;
+    double t = len2 > 0.0 ? -(sx * dx + sy * dy) / len2 : 0.0;
+    t = clamp_to(t, 0.0, 1.0);
+    double cx = sx + t * dx, cy = sy + t * dy;
+    return cx * cx + cy * cy < r2 ? t : -1.0;
+}
+
 static int first_obstacle(const NavLimits *n, int i, int count, const double *motion, const double *nav,
                           const double *ball, int flags, double ax, double ay, double bx, double by, double t0,
                           double t1, int last, double *first_t) {
+    /* The leg is split where the prediction horizon ends: before it the obstacle moves, after
+     * it the obstacle stays where it was predicted (f: the split, 0..1 along the leg). */
     double h0 = t0 < n->horizon ? t0 : n->horizon;
     double h1 = t1 < n->horizon ? t1 : n->horizon;
+    double f = t1 > n->horizon && t1 > t0 ? (h1 - t0) / (t1 - t0) : 1.0;
+    if (f < 0.0) f = 0.0;
+    double mx = ax + (bx - ax) * f, my = ay + (by - ay) * f;
     int found = -1;
     double best = 2.0;
     for (int j = 0; j <= count; j++) {
@@ -384,17 +400,23 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
             if (fabs(px) > n->box_x) qx0 = qx1 = px;
             if (fabs(py) > n->box_y) qy0 = qy1 = py;
         }
-        double sx = ax - qx0, sy = ay - qy0;
+        double sx = ax - qx0, sy = ay - qy0; /* relative: at the start, at the split, at the end */
+        double kx = mx - qx1, ky = my - qy1;
         double ex = bx - qx1, ey = by - qy1;
-        double dx = ex - sx, dy = ey - sy;
         double r2 = reach * reach;
-        if (sx * sx + sy * sy < r2 && sx * dx + sy * dy >= 0.0) continue; /* inside, moving away */
-        if (last && ex * ex + ey * ey < r2) continue;                      /* the skill goes there */
-        double len2 = dx * dx + dy * dy;
-        double t = len2 > 0.0 ? -(sx * dx + sy * dy) / len2 : 0.0;
-        t = clamp_to(t, 0.0, 1.0);
-        double cx = sx + t * dx, cy = sy + t * dy;
-        if (cx * cx + cy * cy < r2 && t < best) {
+        if (sx * sx + sy * sy < r2) { /* inside its reach: free to move away */
+            double dx = (f > 0.0 ? kx : ex) - sx, dy = (f > 0.0 ? ky : ey) - sy;
+            if (sx * dx + sy * dy >= 0.0) continue;
+        }
+        if (last && ex * ex + ey * ey < r2) continue; /* the skill goes there */
+        double t = f > 0.0 ? closest_within(sx, sy, kx, ky, r2) : -1.0;
+        if (t >= 0.0) {
+            t *= f;
+        } else if (f < 1.0) {
+            t = closest_within(kx, ky, ex, ey, r2);
+            if (t >= 0.0) t = f + (1.0 - f) * t;
+        }
+        if (t >= 0.0 && t < best) {
             best = t;
             found = j;
         }

@@ -110,6 +110,7 @@ class DrawOptions:
     destinations: bool = True
     validations: bool = True
     labels: bool = True
+    planned_paths: bool = True
 
 
 # ----- geometry helpers ------------------------------------------------------------------
@@ -340,6 +341,8 @@ class FieldScene:
         self.validation_lines = sc.add_line_segments("/validations", empty, PASS_RGB, thickness=0.015, visible=False)
         self.dest_lines = sc.add_line_segments("/destinations/paths", empty, (255, 255, 255), thickness=0.006,
                                                visible=False)
+        self.planned_paths = sc.add_line_segments("/navigation/paths", empty, (255, 200, 0), thickness=0.008,
+                                                  visible=False)
         self.debug_lines = sc.add_line_segments("/debug/lines", empty, (255, 0, 255), thickness=0.008, visible=False)
         self.debug_circles = sc.add_line_segments("/debug/circles", empty, (255, 0, 255), thickness=0.008,
                                                   visible=False)
@@ -540,6 +543,7 @@ class FieldScene:
         else:  # a robot without a state (cannot happen in a Session): draw the teams that are whole
             self._update_robots_partly(session, robots)
         self._update_destinations(session, robots)
+        self._update_planned_paths(session)
         self._update_debug(session)
         self._update_validations(session, robots)
 
@@ -579,6 +583,29 @@ class FieldScene:
                 return out
 
             put(self.dest_lines, "points", path.round(4).tobytes(), paths)
+
+    def _update_planned_paths(self, session: Session) -> None:
+        """Each of our robots' planned path (navigation): through its intermediate point, if any,
+        to its target kept in the field. A recorded frame (the timeline) has no planner: nothing."""
+        navigation = getattr(session, "navigation", None)
+        ours = self._teams[Team.OURS].keys
+        show = self.options.planned_paths and navigation is not None and bool(ours)
+        self._put(self.planned_paths, "visible", show, show)
+        if not show:
+            return
+        segs = [(a[0], a[1], b[0], b[1]) for rid in ours for path in [navigation.path((Team.OURS, rid))]
+                for a, b in zip(path, path[1:], strict=False)]
+        if not segs:
+            return
+        arr = np.array(segs, dtype=np.float64)
+
+        def points() -> np.ndarray:
+            out = np.full((len(arr), 2, 3), 0.014, dtype=np.float32)
+            out[:, 0, :2] = arr[:, :2]
+            out[:, 1, :2] = arr[:, 2:]
+            return out
+
+        self._put(self.planned_paths, "points", arr.round(4).tobytes(), points)
 
     def _update_debug(self, session: Session) -> None:
         opts = self.options

@@ -289,6 +289,7 @@ class Workbench:
             ("destinations", "Destinations and paths"),
             ("validations", "Validations"),
             ("labels", "Robot ids"),
+            ("planned_paths", "Planned paths"),
         ):
             box = gui.add_checkbox(label, initial_value=getattr(opts, attr))
 

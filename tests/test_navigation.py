@@ -1,0 +1,223 @@
+"""Navigation beneath the Destination (workbench/runtime/navigation.py, ``navigate`` in native.c):
+the planner's invariants on the real simulator, a skill that opts out, the field boundary, and
+skill errors in ``run --json``."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from workbench.model.world import Team
+from workbench.plays.play import load_play
+from workbench.runtime.navigation import ROBOT_CLEARANCE_M, run_off_m
+from workbench.runtime.runner import Outcome, Session
+
+# A skill that drives to a configured point; it opts out of avoiding robots when told to.
+GOTO = """
+from workbench.api import Skill
+
+
+class Goto(Skill):
+    def configure(self, *, point, contact=False):
+        self.point = (float(point[0]), float(point[1]))
+        self.contact = bool(contact)
+
+    def execute(self):
+        self.command.set_pose(self.point[0], self.point[1], 0.0)
+        if self.contact:
+            self.command.avoid_robots = False
+"""
+
+RAISER = """
+from workbench.api import Skill
+
+
+class Raiser(Skill):
+    def execute(self):
+        if self.frame.time_s > 0.1:
+            raise ZeroDivisionError("on purpose")
+"""
+
+
+def goto_play(point: tuple[float, float], *, start=(-2.0, 0.0), opponents=(), contact=False, timeout_s=6.0) -> str:
+    lines = [
+        "skill: goto",
+        f"timeout_s: {timeout_s}",
+        "ball: {position: [0.0, 2.5]}",
+        "ours:",
+        f"  - {{id: 0, position: [{start[0]}, {start[1]}], heading_deg: 0, skill: goto,"
+        f" args: {{point: [{point[0]}, {point[1]}], contact: {str(contact).lower()}}}}}",
+    ]
+    if opponents:
+        lines.append("theirs:")
+        for i, (x, y) in enumerate(opponents):
+            lines.append(f"  - {{id: {i}, position: [{x}, {y}], heading_deg: 180, behaviour: static}}")
+    lines += ["validations:", f"  - {{eventually: robot_near_point, robot: 0, point: [{point[0]}, {point[1]}],"
+              " distance_m: 0.02, hold_s: 0.2}"]
+    return "\n".join(lines) + "\n"
+
+
+def session_of(workspace_factory, text: str, name: str = "ws") -> Session:
+    ws = workspace_factory(
+        {"skills/goto.py": GOTO, "params/goto.yaml": "{}\n", "plays/goto.yaml": text}, name=name
+    )
+    play = load_play(ws.play_file("goto"), skill_names=set(ws.skills().classes))
+    return Session(ws, play, seed=1)
+
+
+def seg_distance(px: float, py: float, a: tuple[float, float], b: tuple[float, float]) -> float:
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((px - a[0]) * dx + (py - a[1]) * dy) / length2))
+    return math.hypot(px - (a[0] + t * dx), py - (a[1] + t * dy))
+
+
+def path_length(path: list[tuple[float, float]]) -> float:
+    return sum(math.dist(a, b) for a, b in zip(path, path[1:], strict=False))
+
+
+def test_no_planned_path_goes_through_a_robot_and_the_robot_gets_there(workspace_factory) -> None:
+    s = session_of(workspace_factory, goto_play((2.0, 0.0), opponents=[(0.0, 0.0), (0.6, 0.25)]))
+    reach = 2 * s.system.robot.radius_m + ROBOT_CLEARANCE_M
+    closest = math.inf
+    detoured = False
+    while s.outcome is None:
+        s.step()
+        path = s.navigation.path((Team.OURS, 0))
+        detoured |= len(path) == 3
+        me = s.robots[(Team.OURS, 0)]
+        for key in ((Team.THEIRS, 0), (Team.THEIRS, 1)):
+            o = s.robots[key]
+            closest = min(closest, math.hypot(me.x - o.x, me.y - o.y))
+            if math.hypot(me.x - o.x, me.y - o.y) > reach:  # (from inside its reach it may leave)
+                for a, b in zip(path, path[1:], strict=False):
+                    assert seg_distance(o.x, o.y, a, b) >= reach - 1e-6, (s.time_s, path, key)
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    assert detoured
+    assert closest > 2 * s.system.robot.radius_m + 0.01  # never touched
+
+
+def test_nothing_in_the_way_the_path_is_the_straight_line(workspace_factory) -> None:
+    s = session_of(workspace_factory, goto_play((2.0, 1.0), opponents=[(0.0, -2.0)]))
+    travelled, last = 0.0, None
+    while s.outcome is None:
+        s.step()
+        path = s.navigation.path((Team.OURS, 0))
+        assert len(path) == 2 and path[1] == pytest.approx((2.0, 1.0))
+        me = s.robots[(Team.OURS, 0)]
+        if last is not None:
+            travelled += math.hypot(me.x - last[0], me.y - last[1])
+        last = (me.x, me.y)
+    assert s.outcome is Outcome.SUCCESS
+    straight = math.hypot(2.0 - -2.0, 1.0 - 0.0)
+    assert straight - 0.03 <= travelled <= straight * 1.02
+
+
+def test_it_replans_when_an_obstacle_moves_onto_the_way_and_off_it(workspace_factory) -> None:
+    s = session_of(workspace_factory, goto_play((3.0, 0.0), start=(-3.0, 0.0), opponents=[(0.0, -2.5)]))
+    for _ in range(10):
+        s.step()
+    assert len(s.navigation.path((Team.OURS, 0))) == 2
+    s.move_robot((Team.THEIRS, 0), 0.5, 0.0, math.pi)  # onto the straight way
+    s.step()
+    path = s.navigation.path((Team.OURS, 0))
+    assert len(path) == 3
+    assert seg_distance(0.5, 0.0, path[0], path[1]) >= 0.2 and seg_distance(0.5, 0.0, path[1], path[2]) >= 0.2
+    # Its detour is not much longer than the straight way.
+    assert path_length(path) < 1.2 * math.dist(path[0], path[2])
+    s.move_robot((Team.THEIRS, 0), 0.5, -2.5, math.pi)  # and away again
+    s.step()
+    assert len(s.navigation.path((Team.OURS, 0))) == 2
+
+
+def test_a_moving_robot_is_avoided_where_it_will_be(workspace_factory) -> None:
+    text = goto_play((3.0, 0.0), start=(-3.0, 0.0), opponents=[(-1.0, -1.6)])
+    s = session_of(workspace_factory, text)
+    s.step()
+    assert len(s.navigation.path((Team.OURS, 0))) == 2  # standing there, it is clear of the way
+    # Moving at 1.6 m/s it crosses the straight way in about the second the robot needs to get there.
+    s = session_of(workspace_factory, text, name="ws2")
+    robots = [replace(r, vy=1.6) if r.team is Team.THEIRS else r for r in s.robot_list]
+    s.restore_world(s.ball, robots)
+    s.step()
+    assert len(s.navigation.path((Team.OURS, 0))) == 3
+
+
+def test_a_skill_that_opts_out_drives_straight_into_contact(workspace_factory) -> None:
+    s = session_of(workspace_factory, goto_play((0.0, 0.0), opponents=[(0.12, 0.0)], contact=True))
+    ignored = s.destinations[0]
+    closest = math.inf
+    for _ in range(150):
+        s.step()
+        assert len(s.navigation.path((Team.OURS, 0))) == 2
+        me, o = s.robots[(Team.OURS, 0)], s.robots[(Team.THEIRS, 0)]
+        closest = min(closest, math.hypot(me.x - o.x, me.y - o.y))
+    assert closest < 2 * s.system.robot.radius_m + 0.005  # touching
+    assert ignored.avoid_robots is True  # the flag holds one frame: the defaults are back after it
+    # The same without opting out: it stops short, a clearance away.
+    s = session_of(workspace_factory, goto_play((-0.5, 0.0), opponents=[(0.12, 0.0)]), name="ws2")
+    for _ in range(150):
+        s.step()
+    me, o = s.robots[(Team.OURS, 0)], s.robots[(Team.THEIRS, 0)]
+    assert math.hypot(me.x - o.x, me.y - o.y) > 2 * s.system.robot.radius_m + 0.01
+
+
+@pytest.mark.parametrize("target", [(6.0, 1.5), (6.0, 0.2), (1.0, -4.0), (-5.5, 3.8)])
+def test_a_target_outside_the_field_is_kept_inside_it_and_its_run_off(workspace_factory, target) -> None:
+    s = session_of(workspace_factory, goto_play(target, start=(0.0, 0.0), timeout_s=4.0))
+    f = s.system.field
+    run_off = run_off_m(s.system)
+    assert 0.1 < run_off < f.boundary_width_m - s.system.robot.radius_m
+    while s.outcome is None:
+        s.step()
+        end = s.navigation.path((Team.OURS, 0))[-1]
+        assert f.in_field(end[0], end[1], run_off + 1e-9)
+        me = s.robots[(Team.OURS, 0)]
+        assert f.in_field(me.x, me.y, run_off + 0.01), (s.time_s, me)
+        if abs(me.y) < f.goal_width_m / 2 + s.system.robot.radius_m:
+            assert abs(me.x) <= f.half_length_m + 0.03  # not into the goal (0.18 m deep)
+    # It went as far as it may, toward the target, and stays there.
+    end = s.navigation.path((Team.OURS, 0))[-1]
+    me = s.robots[(Team.OURS, 0)]
+    assert math.hypot(me.x - end[0], me.y - end[1]) < 0.02
+
+
+def test_run_json_carries_every_skill_error(workspace_factory, tmp_path: Path) -> None:
+    play = """
+skill: raiser
+timeout_s: 1
+ball: {position: [0.0, 0.0]}
+ours:
+  - {id: 0, position: [-1.0, 0.0], heading_deg: 0, skill: raiser}
+  - {id: 1, position: [-1.0, 1.0], heading_deg: 0, skill: raiser}
+validations:
+  - {eventually: robot_near_ball, robot: 0, distance_m: 0.01}
+"""
+    ws = workspace_factory({"skills/raiser.py": RAISER, "params/raiser.yaml": "{}\n", "plays/raiser.yaml": play})
+    out = subprocess.run(
+        [sys.executable, "-m", "workbench.cli", "run", "raiser", "--trials", "2", "--seed", "3", "--json",
+         "--workers", "1", "--workspace", str(ws.root)],
+        capture_output=True, text=True, check=True,
+    )
+    data = json.loads(out.stdout)
+    assert data["errors"] == 4 and data["trials_with_errors"] == 2
+    for trial in data["trials_detail"]:
+        errors = trial["errors"]
+        assert [e["robot_id"] for e in errors] == [0, 1]
+        for e in errors:
+            assert e["skill"] == "raiser" and e["hook"] == "execute"
+            assert e["exception"] == "ZeroDivisionError: on purpose"
+            assert "raiser.py" in e["where"] and "in execute" in e["where"]
+            assert e["frame"] == 7  # the first frame past 0.1 s
+    readable = subprocess.run(
+        [sys.executable, "-m", "workbench.cli", "run", "raiser", "--trials", "2", "--seed", "3",
+         "--workers", "1", "--workspace", str(ws.root)],
+        capture_output=True, text=True,
+    )
+    assert "skill errors in 2 trials (4 in all)" in readable.stdout
