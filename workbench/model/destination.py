@@ -43,10 +43,6 @@ class Destination:
         """Fire the kicker this frame (only works if the ball is in the mouth)."""
         self.kick_speed_mps, self.chip = speed_mps, chip
 
-    def avoid(self, *, robots: bool = True, ball: bool = False, defense_areas: bool = False) -> None:
-        """This frame's navigation flags in one call (the defaults unless said otherwise)."""
-        self.avoid_robots, self.avoid_ball, self.avoid_defense_areas = robots, ball, defense_areas
-
     def hold(self, x: float, y: float, rotation: float) -> None:
         """Stop where the robot is: no kick, no dribbler, full speed limit."""
         self.set_pose(x, y, rotation)

@@ -116,8 +116,8 @@ class NavigationBatch:
         self.pack = self._INPUT.pack_into  # pack(inputs, offsets[i], vx, vy, flags)
         self._ball = ffi.new("double[4]")
         self._via = ffi.new("double[]", 5 * n)
-        self._motion = ffi.cast("double *", ffi.from_buffer(motion_inputs))
-        self._motion_keep = motion_inputs
+        self._motion_view = ffi.from_buffer(motion_inputs)  # kept: the pointer below lives on it
+        self._motion = ffi.cast("double *", self._motion_view)
         self._args = (self._limits, n, self._motion, self._inputs, self._ball, self._via)
 
     def set_ball(self, x: float, y: float, vx: float, vy: float) -> None:
