@@ -139,6 +139,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.all == bool(args.play):
         raise UsageError("give a PLAY or --all (not both)")
     check_pool_args(args)
+    if args.watch:
+        from workbench.trials.watch import watch_run
+
+        return watch_run(args)
     names = ws.play_names() if args.all else [args.play]
     plays = [load_named_play(ws, n) for n in names]
     overrides = parse_sets(ws, args.set or [])
@@ -559,6 +563,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
     p.add_argument("--record", metavar="DIR", help="record every trial to DIR/PLAY-seedS-OUTCOME.mcap (runs here)")
     p.add_argument("--record-failures", metavar="DIR", help="record only the trials that did not succeed")
+    p.add_argument("--watch", action="store_true",
+                   help="run again on every save of a skill, params or play file; print the new rate beside the last")
     pool_options(p)
     p.set_defaults(func=cmd_run)
 

@@ -109,6 +109,20 @@ class ParamsEditor:
     def path(self, skill: str) -> Path:
         return self.params_dir / f"{skill}.yaml"
 
+    def define(self, skill: str, schema: type) -> None:
+        """A new skill, or a skill's new ``Params`` (its code was reloaded): edits validate against it.
+        A new skill's file is expected as it is on disk now."""
+        self._schemas[skill] = schema
+        self._specs[skill] = {s.name: s for s in param_specs(schema)}
+        if skill not in self._known:
+            self._known[skill] = self.read(skill)
+
+    def forget(self, skill: str) -> None:
+        """A skill that is gone (its file was removed): no more edits of its params."""
+        self._schemas.pop(skill, None)
+        self._specs.pop(skill, None)
+        self._known.pop(skill, None)
+
     def specs(self, skill: str) -> dict[str, ParamSpec]:
         """The skill's params by name, in declaration order."""
         return self._specs[skill]

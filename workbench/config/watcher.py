@@ -1,4 +1,4 @@
-"""Watch the workspace's ``params/`` and ``plays/`` folders and say which file changed.
+"""Watch the workspace's ``params/`` and ``plays/`` folders (and ``skills/``) and say which file changed.
 
 Editors save in different ways (FACTS.md): in place (``modified``, possibly before the write
 ends), atomically (a temp file ``moved`` onto the target: no event on the target itself), or
@@ -9,7 +9,9 @@ Reading a file fires ``opened``/``closed_no_write``: those are ignored, or a rel
 trigger itself. Two events say the file is whole, so they are reported without the debounce:
 a file moved onto the name (an atomic save's last step) and ``closed`` after writing.
 
-The callback runs on the watcher's own thread: it must not touch the Session (the server
+A folder's files are ``*.yaml`` unless ``suffixes`` says otherwise (``skills/``: ``*.py``);
+editors' temporary, swap and backup files (``.x.py.swp``, ``x.py~``, ``#x.py#``, ``4913``) never
+match. The callback runs on the watcher's own thread: it must not touch the Session (the server
 hands the reload to ``Session.submit``).
 """
 
@@ -32,9 +34,9 @@ _IGNORED_EVENTS = {"opened", "closed_no_write"}
 
 @dataclass(frozen=True, slots=True)
 class FileChange:
-    """A YAML file in a watched folder changed (``exists``) or is gone (``not exists``)."""
+    """A file in a watched folder changed (``exists``) or is gone (``not exists``)."""
 
-    kind: str  # the folder's key: "params" or "plays"
+    kind: str  # the folder's key: "params", "plays" or "skills"
     name: str  # the file stem: a skill's or a play's name
     path: Path
     exists: bool
@@ -77,8 +79,10 @@ class Watcher:
         *,
         debounce_s: float = 0.008,
         missing_grace_s: float = 0.3,
+        suffixes: Mapping[str, str] | None = None,
     ) -> None:
         self._folders = {kind: Path(folder).resolve() for kind, folder in folders.items()}
+        self._suffixes = {kind: (suffixes or {}).get(kind, ".yaml") for kind in self._folders}
         self._callback = callback
         self._debounce_s = debounce_s
         self._grace_s = missing_grace_s
@@ -117,11 +121,11 @@ class Watcher:
     def _kind_of(self, path: Path) -> str | None:
         """The folder kind of a file we report, None for other files (temp, swap, backup)."""
         name = path.name
-        if not name.endswith(".yaml") or name.startswith((".", "#")):
+        if name.startswith((".", "#")):
             return None
         parent = path.parent.resolve()
         for kind, folder in self._folders.items():
-            if parent == folder:
+            if parent == folder and name.endswith(self._suffixes[kind]):
                 return kind
         return None
 

@@ -69,11 +69,12 @@ class MarkerKind(enum.Enum):
     FRUSTRATED = "frustrated"  # a skill's evaluate() turned False (frustration onset)
     SKILL_ERROR = "skill_error"  # a skill hook raised
     KICK = "kick"  # a robot's kicker fired
+    CODE_RELOAD = "code_reload"  # skill code was reloaded from its file (or a reload failed)
 
 
 @dataclass(frozen=True, slots=True)
 class Marker:
-    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick.
+    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick, code_reload.
 
     ``index`` is the frame's position in the history it came from (not written: a file's
     markers are placed by frame number)."""

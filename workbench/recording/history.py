@@ -495,6 +495,12 @@ class Recorder(History):
         self._seed = session.seed
         self._known_params = self.meta.params
         self._noted = {}
+        self._outcome_seen = session.outcome is not None
+        self._last_kick = session.sim.last_kick
+        self._follow_skills(session)
+
+    def _follow_skills(self, session: Session) -> None:
+        """Read the robots' skill objects as they are now (at a run's start; after a code reload)."""
         self._catalog_order = {name: i for i, name in enumerate(session.catalog.classes)}
         # Per robot: the skills that can be shown (assigned, or ever run), in panel order.
         self._sources: list[tuple[int, Any, Skill | None, list[_Shown], set[str]]] = []
@@ -502,8 +508,6 @@ class Recorder(History):
             assigned = session.assigned_skill(rid)
             shown = [_Shown(assigned)] if assigned is not None else []
             self._sources.append((rid, skill_set, assigned, shown, {e.name for e in shown}))
-        self._outcome_seen = session.outcome is not None
-        self._last_kick = session.sim.last_kick
 
     def _on_frame(self, session: Session) -> None:
         if session is not self._session:
@@ -619,6 +623,8 @@ class Recorder(History):
         if session is not self._session:
             return
         self._pending_events.append(event)
+        if event.kind is EventKind.CODE_RELOADED and self.meta is not None:
+            self._follow_skills(session)  # the robots run new skill objects from this frame on
         if event.kind is EventKind.PARAMS_LOADED and self.meta is not None:
             # A reload (the watcher, the browser, a test): record every value that changed and
             # was not noted already by whoever changed it.
@@ -638,6 +644,8 @@ _EVENT_MARKERS = {
     EventKind.PARAMS_LOADED: MarkerKind.RELOAD,
     EventKind.PARAMS_ERROR: MarkerKind.RELOAD,
     EventKind.SKILL_ERROR: MarkerKind.SKILL_ERROR,
+    EventKind.CODE_RELOADED: MarkerKind.CODE_RELOAD,
+    EventKind.CODE_ERROR: MarkerKind.CODE_RELOAD,
 }
 
 

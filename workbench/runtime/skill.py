@@ -44,6 +44,8 @@ class EventKind(enum.Enum):
     SKILL_ERROR = "skill error"
     PARAMS_ERROR = "params error"
     PARAMS_LOADED = "params loaded"
+    CODE_RELOADED = "code reloaded"  # new code of skills in use from this frame (live code reload)
+    CODE_ERROR = "code error"  # a skill file that did not load: the previous code keeps running
 
 
 @dataclass(frozen=True, slots=True)

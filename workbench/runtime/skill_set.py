@@ -77,16 +77,38 @@ class SkillSet:
         # The ball seen from this robot, (vision frame, ahead, left): Skill.has_ball's, shared
         # by the robot's skills and computed afresh whenever vision has a new frame.
         self.ball_view: tuple[Any, float, float] = (None, 0.0, 0.0)
+        self._system, self._vision = system, vision
         for name, cls in skill_classes.items():
-            self.skills[name] = cls(
-                robot_id=robot_id,
-                skill_set=self,
-                system=system,
-                vision=vision,
-                strategy=strategy,
-                command=destination,
-                debug=self.debug,
-            )
+            self.skills[name] = self.new_skill(cls)
+
+    def new_skill(self, cls: type[Skill]) -> Skill:
+        """A fresh instance of ``cls`` for this robot (not yet one of its skills: see :meth:`install_skill`)."""
+        return cls(
+            robot_id=self.robot_id,
+            skill_set=self,
+            system=self._system,
+            vision=self._vision,
+            strategy=self.strategy,
+            command=self.destination,
+            debug=self.debug,
+        )
+
+    def install_skill(self, name: str, skill: Skill) -> None:
+        """Make ``skill`` this robot's ``name`` (a new skill, or new code for one: live code reload).
+
+        Between frames only. The instance it replaces is forgotten, also as one that ran last
+        frame, so it is never uninitialized or reset again.
+        """
+        old = self.skills.get(name)
+        self.skills[name] = skill
+        if old is not None and old in self._last_ran_skills:
+            self._last_ran_skills = [skill if s is old else s for s in self._last_ran_skills]
+
+    def remove_skill(self, name: str) -> None:
+        """Forget the skill ``name`` (its file was removed). Between frames only."""
+        old = self.skills.pop(name, None)
+        if old is not None:
+            self._last_ran_skills = [s for s in self._last_ran_skills if s is not old]
 
     def get_skill(self, name: str) -> Skill:
         try:

@@ -19,7 +19,7 @@ import queue
 import statistics
 import threading
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
@@ -37,6 +37,7 @@ from workbench.runtime.skill import Event, Skill
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, Reset, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.viser_writes import set_markdown, set_prop
+from workbench.workspace import code_version
 
 if TYPE_CHECKING:
     from workbench.runtime.runner import Session
@@ -258,7 +259,7 @@ def _shown_skills(session: Session, robot_id: int, ran_all: dict[int, tuple[str,
 
 
 _STATE_ROWS = ("initialized", "has_been_run", "timer s", "is_valid", "evaluate", "frustrated for s", "is_finished",
-               "state")
+               "state", "code")
 _NO_SKILLS = "_no robot runs a skill in this play_"
 
 
@@ -290,6 +291,7 @@ def robot_state_block(session: Session, robot_id: int, ran_all: dict[int, tuple[
             fmt(s.frustrated_for_s if init else None),
             fmt(_call(s.is_finished) if s.params is not None else None),
             fmt(s.state),
+            _code_label(s),
         ]
         if keys:
             column += [fmt(ex.get(k)) for k in keys] if isinstance(ex, dict) else [fmt(ex)] * len(keys)
@@ -302,6 +304,12 @@ def robot_state_block(session: Session, robot_id: int, ran_all: dict[int, tuple[
         if s.last_error:
             parts.append(f"**{s.get_name()} raised** (robot {robot_id}):\n```\n{s.last_error.strip()}\n```")
     return "\n\n".join(parts)
+
+
+def _code_label(skill: Skill) -> str:
+    """Which version of its file the skill object runs: ``hash · load time`` (live code reload)."""
+    version = code_version(type(skill))
+    return version.label() if version is not None else "–"
 
 
 def _join_blocks(blocks: list[str]) -> str:
@@ -325,6 +333,7 @@ class StatePanel:
     """
 
     def __init__(self, server: viser.ViserServer) -> None:
+        self.code_md = server.gui.add_markdown("", visible=False)  # skill files that did not load
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
@@ -356,6 +365,12 @@ class StatePanel:
             self._last = text
             set_markdown(self.table, text)
 
+    def show_code(self, text: str) -> None:
+        """Show the skill files in error (``""``: none), above the table."""
+        if self.code_md.content != text:
+            self.code_md.content = text
+        self.code_md.visible = bool(text)
+
     def add_event(self, event: Event) -> None:
         line = f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
         self._events.appendleft(line)
@@ -379,6 +394,8 @@ class PlotPanel:
         self._t: deque[float] = deque(maxlen=n)
         self._rows: deque[dict[str, float]] = deque(maxlen=n)
         self._marks: deque[bool] = deque(maxlen=n)
+        self._code_marks: deque[bool] = deque(maxlen=n)
+        self._code_pending = False
         self._columns: dict[str, deque[float]] = {}  # the picked series, kept as they are sampled
         self._mark_pending = False
         self._lock = threading.Lock()
@@ -413,12 +430,17 @@ class PlotPanel:
             self._t.clear()
             self._rows.clear()
             self._marks.clear()
+            self._code_marks.clear()
             for column in self._columns.values():
                 column.clear()
 
     def mark_param_change(self) -> None:
         """A parameter changed: the next sample carries a marker."""
         self._mark_pending = True
+
+    def mark_code_reload(self) -> None:
+        """Skill code was reloaded: the next sample carries a code marker."""
+        self._code_pending = True
 
     def attach(self, session: Session) -> None:
         """A new session: forget the old samples; offer its series before the first frame."""
@@ -433,6 +455,8 @@ class PlotPanel:
             self._rows.append(row)
             self._marks.append(self._mark_pending)
             self._mark_pending = False
+            self._code_marks.append(self._code_pending)
+            self._code_pending = False
             for k, column in self._columns.items():
                 column.append(row.get(k, math.nan))
         if not self._known_keys.issuperset(row):
@@ -507,9 +531,10 @@ class PlotPanel:
             t = np.array(self._t, dtype=np.float64)
             ys = [np.array(self._columns[k], dtype=np.float64) for k in selection]
             marks = np.array(self._marks, dtype=np.float64)
+            code_marks = np.array(self._code_marks, dtype=np.float64)
         if len(t) < 2:
             return
-        set_prop(self.plot, "data", (t, *ys, marks))  # fresh float64 arrays: viser's casts would copy them
+        set_prop(self.plot, "data", (t, *ys, marks, code_marks))  # fresh float64 arrays: viser's casts would copy them
 
     def show_history(self, history: Any, index: int) -> None:
         """The timeline shows a frame: the picked series recorded over the window before it.
@@ -536,15 +561,17 @@ class PlotPanel:
             if i not in rows:
                 rows[i] = frame_row(history.frame(i))
         param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE)}
+        code = {m.index for m in history.markers(MarkerKind.CODE_RELOAD)}
         t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
         if len(t) < 2:
             t = np.array([t_end - 1e-3, t_end])
             ys = [np.full(2, rows[index].get(k, math.nan)) for k in selection]
-            self.plot.data = (t, *ys, np.array([0.0, float(index in param)]))
+            self.plot.data = (t, *ys, np.array([0.0, float(index in param)]), np.array([0.0, float(index in code)]))
             return
         ys = [np.array([rows[i].get(k, math.nan) for i in idx], dtype=np.float64) for k in selection]
         marks = np.array([float(i in param) for i in idx], dtype=np.float64)
-        self.plot.data = (t, *ys, marks)
+        code_marks = np.array([float(i in code) for i in idx], dtype=np.float64)
+        self.plot.data = (t, *ys, marks, code_marks)
 
     def _rebuild(self, selection: tuple[str, ...]) -> None:
         self._shown = None
@@ -559,10 +586,12 @@ class PlotPanel:
             series.append(viser.uplot.Series(label=name, stroke=self.COLORS[i % len(self.COLORS)], width=2))
         series.append(viser.uplot.Series(label="param change", stroke="#ff9800", width=1, scale="mark",
                                          fill="rgba(255,152,0,0.15)"))
+        series.append(viser.uplot.Series(label="code reload", stroke="#9c27b0", width=1, scale="mark",
+                                         fill="rgba(156,39,176,0.15)"))
         with self._lock:
             t = np.array(self._t, dtype=np.float64) if len(self._t) >= 2 else np.array([0.0, 1.0])
             n = len(t)
-        data = (t, *[np.full(n, math.nan) for _ in selection], np.zeros(n))
+        data = (t, *[np.full(n, math.nan) for _ in selection], np.zeros(n), np.zeros(n))
         with self.folder:
             self.plot = self.server.gui.add_uplot(
                 data,
@@ -609,6 +638,19 @@ def _skill_in_use(session: Session, name: str) -> dict[str, Any] | None:
         if skill is not None and skill.params is not None:
             return params_to_dict(skill.params)
     return None
+
+
+def _same_specs(a: Mapping[str, ParamSpec] | None, b: Mapping[str, ParamSpec]) -> bool:
+    """Two schemas show the same widgets (names, labels, bounds, docs; enums by their values)."""
+    if a is None or list(a) != list(b):
+        return False
+
+    def shape(s: ParamSpec) -> tuple[Any, ...]:
+        kind = s.type
+        values = tuple(m.value for m in kind) if isinstance(kind, type) and issubclass(kind, enum.Enum) else kind
+        return (values, s.doc, s.min, s.max, s.step)
+
+    return all(shape(a[k]) == shape(b[k]) for k in a)
 
 
 def _plain(value: Any) -> Any:
@@ -668,23 +710,10 @@ class ParamsPanel:
         self.reload_button = gui.add_button("Reload params", hint="load_skill_params on every robot's SkillSet")
         self.undo_button = gui.add_button("Undo last edit", disabled=True)
         self.status = gui.add_markdown("")
+        self._box = gui.add_folder(None)  # holds the skills' folders, so a new skill's joins them
         for name, cls in sorted(catalog.classes.items()):
-            if cls.Params is None:
-                continue
-            specs = self.editor.specs(name)
-            st = _SkillParams(name, cls, self.editor.path(name), specs)
-            st.in_use = self._file_values(st)
-            st.baseline = dict(st.in_use)
-            st.folder = gui.add_folder(name, expand_by_default=False)
-            with st.folder:
-                st.error_md = gui.add_markdown("", visible=False)
-                st.note_md = gui.add_markdown("", visible=False)
-                for spec in specs.values():
-                    st.widgets[spec.name] = self._add_widget(st, spec)
-                reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
-                                       "disk, before your browser edits")
-                reset.on_click(lambda e, n=name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
-            self.skills[name] = st
+            if cls.Params is not None:
+                self._add_skill(name, cls)
 
         @self.reload_button.on_click
         def _(_event: viser.GuiEvent) -> None:
@@ -701,6 +730,52 @@ class ParamsPanel:
         self._ops.put(None)
 
     # ----- building ------------------------------------------------------------------------
+
+    def _add_skill(self, name: str, cls: type) -> _SkillParams:
+        """The folder of one skill, generated from its Params dataclass (the editor knows its schema)."""
+        gui = self.server.gui
+        specs = self.editor.specs(name)
+        st = _SkillParams(name, cls, self.editor.path(name), specs)
+        st.in_use = self._file_values(st)
+        st.baseline = dict(st.in_use)
+        with self._box:
+            st.folder = gui.add_folder(name, expand_by_default=False)
+        with st.folder:
+            st.error_md = gui.add_markdown("", visible=False)
+            st.note_md = gui.add_markdown("", visible=False)
+            for spec in specs.values():
+                st.widgets[spec.name] = self._add_widget(st, spec)
+            reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
+                                   "disk, before your browser edits")
+            reset.on_click(lambda e, n=name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
+        self.skills[name] = st
+        return st
+
+    def update_skills(self, session: Session, classes: Mapping[str, type], removed: Iterable[str]) -> None:
+        """Skill code was reloaded (on the loop thread): a new skill gets its folder, a removed
+        one loses it, a skill whose Params changed shape gets its folder generated again."""
+        with self._lock:
+            for name in removed:
+                st = self.skills.pop(name, None)
+                self.editor.forget(name)
+                if st is not None:
+                    st.folder.remove()
+            for name, cls in classes.items():
+                if cls.Params is None:
+                    continue
+                st = self.skills.get(name)
+                old_specs = st.specs if st is not None else None
+                self.editor.define(name, cls.Params)
+                if st is not None and _same_specs(old_specs, self.editor.specs(name)):
+                    st.cls = cls  # same widgets; the new class's enums and types from now on
+                    st.specs = self.editor.specs(name)
+                    continue
+                if st is not None:
+                    st.folder.remove()
+                st = self._add_skill(name, cls)
+                values = _skill_in_use(session, name)
+                self._after_load(st, values, [], external=True)
+        self.attach(session)
 
     def _file_values(self, st: _SkillParams) -> dict[str, Any]:
         try:

@@ -12,7 +12,8 @@ Threads:
   submitted changes (:meth:`Workbench.submit` -> ``Session.submit``): they never touch the
   Session themselves;
 - the watcher thread reports changed files; a params change becomes a submitted reload, so it
-  is in use from the next frame;
+  is in use from the next frame; a skill file is loaded on the watcher's thread and its new
+  class swapped in by a submitted change (:mod:`workbench.runtime.code_reload`);
 - the params panel's worker thread saves browser edits, in order.
 """
 
@@ -41,6 +42,7 @@ from workbench.config.watcher import FileChange, Watcher
 from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
+from workbench.runtime.code_reload import CodeChange, CodeReloader, apply_code_change
 from workbench.runtime.runner import Session
 from workbench.runtime.skill import Event, EventKind
 from workbench.runtime.vision import VisionPreset
@@ -191,7 +193,10 @@ class Workbench:
                                           on_open=self._open_recording)
         self._opened: Recording | None = None  # a file opened in the Timeline tab
         self._rebuild(play, seed)
-        self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
+        self.code = CodeReloader(ws)
+        self._show_code_problems([])
+        self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir, "skills": ws.skills_dir},
+                               self._on_file_change, suffixes={"skills": ".py"})
         self._thread = threading.Thread(target=self._loop, name="workbench-live-loop", daemon=True)
         self._started = False
         self._loop_errors = 0  # failed passes in a row
@@ -678,6 +683,11 @@ class Workbench:
 
     def _on_file_change(self, change: FileChange) -> None:
         """From the watcher thread: hand everything to the loop."""
+        if change.kind == "skills":
+            self._code_changed([change.path])
+            return
+        if change.kind == "params" and change.name in self.code.held:  # new code waiting for this file
+            self._code_changed([self.ws.skills_dir / f"{change.name}.py"])
         if change.kind == "plays":
             self.command(PlaysChanged(change.name, change.exists))
         elif self.session is None:  # nothing runs (a file was bad at start): try again
@@ -686,6 +696,62 @@ class Workbench:
             self.submit(lambda s, name=change.name: self.params.on_disk_change(s, name))
         elif change.name == "system":
             self.notify("params/system.yaml changed", "the field and robot constants apply from the next Reset")
+
+
+    # ----- live code (see workbench.runtime.code_reload) -----------------------------------
+
+    def _code_changed(self, paths: list[Path]) -> None:
+        """Skill files changed (the watcher thread): load them here, swap them in at the next frame."""
+        change = self.code.prepare(paths)
+        if change.empty:
+            return
+        if self.session is None:  # nothing runs (it could not start): the next start uses the new code
+            self.catalog = change.catalog
+            self.command(Reset())
+            return
+        self.submit(lambda s: self._apply_code(s, change))
+
+    def _apply_code(self, s: Session, change: CodeChange) -> None:
+        """On the loop thread, between frames: the new code in the session, the panels and the page."""
+        problems = apply_code_change(s, change)
+        self.catalog = s.catalog
+        changed = {n: c for n, c in change.loaded.items() if s.catalog.classes.get(n) is c}
+        gone = [n for n in change.removed if n not in s.catalog.classes]
+        if changed or gone:
+            self.params.update_skills(s, changed, gone)
+            self.plot.mark_code_reload()
+        self._show_code_problems(problems)
+        if changed or gone:
+            files = ", ".join(f"skills/{n}.py" for n in [*changed, *gone])
+            what = []
+            if changed:
+                what.append("in use from this frame on every robot; their state starts fresh, params kept")
+            if change.added:
+                what.append("new in the Params tab: " + ", ".join(change.added))
+            if gone:
+                what.append("removed: " + ", ".join(gone))
+            self.notify(f"Reloaded {files}", "; ".join(what), kind="ok")
+        if problems:
+            by_file: dict[str, list[Any]] = {}
+            for p in problems:
+                by_file.setdefault(p.file, []).append(p)
+            for file, ps in by_file.items():
+                body = "\n".join(problem_line(p).splitlines()[0] for p in ps)
+                self.notify(f"{Path(file).name} did not load", body + "\nThe previous code keeps running.",
+                            kind="error")
+
+    def _show_code_problems(self, problems: list[Any]) -> None:
+        """The Skills tab's code status: every skill file in error now, with its traceback."""
+        session_own = [p for p in problems if p not in self.catalog.problems]
+        shown = [p for p in self.catalog.problems if p.file.endswith(".py") or "new Params" in p.message]
+        lines = []
+        for p in [*shown, *session_own]:
+            where = f"{Path(p.file).parent.name}/{Path(p.file).name}" + (f" line {p.line}" if p.line else "")
+            head, _, rest = p.message.partition("\n")
+            lines.append(f"⚠ **{where}**: {head}" + (f"\n```\n{rest.strip()}\n```" if rest.strip() else ""))
+        if lines:
+            lines.append("_The previous code keeps running; the next good save replaces it._")
+        self.state.show_code("\n\n".join(lines))
 
 
 def collect_between_frames() -> None:

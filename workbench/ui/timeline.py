@@ -29,7 +29,7 @@ _WIDGET_PERIOD_S = 0.1
 _STRIP_PERIOD_S = 0.5
 _STRIP_WIDTH = 48
 _STRIP_SYMBOLS = {MarkerKind.OUTCOME: "◆", MarkerKind.PARAM_CHANGE: "P", MarkerKind.FRUSTRATED: "F",
-                  MarkerKind.SKILL_ERROR: "E"}
+                  MarkerKind.SKILL_ERROR: "E", MarkerKind.CODE_RELOAD: "C"}
 
 
 def marker_strip(h: History, marks: list[Any], width: int = _STRIP_WIDTH) -> str:
@@ -45,7 +45,7 @@ def marker_strip(h: History, marks: list[Any], width: int = _STRIP_WIDTH) -> str
         c = max(0, min(width - 1, round(m.index / (n - 1) * (width - 1))))
         if cells[c] == "·" or sym == "◆":
             cells[c] = sym
-    legend = "◆ outcome · P param change · F frustrated · E skill error"
+    legend = "◆ outcome · P param change · F frustrated · E skill error · C code reload"
     return f"`{''.join(cells)}`\n\n<small>{legend}</small>"
 
 
@@ -363,7 +363,7 @@ class TimelinePanel:
                                f"of {h.start_time_s:.2f}–{h.end_time_s:.2f} s · {n} frames kept")
         self.play_btn.label = "Stop replay" if self.playing else "Play replay"
         marks = h.markers([MarkerKind.OUTCOME, MarkerKind.PARAM_CHANGE, MarkerKind.FRUSTRATED,
-                           MarkerKind.SKILL_ERROR])
+                           MarkerKind.SKILL_ERROR, MarkerKind.CODE_RELOAD])
         if now >= self._next_strip:
             self._next_strip = now + _STRIP_PERIOD_S
             strip = marker_strip(h, marks)
