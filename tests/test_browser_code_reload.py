@@ -13,9 +13,13 @@ import re
 from pathlib import Path
 
 import pytest
-from test_browser import PROBE_SKILL, notification, page, server, tab, workspace  # noqa: F401 - fixtures
+from test_browser import PROBE_SKILL, page, server, tab, workspace  # noqa: F401 - fixtures
 
 pytestmark = pytest.mark.browser
+
+# A bound on each wait for the page: the Chromium here renders WebGL in software, and on a
+# loaded machine one round trip has taken 30 s (measured at load 11-13 on 2 cores).
+PAGE_S = 120.0
 
 
 def short_hash(path: Path) -> str:
@@ -30,13 +34,14 @@ def atomic_save(path: Path, text: str) -> None:
 
 def test_skill_file_edit_shows_in_the_skills_panel(page, workspace: Path) -> None:  # noqa: F811
     path = workspace / "skills" / "zz_probe.py"
+    page.set_default_timeout(PAGE_S * 1000)
     tab(page, "Skills")
     page.locator("tr", has_text="code").filter(has_text=short_hash(path)).first.wait_for()
     page.locator("tr", has_text="speed_in_use_mps").first.wait_for()
 
     edited = PROBE_SKILL.replace('"speed_in_use_mps"', '"speed_after_edit_mps"')
     atomic_save(path, edited)
-    notification(page, "Reloaded skills/zz_probe.py")
+    page.get_by_text("Reloaded skills/zz_probe.py").first.wait_for()
     # The robot runs the new code: its version in the table, and what the new code exposes.
     page.locator("tr", has_text="code").filter(has_text=short_hash(path)).first.wait_for()
     page.locator("tr", has_text="speed_after_edit_mps").first.wait_for()
