@@ -175,12 +175,17 @@ def in_place_save(path: Path, text: str) -> None:
 
 
 def vim_save(path: Path, text: str) -> None:
-    """Vim's default: the file moved away to a backup, a new one written, the backup removed."""
-    backup = path.with_name(path.name + "~")
+    """Vim's default: a swap file beside it, its write probe (``4913``), the file moved away to a
+    backup, a new one written, the backup removed."""
+    swap, probe, backup = path.with_name(f".{path.name}.swp"), path.with_name("4913"), path.with_name(path.name + "~")
+    swap.write_text("vim swap")
+    probe.write_text("")
+    probe.unlink()
     os.replace(path, backup)
     with open(path, "w") as fh:
         fh.write(text)
     backup.unlink()
+    swap.unlink()
 
 
 def probe_file(live: Live) -> Path:
@@ -428,14 +433,14 @@ def test_server_swaps_code_and_shows_it(root: Path) -> None:
         assert f"line {BROKEN['exception at import'][1]}" in app.state.code_md.content
         assert app.state.code_md.visible and app.session.destinations[0].x == -0.5
 
-        (root / "params" / "zz_new.yaml").write_text("reach_m: 0.5\n")
-        (root / "skills" / "zz_new.py").write_text(OTHER.replace("ZzOther", "ZzNew").replace(
-            "from workbench.api import Skill", "from dataclasses import dataclass\n\nfrom workbench.api import "
-            "Skill, param\n\n\n@dataclass(frozen=True)\nclass P:\n    reach_m: float = param(doc='reach', min=0.0, "
-            "max=1.0)").replace('    """Holds still."""', '    """Holds still."""\n\n    Params = P'))
+        write_new_skill(app.ws, "zz_new")  # `workbench new-skill` while the server runs
         wait_for(lambda: "zz_new" in app.params.skills, "the new skill's folder in the Params tab")
+        wait_for(lambda: "zz_new" in app.controls.play.options, "its play in the Play dropdown")
+        assert all("zz_new" in ss.skills for ss in app.session.skill_sets.values())
         (root / "skills" / "zz_new.py").unlink()
+        (root / "plays" / "zz_new.yaml").unlink()
         wait_for(lambda: "zz_new" not in app.params.skills, "the removed skill's folder gone")
+        wait_for(lambda: "zz_new" not in app.controls.play.options, "its play gone from the dropdown")
         assert app.session.outcome is None
     finally:
         app.stop()

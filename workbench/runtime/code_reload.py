@@ -156,7 +156,7 @@ def apply_code_change(session: Session, change: CodeChange) -> list[Problem]:
                 session.params.load(name, cls.Params)
             except ParamsError as exc:
                 session.params.invalidate([name])  # the old class loads its values again, not this error
-                problems += [_for_new_code(p, Path(cls.__workbench_code__.file)) for p in exc.problems]  # type: ignore[attr-defined]
+                problems += [_for_new_code(p, session.workspace.skills_dir / f"{name}.py") for p in exc.problems]
                 continue
         fresh: dict[int, Skill] = {}
         try:
