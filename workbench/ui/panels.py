@@ -775,6 +775,7 @@ class ParamsPanel:
                 st = self._add_skill(name, cls)
                 values = _skill_in_use(session, name)
                 self._after_load(st, values, [], external=True)
+            self.skills = dict(sorted(self.skills.items()))  # the folders' order (attach) is by name
         self.attach(session)
 
     def _file_values(self, st: _SkillParams) -> dict[str, Any]:
