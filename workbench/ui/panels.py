@@ -381,7 +381,7 @@ class StatePanel:
 
 
 class PlotPanel:
-    """Values the user picks, over the last seconds, with a marker where a param changed."""
+    """Values the user picks, over the last seconds, with markers where a param changed or code was reloaded."""
 
     NONE = "(none)"
     SLOTS = 3

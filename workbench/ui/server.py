@@ -697,7 +697,6 @@ class Workbench:
         elif change.name == "system":
             self.notify("params/system.yaml changed", "the field and robot constants apply from the next Reset")
 
-
     # ----- live code (see workbench.runtime.code_reload) -----------------------------------
 
     def _code_changed(self, paths: list[Path]) -> None:
@@ -736,9 +735,10 @@ class Workbench:
             for p in problems:
                 by_file.setdefault(p.file, []).append(p)
             for file, ps in by_file.items():
-                body = "\n".join(problem_line(p).splitlines()[0] for p in ps)
-                self.notify(f"{Path(file).name} did not load", body + "\nThe previous code keeps running.",
-                            kind="error")
+                lines = [problem_line(p).splitlines() for p in ps]
+                body = "\n".join(ls[0] + (f" {ls[-1].strip()}" if len(ls) > 1 else "") for ls in lines)
+                self.notify(f"{Path(file).name}: the new code did not load",
+                            body + "\nThe previous code keeps running (traceback: Skills tab).", kind="error")
 
     def _show_code_problems(self, problems: list[Any]) -> None:
         """The Skills tab's code status: every skill file in error now, with its traceback."""
