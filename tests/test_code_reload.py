@@ -316,6 +316,7 @@ def test_helper_module_edit_reloads_the_skills_that_import_it(live: Live) -> Non
     s = live.session
     helper = live.ws.skills_dir / "_targets.py"
     helper.write_text("TARGET_X = 0.5\n")
+    live.wait(lambda c: helper in c.files, "the new helper seen (every skill loaded again)")
     atomic_save(probe_file(live), PROBE.replace("TARGET_X = 1.0", "from ._targets import TARGET_X"))
     live.wait(lambda c: "zz_code" in c.loaded, "the skill importing a helper")
     step(s)
@@ -324,6 +325,14 @@ def test_helper_module_edit_reloads_the_skills_that_import_it(live: Live) -> Non
     live.wait(lambda c: "zz_code" in c.loaded, "the helper's change reloads the skill")
     step(s)
     assert s.destinations[0].x == 0.75
+    atomic_save(helper, "TARGET_X = = 2.0\n")  # broken: the skill that imports it says which file and line
+    change = live.wait(lambda c: bool(c.problems), "the broken helper reported")
+    step(s)
+    assert s.destinations[0].x == 0.75
+    problem = change.problems[0]
+    assert problem.file.endswith("skills/zz_code.py")
+    assert problem.line == PROBE.splitlines().index("TARGET_X = 1.0") + 1  # the line of the import
+    assert f"SyntaxError in {helper} line 1" in problem.message
 
 
 def test_same_second_same_size_edit_is_not_missed(live: Live) -> None:

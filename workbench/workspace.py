@@ -54,13 +54,15 @@ def _error_line(exc: BaseException, path: Path) -> int | None:
     return line
 
 
-def _import_failure(exc: BaseException) -> str:
+def _import_failure(exc: BaseException, path: Path) -> str:
     """What went wrong importing a skill file, without importlib's own frames."""
     if isinstance(exc, SkillOverrun):
         return f"importing it took longer than {IMPORT_BUDGET_S:g} s (an endless loop at import time?)"
     if isinstance(exc, SyntaxError):
         shown = (exc.text or "").strip()
-        return f"failed to import: {type(exc).__name__}: {exc.msg}" + (f": {shown}" if shown else "")
+        # A syntax error in a helper module the skill imports: say which file and line.
+        where = f" in {exc.filename} line {exc.lineno}" if exc.filename and exc.filename != str(path) else ""
+        return f"failed to import: {type(exc).__name__}{where}: {exc.msg}" + (f": {shown}" if shown else "")
     frames = [f for f in traceback.extract_tb(exc.__traceback__)
               if "importlib" not in f.filename and f.filename != __file__]
     trace = "".join(traceback.format_list(frames)) + "".join(traceback.format_exception_only(exc))
@@ -249,7 +251,7 @@ class Workspace:
                     budget.disarm()
             except SKILL_FAILURES as exc:
                 sys.modules.pop(module_name, None)
-                return None, Problem(str(path), _import_failure(exc), line=_error_line(exc, path))
+                return None, Problem(str(path), _import_failure(exc, path), line=_error_line(exc, path))
         found = [
             obj
             for obj in vars(module).values()

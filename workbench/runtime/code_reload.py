@@ -23,6 +23,7 @@ tests and ``workbench run --watch`` call this). It is validate-then-swap, in two
 
 from __future__ import annotations
 
+import hashlib
 import threading
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -67,6 +68,7 @@ class CodeReloader:
         self.workspace = workspace
         self.held: set[str] = set()
         self._by_file: dict[str, list[Problem]] | None = None
+        self._helpers: dict[Path, str | None] = {}  # helper module -> the SHA-256 of its bytes last seen
         self._lock = threading.Lock()
 
     def prepare(self, paths: Iterable[Path]) -> CodeChange:
@@ -81,7 +83,7 @@ class CodeReloader:
                     self._by_file.setdefault(p.file, []).append(p)
             by_file = self._by_file
             explicit = [Path(p) for p in paths]
-            fresh = any(p.name.startswith("_") for p in explicit)
+            fresh = any(self._helper_changed(p) for p in explicit if p.name.startswith("_"))
             todo = [p for p in explicit if not p.name.startswith("_")]
             if fresh:  # a helper changed: any skill may import it, so every skill runs its file again
                 ws.forget_helpers()
@@ -117,6 +119,17 @@ class CodeReloader:
             ws.set_catalog(catalog)
             added = tuple(n for n in loaded if n not in before.classes)
             return CodeChange(catalog, loaded, added, tuple(removed), tuple(problems), tuple(explicit))
+
+    def _helper_changed(self, path: Path) -> bool:
+        """A helper module's bytes differ from when it was last reported (one save fires several events)."""
+        try:
+            digest: str | None = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError:
+            digest = None  # gone
+        if self._helpers.get(path, "") == digest:
+            return False
+        self._helpers[path] = digest
+        return True
 
     def _params_problems(self, name: str, cls: type[Skill], path: Path) -> list[Problem]:
         """The new class's ``Params`` against its params file: the problems (none: it fits)."""
