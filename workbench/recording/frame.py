@@ -70,11 +70,12 @@ class MarkerKind(enum.Enum):
     FRUSTRATED = "frustrated"  # a skill's evaluate() turned False (frustration onset)
     SKILL_ERROR = "skill_error"  # a skill hook raised
     KICK = "kick"  # a robot's kicker fired
+    CODE_RELOAD = "code_reload"  # skill code was reloaded from its file (or a reload failed)
 
 
 @dataclass(frozen=True, slots=True)
 class Marker:
-    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick.
+    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick, code_reload.
 
     ``index`` is the frame's position in the history it came from (not written: a file's
     markers are placed by frame number)."""
@@ -121,6 +122,8 @@ class SkillRecord:
     state_value: Any = field(metadata=_meta("the state Enum member's value"))
     exposed: dict[str, Any] | str = field(metadata=_meta("exposed_values(), or 'raised Name'"))
     last_error: str | None = field(metadata=_meta("the traceback of the last hook that raised"))
+    code: str | None = field(default=None, metadata=_meta(
+        "the version of its file the skill object runs ('hash · load time'), null if not loaded from a file"))
 
 
 # A debug colour: a name, '#rrggbb', RGB 0-255 or RGB 0-1 (what the scene's parse_color reads).
