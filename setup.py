@@ -1,5 +1,9 @@
 """Builds the simulator's C code (workbench/sim/native.c, declared in native.h) at install.
 
+It also compiles the SSL protocols' ``.proto`` files (workbench/ssl/proto/) into ``_pb2``
+modules beside them, with grpcio-tools' ``protoc`` (workbench/ssl/proto_build.py), in the
+``build_py`` step that wheel and editable installs both run.
+
 Everything else about the package is in pyproject.toml. cffi compiles ``workbench.sim._native``
 from ``workbench/sim/native_build.py``; an editable install (``uv pip install -e .``) puts the
 built file beside the sources. Without a working C compiler the install stops with one line
@@ -9,9 +13,11 @@ saying so: the workbench has no other simulator code to fall back on.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 from setuptools import setup
 from setuptools.command.build_ext import build_ext
+from setuptools.command.build_py import build_py
 
 
 class BuildNative(build_ext):
@@ -28,4 +34,23 @@ class BuildNative(build_ext):
                 "and Python's headers, then install again"
             )
 
-setup(cffi_modules=["workbench/sim/native_build.py:ffibuilder"], cmdclass={"build_ext": BuildNative})
+class BuildProtos(build_py):
+    """setuptools' build_py, after generating the SSL protocols' ``_pb2`` modules into the sources."""
+
+    def run(self) -> None:
+        sys.path.insert(0, str(Path(__file__).resolve().parent / "workbench" / "ssl"))
+        try:
+            from proto_build import compile_protos  # the package is not importable before its install
+
+            compile_protos(Path(__file__).resolve().parent)
+        except RuntimeError as exc:
+            sys.exit(f"skill-workbench: cannot compile the SSL protocols (workbench/ssl/proto/*.proto): {exc}")
+        finally:
+            sys.path.pop(0)
+        super().run()
+
+
+setup(
+    cffi_modules=["workbench/sim/native_build.py:ffibuilder"],
+    cmdclass={"build_ext": BuildNative, "build_py": BuildProtos},
+)
