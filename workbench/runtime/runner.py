@@ -16,7 +16,7 @@ import traceback
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -34,7 +34,7 @@ from workbench.runtime.watchdog import Budget
 from workbench.sim.physics import Action, Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["Outcome", "Session", "SkillError", "TrialResult"]
+__all__ = ["External", "Outcome", "Session", "SkillError", "TrialResult"]
 
 SKILL_BUDGET_S = 2.0
 
@@ -129,6 +129,20 @@ def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
     return setup
 
 
+class External(Protocol):
+    """A world and robots outside the simulator (SSL networks: :class:`workbench.ssl.link.SslLink`).
+
+    ``pull`` runs at the start of every frame: it may publish the simulated world, or put a
+    world seen outside into the session (``restore_world``). ``push`` runs after motion
+    control, before physics: it may send the robots' commands out (``sim.drive_commands`` and
+    the frame's ``actions``), or replace some of them with commands received.
+    """
+
+    def pull(self, session: Session) -> None: ...
+
+    def push(self, session: Session, actions: list[Action]) -> None: ...
+
+
 class Session:
     """One play's runtime. ``reset`` rebuilds the world from the play with a seed."""
 
@@ -142,8 +156,10 @@ class Session:
         overrides: Mapping[str, Mapping[str, Any]] | None = None,
         catalog: SkillCatalog | None = None,
         on_event: Callable[[Event], None] | None = None,
+        external: External | None = None,
     ) -> None:
         self.workspace = workspace
+        self.external = external  # an outside world and its robots (see External), or None
         self.play = play
         self.catalog = catalog or workspace.skills()
         self.vision_preset = vision
@@ -294,6 +310,8 @@ class Session:
             self.apply_pending()
         if self.outcome is not None:
             return
+        if self.external is not None:
+            self.external.pull(self)
         frame_number = self.frame_number
         time_s = frame_number * self._frame_dt_s
         vision = self.vision
@@ -356,6 +374,8 @@ class Session:
             if len(actions) > 1:
                 actions.sort()
         motion.run()
+        if self.external is not None:
+            self.external.push(self, actions)
         self.sim.step(actions)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:
