@@ -22,6 +22,8 @@ from workbench.config.params import ParamsError, param_specs
 from workbench.plays.play import Play, load_play
 from workbench.runtime.runner import Outcome, Session
 from workbench.runtime.vision import VisionPreset
+from workbench.ssl.options import add_arguments as add_ssl_arguments
+from workbench.ssl.options import wanted as ssl_wanted
 from workbench.trials.batch import (
     Batch,
     BatchError,
@@ -143,6 +145,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     plays = [load_named_play(ws, n) for n in names]
     overrides = parse_sets(ws, args.set or [])
     vision = VisionPreset(args.vision)
+    if ssl_wanted(args):  # live on SSL networks (workbench/ssl/cli.py)
+        from workbench.ssl.cli import LinkError
+        from workbench.ssl.cli import cmd_run as cmd_run_ssl
+
+        try:
+            return cmd_run_ssl(args, ws, plays, overrides)
+        except LinkError as exc:
+            raise UsageError(str(exc)) from None
     for play in plays:
         try:
             check_batch(ws, play, vision=vision, overrides=overrides)
@@ -499,8 +509,16 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if play not in names:
         raise UsageError(f"unknown play {play!r}; plays: {', '.join(names)}")
     check_host(args.host)
+    external = None
+    if ssl_wanted(args):  # the world from SSL-Vision, or out to it (workbench/ssl/cli.py)
+        from workbench.ssl.cli import LinkError, open_link
+
+        try:
+            external = open_link(args, ws.system(load_named_play(ws, play).division))
+        except LinkError as exc:
+            raise UsageError(str(exc)) from None
     return serve(ws, host=args.host, port=args.port, token=server_token(args), play=play, seed=args.seed,
-                 vision=VisionPreset(args.vision))
+                 vision=VisionPreset(args.vision), external=external)
 
 
 def server_token(args: argparse.Namespace) -> str | None:
@@ -546,6 +564,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--play", help="play preselected (default: the first)")
     p.add_argument("--seed", type=SEED, default=0)
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    add_ssl_arguments(p)
     p.set_defaults(func=cmd_serve)
 
     p = sub.add_parser("run", help="run a play headless")
@@ -560,6 +579,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record", metavar="DIR", help="record every trial to DIR/PLAY-seedS-OUTCOME.mcap (runs here)")
     p.add_argument("--record-failures", metavar="DIR", help="record only the trials that did not succeed")
     pool_options(p)
+    add_ssl_arguments(p)
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("replay", help="check a recording (.mcap) and show it in the browser (--summary: print it)")

@@ -25,6 +25,7 @@ a receive drains at most ``MAX_DATAGRAMS_A_POLL`` datagrams, so a flood never st
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import select
@@ -42,12 +43,11 @@ from workbench.config.params import ParamsError
 from workbench.model.field import FieldGeometry
 from workbench.model.world import BallState, RobotState, Team
 from workbench.runtime.vision import _Track
+from workbench.ssl.options import Address, Color, SslOptions
 from workbench.ssl.wire import (
     MAX_ROBOT_ID,
     MM,
-    Address,
     Camera,
-    Color,
     CommandOut,
     Frame,
     RobotSeen,
@@ -77,18 +77,8 @@ FIELD_LIMIT_MM = 20000.0  # |x|, |y| of a plausible detection
 SAME_INSTANT_S = 0.004  # two cameras' views of one object closer in time than this: the first counts
 RATE_WINDOW_S = 1.0
 _ALPHA, _BETA = 0.5, 0.1  # the alpha-beta tracker's gains (as the realistic vision preset)
-
-
-@dataclass(frozen=True, slots=True)
-class SslOptions:
-    """How the link reads and talks: our colour, which half we defend, the time-outs."""
-
-    team: Color = Color.BLUE
-    flip: bool = False  # we defend SSL-Vision's +x half: the workbench frame is turned by pi
-    vision_lost_s: float = 0.25  # no detection this long: our robots are told to stop
-    command_timeout_s: float = 0.25  # commands in: a robot without a command this long stops
-    cameras: int = 4  # vision out: cameras splitting the field
-    geometry_period_s: float = 1.0  # vision out: a geometry packet this often
+_SO_TIMESTAMPNS = getattr(socket, "SO_TIMESTAMPNS", 35)  # Linux: the kernel's receive time of each datagram
+_STAMP_SPACE = socket.CMSG_SPACE(16)
 
 
 @dataclass
@@ -127,6 +117,8 @@ def _receiver(address: Address) -> socket.socket:
     except OSError:
         sock.close()
         raise
+    with contextlib.suppress(OSError):  # without it, a datagram's arrival is when it is read
+        sock.setsockopt(socket.SOL_SOCKET, _SO_TIMESTAMPNS, 1)
     sock.setblocking(False)
     return sock
 
@@ -137,22 +129,28 @@ def _sender() -> socket.socket:
     return sock
 
 
-def _drain(sock: socket.socket, counters: Counters) -> list[tuple[bytes, Any]]:
-    """The datagrams waiting on ``sock`` (at most MAX_DATAGRAMS_A_POLL), with their senders."""
-    out: list[tuple[bytes, Any]] = []
+def _drain(sock: socket.socket, counters: Counters) -> list[tuple[bytes, Any, float]]:
+    """The datagrams waiting on ``sock`` (at most MAX_DATAGRAMS_A_POLL): data, sender and when it
+    arrived (the kernel's receive time, wall clock, where the socket has SO_TIMESTAMPNS; else now)."""
+    out: list[tuple[bytes, Any, float]] = []
     for _ in range(MAX_DATAGRAMS_A_POLL):
         try:
-            data, sender = sock.recvfrom(65536)
+            data, ancillary, _, sender = sock.recvmsg(65536, _STAMP_SPACE)
         except (BlockingIOError, InterruptedError):
             break
         except OSError:  # e.g. ECONNREFUSED: an earlier send reached a closed port
             counters.errors += 1
             continue
+        arrived = time.time()
+        for level, kind, value in ancillary:
+            if level == socket.SOL_SOCKET and kind == _SO_TIMESTAMPNS and len(value) >= 16:
+                seconds, nanoseconds = struct.unpack("qq", value[:16])
+                arrived = seconds + nanoseconds * 1e-9
         counters.packets += 1
         if len(data) > MAX_PACKET_BYTES:
             counters.oversized += 1
             continue
-        out.append((data, sender))
+        out.append((data, sender, arrived))
     return out
 
 
@@ -218,6 +216,8 @@ class VisionIn:
         self._ball_z = 0.0
         self._lag_s = 0.0  # t_sent - t_capture of the last detection (ssl-vision's own processing)
         self.last_detection = -math.inf  # when (this clock) the last detection frame was used
+        self.last_detection_wall = -math.inf  # when (wall clock, the kernel's) it arrived
+        self.newest_capture = -math.inf  # the newest t_capture used (any camera)
         self._recent: deque[float] = deque(maxlen=2000)
 
     def close(self) -> None:
@@ -234,12 +234,13 @@ class VisionIn:
         """Read and use every datagram waiting; how many detection frames were used."""
         before = self.counters.detections
         now = self.clock()
-        for data, sender in _drain(self.sock, self.counters):
-            self.receive(data, sender, now)
+        for data, sender, arrived in _drain(self.sock, self.counters):
+            self.receive(data, sender, now, arrived=arrived)
         return self.counters.detections - before
 
-    def receive(self, data: bytes, sender: Any, received: float) -> None:
-        """One datagram: checked, counted, and used when it is a wrapper packet from our source."""
+    def receive(self, data: bytes, sender: Any, received: float, *, arrived: float | None = None) -> None:
+        """One datagram (read at ``received`` on this clock; ``arrived`` on the wall clock):
+        checked, counted, and used when it is a wrapper packet from our source."""
         c = self.counters
         packet = wrapper_pb.SSL_WrapperPacket()
         try:
@@ -262,8 +263,8 @@ class VisionIn:
             self.source = sender
         if packet.HasField("geometry"):
             self._geometry(packet.geometry)
-        if packet.HasField("detection"):
-            self._detection(packet.detection, received)
+        if packet.HasField("detection") and self._detection(packet.detection, received):
+            self.last_detection_wall = time.time() if arrived is None else arrived
 
     def _geometry(self, g: Any) -> None:
         base = self._base_field
@@ -278,22 +279,24 @@ class VisionIn:
         self.counters.geometry += 1
         self.field_problem = ""
 
-    def _detection(self, d: Any, received: float) -> None:
+    def _detection(self, d: Any, received: float) -> bool:
+        """Use one detection frame; False when it is refused (counted)."""
         c = self.counters
         if not _finite(d.t_capture, d.t_sent):
             c.implausible += 1
-            return
+            return False
         cam = self.cameras.get(d.camera_id)
         if cam is None:
             if len(self.cameras) >= 16:
                 c.implausible += 1
-                return
+                return False
             cam = self.cameras[d.camera_id] = _CameraSeen()
         if d.t_capture <= cam.t_capture:
             restarted = d.frame_number < cam.frame_number and d.t_capture < cam.t_capture - 10.0
             if not restarted:  # a late or repeated packet: the tracks have moved past it
                 c.out_of_order += 1
-                return
+                return False
+        self.newest_capture = max(self.newest_capture, d.t_capture)
         cam.frames += 1
         cam.frame_number, cam.t_capture, cam.received = d.frame_number, d.t_capture, received
         c.detections += 1
@@ -335,6 +338,7 @@ class VisionIn:
         if best is not None:
             ball.measure(t, best[1], best[2], 0.0, received)
             self._ball_z = max(best[3], 0.0)
+        return True
 
     # ----- reading ---------------------------------------------------------------------------
 
@@ -417,7 +421,7 @@ class CommandsOut:
             self._read_answers()
 
     def _read_answers(self) -> None:
-        for data, _ in _drain(self.sock, self.counters):
+        for data, _, _ in _drain(self.sock, self.counters):
             answer = feedback_pb.RobotControlResponse()
             try:
                 answer.ParseFromString(data)
@@ -518,7 +522,7 @@ class CommandsIn:
 
     def poll(self, session: Session) -> None:
         now = self.clock()
-        for data, sender in _drain(self.sock, self.counters):
+        for data, sender, _ in _drain(self.sock, self.counters):
             packet = control_pb.RobotControl()
             try:
                 packet.ParseFromString(data)
@@ -610,7 +614,7 @@ class SslLink:
     clock: Any = time.perf_counter
     latencies_s: deque[float] = field(default_factory=lambda: deque(maxlen=100_000))
     problem: str = ""  # the last thing the link could not do (shown on the page)
-    _fresh: bool = False  # a detection arrived since the last push
+    _pushed_detections: int = 0  # vision in's detection count at the last push
     _applied_field: FieldGeometry | None = None
 
     @classmethod
@@ -659,8 +663,7 @@ class SslLink:
         vin = self.vision_in
         if vin is None:
             return
-        if vin.poll():
-            self._fresh = True
+        vin.poll()
         if vin.field is not None and vin.field != session.system.field and vin.field != self._applied_field:
             self._applied_field = vin.field
             self._use_field(session, vin.field)
@@ -712,9 +715,10 @@ class SslLink:
             _, dribble, kick, chip = acts.get(i, (i, False, 0.0, False))
             commands.append(CommandOut(robot_id, drive[3 * i], drive[3 * i + 1], drive[3 * i + 2], dribble, kick, chip))
         out.send(commands)
-        if self._fresh and vin is not None:
-            self.latencies_s.append(self.clock() - vin.last_detection)
-            self._fresh = False
+        if vin is not None and vin.counters.detections != self._pushed_detections:
+            # From the newest packet's arrival (the kernel's time stamp) to its commands sent.
+            self.latencies_s.append(time.time() - vin.last_detection_wall)
+            self._pushed_detections = vin.counters.detections
 
     # ----- pacing and status -------------------------------------------------------------------
 

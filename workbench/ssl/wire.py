@@ -11,16 +11,13 @@ workbench/ssl/proto at install.
 from __future__ import annotations
 
 import dataclasses
-import enum
-import ipaddress
 import math
-import re
-import socket
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from workbench.config.params import param_specs
 from workbench.model.field import FieldGeometry
+from workbench.ssl.options import Color
 
 try:
     from workbench.ssl.proto import grSim_Packet_pb2 as grsim_pb
@@ -37,8 +34,6 @@ except ImportError as exc:  # the install compiles them (setup.py): say how to g
     ) from None
 
 __all__ = [
-    "Address",
-    "Color",
     "CommandOut",
     "Frame",
     "common_pb",
@@ -51,67 +46,14 @@ __all__ = [
     "geometry_packet",
     "grsim_packet",
     "grsim_pb",
-    "parse_address",
     "robot_control",
     "wrapper_pb",
 ]
 
 MM = 1000.0
-VISION_GROUP = "224.5.23.2"  # SSL-Vision's multicast group
-DEFAULT_PORTS = {"udp": 10006, "grsim": 20011}
-SIM_PORTS = {"blue": 10301, "yellow": 10302}  # the simulation protocol's team control ports
 ROBOT_HEIGHT_MM = 150.0
 DRIBBLER_RPM = 1000.0  # what "dribble" is on the wire (the simulation protocol speaks rpm)
 MAX_ROBOT_ID = 15  # SSL robot ids are 0-15
-
-
-class Color(enum.Enum):
-    BLUE = "blue"
-    YELLOW = "yellow"
-
-    @property
-    def other(self) -> Color:
-        return Color.YELLOW if self is Color.BLUE else Color.BLUE
-
-
-@dataclass(frozen=True, slots=True)
-class Address:
-    """``scheme://host:port``: where packets go or come from."""
-
-    scheme: str
-    host: str
-    port: int
-
-    def __str__(self) -> str:
-        return f"{self.scheme}://{self.host}:{self.port}"
-
-    @property
-    def multicast(self) -> bool:
-        try:
-            return ipaddress.ip_address(self.host).is_multicast
-        except ValueError:
-            return False
-
-
-def parse_address(text: str, schemes: Sequence[str], *, default_port: int | None = None) -> Address:
-    """``scheme://HOST[:PORT]`` (one of ``schemes``) as an Address; ValueError saying what was
-    expected, for a bad scheme, host or port (the host must resolve)."""
-    match = re.fullmatch(r"([a-z]+)://(\[[0-9a-fA-F:]+\]|[^\s/:\[\]]+)(?::(\d{1,5}))?/?", text.strip())
-    expected = " or ".join(f"{s}://HOST:PORT" for s in schemes)
-    if not match:
-        raise ValueError(f"bad address {text!r}: expected {expected}")
-    scheme, host, port_text = match.groups()
-    if scheme not in schemes:
-        raise ValueError(f"bad address {text!r}: expected {expected}")
-    port = int(port_text) if port_text else DEFAULT_PORTS.get(scheme, default_port or 0)
-    if not 1 <= port <= 65535:
-        raise ValueError(f"bad address {text!r}: the port must be from 1 to 65535")
-    host = host.strip("[]")
-    try:
-        socket.getaddrinfo(host, port, type=socket.SOCK_DGRAM)
-    except OSError as exc:
-        raise ValueError(f"bad address {text!r}: cannot resolve {host!r} ({exc.strerror or exc})") from None
-    return Address(scheme, host, port)
 
 
 # ----- the world, as vision sees it ----------------------------------------------------------

@@ -41,7 +41,7 @@ from workbench.config.watcher import FileChange, Watcher
 from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.recording import History, Recorder, Recording, RecordingError, run_from_here
-from workbench.runtime.runner import Session
+from workbench.runtime.runner import External, Session
 from workbench.runtime.skill import Event, EventKind
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.access import Access, AccessError, start_viser
@@ -133,9 +133,12 @@ class Workbench:
         play: str,
         seed: int = 0,
         vision: VisionPreset = VisionPreset.PERFECT,
+        external: External | None = None,
     ) -> None:
-        """``token``: required on every connection when given (see :mod:`workbench.ui.access`)."""
+        """``token``: required on every connection when given (see :mod:`workbench.ui.access`);
+        ``external``: every Session's SSL link (:mod:`workbench.ssl.link`), shown in the status."""
         self.ws = ws
+        self.external = external
         self.catalog = ws.skills()
         self.play_name = play
         self.seed = seed
@@ -303,7 +306,8 @@ class Workbench:
         """A new Session for the play (read anew from its file); False (and why) if it cannot start."""
         try:
             play = load_play(self.ws.play_file(play_name), skill_names=set(self.catalog.classes))
-            session = Session(self.ws, play, seed=seed, vision=self.vision, catalog=self.catalog)
+            session = Session(self.ws, play, seed=seed, vision=self.vision, catalog=self.catalog,
+                              external=self.external)
         except ParamsError as exc:
             body = "\n".join(problem_line(p) for p in exc.problems)
             self.notify(f"Cannot start {play_name}", body, kind="error")
@@ -656,6 +660,7 @@ class Workbench:
             f"{s.vision_preset.value} vision\n\n"
             f"<small>step {self.step_ms:.2f} ms/frame · draw {self.draw_ms:.2f} ms · "
             f"{self.frames_per_s:.0f} frames/s · shown {self.shown_fps:.0f}/s</small>"
+            + (f"\n\n<small>{self.external.status_line()}</small>" if hasattr(self.external, "status_line") else "")
         )
         self.controls.update_validations(s)
         if self.recorder.session is s:
@@ -730,13 +735,14 @@ def serve(
     play: str,
     seed: int = 0,
     vision: VisionPreset = VisionPreset.PERFECT,
+    external: External | None = None,
 ) -> int:
     """Run the browser workbench until Ctrl-C; the exit status (2: the port is taken)."""
     if problem := listen_problem(host, port):
         print(f"workbench: error: cannot listen on {host}:{port}: {problem}", file=sys.stderr)
         return 2
     try:
-        app = Workbench(ws, host=host, port=port, token=token, play=play, seed=seed, vision=vision)
+        app = Workbench(ws, host=host, port=port, token=token, play=play, seed=seed, vision=vision, external=external)
     except (OSError, AccessError) as exc:
         print(f"workbench: error: cannot start the server on {host}:{port}: {exc}", file=sys.stderr)
         return 2
