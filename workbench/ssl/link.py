@@ -227,8 +227,10 @@ class VisionIn:
         """The field whose other values (goal height, robots a team) a geometry packet lacks."""
         self._base_field = base
 
-    def fileno(self) -> int:
-        return self.sock.fileno()
+    @property
+    def port(self) -> int:
+        """The port bound (the address's, or the one the system chose for port 0)."""
+        return int(self.sock.getsockname()[1])
 
     def poll(self) -> int:
         """Read and use every datagram waiting; how many detection frames were used."""
@@ -519,6 +521,10 @@ class CommandsIn:
 
     def close(self) -> None:
         self.sock.close()
+
+    @property
+    def port(self) -> int:
+        return int(self.sock.getsockname()[1])
 
     def poll(self, session: Session) -> None:
         now = self.clock()
