@@ -155,7 +155,7 @@ def _drain(sock: socket.socket, counters: Counters) -> list[tuple[bytes, Any, fl
 
 
 def _finite(*values: float) -> bool:
-    return all(math.isfinite(v) for v in values)
+    return all(map(math.isfinite, values))
 
 
 class _Object:
@@ -284,7 +284,8 @@ class VisionIn:
     def _detection(self, d: Any, received: float) -> bool:
         """Use one detection frame; False when it is refused (counted)."""
         c = self.counters
-        if not _finite(d.t_capture, d.t_sent):
+        t, t_sent = d.t_capture, d.t_sent
+        if not (math.isfinite(t) and math.isfinite(t_sent)):
             c.implausible += 1
             return False
         cam = self.cameras.get(d.camera_id)
@@ -293,19 +294,20 @@ class VisionIn:
                 c.implausible += 1
                 return False
             cam = self.cameras[d.camera_id] = _CameraSeen()
-        if d.t_capture <= cam.t_capture:
-            restarted = d.frame_number < cam.frame_number and d.t_capture < cam.t_capture - 10.0
+        frame_number = d.frame_number
+        if t <= cam.t_capture:
+            restarted = frame_number < cam.frame_number and t < cam.t_capture - 10.0
             if not restarted:  # a late or repeated packet: the tracks have moved past it
                 c.out_of_order += 1
                 return False
-        self.newest_capture = max(self.newest_capture, d.t_capture)
+        if t > self.newest_capture:
+            self.newest_capture = t
         cam.frames += 1
-        cam.frame_number, cam.t_capture, cam.received = d.frame_number, d.t_capture, received
+        cam.frame_number, cam.t_capture, cam.received = frame_number, t, received
         c.detections += 1
         self.last_detection = received
         self._recent.append(received)
-        self._lag_s = min(max(d.t_sent - d.t_capture, 0.0), 0.1)
-        t = d.t_capture
+        self._lag_s = min(max(t_sent - t, 0.0), 0.1)
         sign = -1.0 if self.options.flip else 1.0
         turn = math.pi if self.options.flip else 0.0
         for color, robots in ((Color.BLUE, d.robots_blue), (Color.YELLOW, d.robots_yellow)):
@@ -313,15 +315,17 @@ class VisionIn:
                 c.implausible += 1
                 continue
             for r in robots:
-                if not (r.HasField("robot_id") and r.robot_id <= MAX_ROBOT_ID and _finite(r.x, r.y, r.orientation)
-                        and abs(r.x) < FIELD_LIMIT_MM and abs(r.y) < FIELD_LIMIT_MM):
-                    c.implausible += 1
+                x, y, robot_id, orientation = r.x, r.y, r.robot_id, r.orientation  # each read once (upb)
+                if not (-FIELD_LIMIT_MM < x < FIELD_LIMIT_MM and -FIELD_LIMIT_MM < y < FIELD_LIMIT_MM
+                        and math.isfinite(orientation) and robot_id <= MAX_ROBOT_ID and r.HasField("robot_id")):
+                    c.implausible += 1  # (NaN fails the range tests too)
                     continue
-                obj = self._robots.get((color, r.robot_id))
+                key = (color, robot_id)
+                obj = self._robots.get(key)
                 if obj is None:
-                    obj = self._robots[(color, r.robot_id)] = _Object()
-                h = r.orientation + turn if r.HasField("orientation") else obj.track.h
-                obj.measure(t, sign * r.x / MM, sign * r.y / MM, math.atan2(math.sin(h), math.cos(h)), received)
+                    obj = self._robots[key] = _Object()
+                h = orientation + turn if r.HasField("orientation") else obj.track.h
+                obj.measure(t, sign * x / MM, sign * y / MM, math.atan2(math.sin(h), math.cos(h)), received)
         best = None
         ball = self._ball
         px, py = ball.track.x, ball.track.y
@@ -329,10 +333,12 @@ class VisionIn:
             dt = min(max(t - ball.t_capture, 0.0), 1.0)
             px, py = px + ball.track.vx * dt, py + ball.track.vy * dt
         for b in d.balls:
-            if not (_finite(b.x, b.y, b.z) and abs(b.x) < FIELD_LIMIT_MM and abs(b.y) < FIELD_LIMIT_MM):
+            bx, by = b.x, b.y
+            if not (-FIELD_LIMIT_MM < bx < FIELD_LIMIT_MM and -FIELD_LIMIT_MM < by < FIELD_LIMIT_MM
+                    and math.isfinite(b.z)):
                 c.implausible += 1
                 continue
-            x, y = sign * b.x / MM, sign * b.y / MM
+            x, y = sign * bx / MM, sign * by / MM
             # The ball the track expects (nearest its prediction), else the most confident.
             score = math.hypot(x - px, y - py) if ball.track.started else -b.confidence
             if best is None or score < best[0]:
