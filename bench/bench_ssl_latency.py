@@ -12,7 +12,9 @@ the play started again whenever it ends). Two figures:
   detection packet a frame used (SO_TIMESTAMPNS) to just after the RobotControl's ``sendto``:
   what the workbench adds (decode, merge, track, skills, motion control, encode);
 - **round trip** (the sender's view): from the first camera's packet sent to the command
-  received, two loopback hops included.
+  received, two loopback hops included;
+- the CPU time of each frame's step (``thread_time``): the part of the latency a loaded
+  machine does not inflate.
 
 Prints the numbers, and one JSON object with ``--json``.
 """
@@ -105,6 +107,15 @@ def main() -> int:
                             field_geometry=ws.system().field)
     link.commands_out = commands.commands_out
     session = Session(ws, play, seed=0, catalog=catalog, external=link)
+    cpu: list[float] = []  # CPU time of each frame's step (the part of the latency the load does not inflate)
+    step = session.step
+
+    def timed_step() -> None:
+        c0 = time.thread_time()
+        step()
+        cpu.append(time.thread_time() - c0)
+
+    session.step = timed_step  # type: ignore[method-assign]
     try:
         while sender.poll() is None:
             run_live(session, link, stop=lambda: sender.poll() is not None)
@@ -120,13 +131,17 @@ def main() -> int:
         "frames_sent": out["frames"], "frames_stepped": len(link.latencies_s), "cameras": args.cameras,
         "received_to_sent_ms": {"median": statistics.median(lat), "p99": percentile(lat, 0.99), "max": max(lat)},
         "round_trip_ms": {"median": statistics.median(trips), "p99": percentile(trips, 0.99), "max": max(trips)},
+        "step_cpu_ms": {"median": 1000 * statistics.median(cpu[60:]), "p99": 1000 * percentile(cpu[60:], 0.99)},
         "load": [round(x, 2) for x in load],
     }
     r, t = result["received_to_sent_ms"], result["round_trip_ms"]
     print(f"vision packet received -> command sent: median {r['median']:.3f} ms, p99 {r['p99']:.3f} ms, "
           f"max {r['max']:.3f} ms over {len(lat)} frames ({args.cameras} cameras; target p99 <= 2 ms)")
     print(f"round trip (sender's view, 2 loopback hops): median {t['median']:.3f} ms, p99 {t['p99']:.3f} ms")
-    print(f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+    c = result["step_cpu_ms"]
+    print(f"CPU time of the frame's step (pull, skills, motion control, push): median {c['median']:.3f} ms, "
+          f"p99 {c['p99']:.3f} ms")
+    print(f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} (on {os.cpu_count()} cores)")
     if args.json:
         print(json.dumps(result))
     return 0

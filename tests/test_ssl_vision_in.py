@@ -10,7 +10,7 @@ import pytest
 from ssl_support import detection, send, session_on, vision_in_link, wait_until
 
 from workbench.ssl.options import Color
-from workbench.ssl.wire import geometry_packet, wrapper_pb
+from workbench.ssl.wire import geometry_packet
 
 
 @pytest.fixture
@@ -98,9 +98,9 @@ def test_an_unseen_robot_is_told_to_stop_and_a_seen_one_is_not() -> None:
     from ssl_support import REPO, any_port, receiver, to
 
     from workbench.ssl.link import SslLink
-    from workbench.workspace import Workspace
     from workbench.ssl.options import SslOptions
     from workbench.ssl.wire import control_pb
+    from workbench.workspace import Workspace
 
     sim = receiver()
     link = SslLink.open(SslOptions(vision_lost_s=0.2), vision_in=any_port(), commands=to(sim, "sim"),
