@@ -92,6 +92,10 @@ def test_the_field_comes_from_geometry(link) -> None:
     assert field.goal_boundary_width_m == 0.3  # not on the wire: the workspace's own value is kept
     assert link.status()["vision_in"]["field"] == [12.0, 9.0]
     assert session.vision.current.ours[0].x == pytest.approx(-1.0, abs=1e-6)
+    again = session_on(link)  # a new session on the same link (the page's Reset, another play): the same field
+    send(link, detection(t_capture=time.time() + 0.1, blue=[(0, -1000.0, 0.0, 0.0)]))
+    again.step()
+    assert again.system.field.field_length_m == 12.0
 
 
 def test_an_unseen_robot_is_told_to_stop_and_a_seen_one_is_not() -> None:

@@ -627,7 +627,7 @@ class SslLink:
     latencies_s: deque[float] = field(default_factory=lambda: deque(maxlen=100_000))
     problem: str = ""  # the last thing the link could not do (shown on the page)
     _pushed_detections: int = 0  # vision in's detection count at the last push
-    _applied_field: FieldGeometry | None = None
+    _applied_field: tuple[FieldGeometry | None, int] | None = None
 
     @classmethod
     def open(
@@ -676,8 +676,9 @@ class SslLink:
         if vin is None:
             return
         vin.poll()
-        if vin.field is not None and vin.field != session.system.field and vin.field != self._applied_field:
-            self._applied_field = vin.field
+        applied = (vin.field, id(session))
+        if vin.field is not None and vin.field != session.system.field and applied != self._applied_field:
+            self._applied_field = applied  # once a session and field: a play that does not fit stays as it was
             self._use_field(session, vin.field)
         seen = vin.world(now)
         index = session.motion.index
