@@ -193,7 +193,6 @@ class SeenWorld:
 
     ball: BallState | None
     robots: dict[tuple[Color, int], RobotState]
-    seen_s: dict[tuple[Color, int], float]  # how long ago each robot was last measured
 
 
 class VisionIn:
@@ -357,7 +356,6 @@ class VisionIn:
         """Every tracked object predicted to ``now`` (this clock), across ssl-vision's own lag."""
         lost_s = self.options.vision_lost_s
         robots: dict[tuple[Color, int], RobotState] = {}
-        seen_s: dict[tuple[Color, int], float] = {}
         for (color, robot_id), obj in self._robots.items():
             age = now - obj.received
             if age > 10 * lost_s:
@@ -367,13 +365,17 @@ class VisionIn:
             robots[(color, robot_id)] = RobotState(team, robot_id, tr.x + tr.vx * dt, tr.y + tr.vy * dt,
                                                    math.atan2(math.sin(tr.h + tr.w * dt), math.cos(tr.h + tr.w * dt)),
                                                    tr.vx, tr.vy, tr.w)
-            seen_s[(color, robot_id)] = age
         ball = None
         b = self._ball
         if b.track.started and now - b.received <= 10 * lost_s:
             tr, dt = b.track, min(max(now - b.received, 0.0) + self._lag_s, lost_s)
             ball = BallState(tr.x + tr.vx * dt, tr.y + tr.vy * dt, self._ball_z, tr.vx, tr.vy)
-        return SeenWorld(ball, robots, seen_s)
+        return SeenWorld(ball, robots)
+
+    def age_s(self, color: Color, robot_id: int, now: float) -> float:
+        """How long ago the robot was last measured (infinite: never)."""
+        obj = self._robots.get((color, robot_id))
+        return math.inf if obj is None else now - obj.received
 
     def rate_hz(self, now: float) -> float:
         """Detection frames a second over the last second (every camera's)."""
@@ -714,14 +716,13 @@ class SslLink:
         now = self.clock()
         vin = self.vision_in
         lost = vin.lost(now) if vin is not None else False
-        seen = vin.world(now).seen_s if vin is not None else {}
         drive = session.sim.drive_commands
         acts = {a[0]: a for a in actions}
         commands = []
         color = self.options.team
         for robot_id in session.destinations:
             i = session.motion.index[(Team.OURS, robot_id)]
-            age = seen.get((color, robot_id), math.inf) if vin is not None else 0.0
+            age = vin.age_s(color, robot_id, now) if vin is not None else 0.0
             if lost or age > self.options.vision_lost_s:
                 commands.append(CommandOut(robot_id, 0.0, 0.0, 0.0))
                 continue
