@@ -5,6 +5,7 @@ from __future__ import annotations
 import socket
 import time
 
+import pytest
 from ssl_support import REPO, any_port, detection, send, wait_until
 
 from workbench.ssl.link import SslLink
@@ -37,6 +38,10 @@ def test_the_status_line_shows_the_vision_source_and_what_goes_out() -> None:
                           and "cameras 0,1" in status(), timeout_s=10), status()
         assert "commands: none" in status()
         assert wait_until(lambda: abs(app.session.vision.current.ours[0].x + 1.5) < 1e-6, timeout_s=5)
+        # The timeline records the external run as it records a simulated one: the skills' frame as seen.
+        recording = app.recorder.take()
+        seen = recording.frame(len(recording) - 1).vision
+        assert seen.ours[0].x == pytest.approx(-1.5, abs=1e-6) and seen.ball.x == pytest.approx(0.8, abs=1e-6)
     finally:
         app.stop()
         link.close()
