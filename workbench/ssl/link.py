@@ -261,6 +261,10 @@ class VisionIn:
             if self.source is not None and received - last < self.options.vision_lost_s:
                 c.other_source += 1  # two senders on one address: keep to the first while it sends
                 return
+            if self.source is not None:  # a new source: its cameras and clock start afresh
+                self.cameras.clear()
+                self._robots.clear()
+                self._ball = _Object()
             self.source = sender
         if packet.HasField("geometry"):
             self._geometry(packet.geometry)
