@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import socket
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
@@ -42,9 +43,9 @@ def session_on(link: SslLink, play: str = "intercept_ball", *, seed: int = 0) ->
                    external=link)
 
 
-def vision_in_link(**options: object) -> SslLink:
+def vision_in_link(**options: Any) -> SslLink:
     ws = Workspace(REPO)
-    return SslLink.open(SslOptions(**options), vision_in=any_port(), field_geometry=ws.system().field)  # type: ignore[arg-type]
+    return SslLink.open(SslOptions(**options), vision_in=any_port(), field_geometry=ws.system().field)
 
 
 def detection(
@@ -52,9 +53,9 @@ def detection(
     camera_id: int = 0,
     frame_number: int = 1,
     t_capture: float,
-    blue: list[tuple[int, float, float, float]] = (),  # type: ignore[assignment]
-    yellow: list[tuple[int, float, float, float]] = (),  # type: ignore[assignment]
-    balls: list[tuple[float, float]] = (),  # type: ignore[assignment]
+    blue: Sequence[tuple[int, float, float, float]] = (),
+    yellow: Sequence[tuple[int, float, float, float]] = (),
+    balls: Sequence[tuple[float, float]] = (),
 ) -> bytes:
     """A serialized SSL_WrapperPacket with one detection frame (positions in mm, as on the wire)."""
     packet = wrapper_pb.SSL_WrapperPacket()
@@ -80,8 +81,8 @@ def send(link: SslLink, data: bytes, sender: socket.socket | None = None) -> Non
     (sender or _SENDER).sendto(data, (LOOPBACK, link.vision_in.port))
 
 
-def wait_until(condition: Callable[[], bool], *, timeout_s: float = 5.0, poll: Callable[[], object] = lambda: None,
-               ) -> bool:
+def wait_until(condition: Callable[[], bool], *, timeout_s: float = 5.0,
+               poll: Callable[[], object] = lambda: None) -> bool:
     """Poll until ``condition()`` holds (True) or ``timeout_s`` passes (False)."""
     end = time.monotonic() + timeout_s
     while time.monotonic() < end:
