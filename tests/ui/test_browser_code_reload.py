@@ -1,8 +1,8 @@
 """Live code in a real headless Chromium: a skill file edited on disk, seen in the Skills tab.
 
-Reuses tests/test_browser.py's fixtures (a ``workbench serve`` process on a copied workspace
+Reuses tests/ui/test_browser.py's fixtures (a ``workbench serve`` process on a copied workspace
 with the zz_probe skill, a Chromium page on it); this module gets its own server and page.
-Run: ``pytest -m browser tests/test_browser_code_reload.py``. Every wait is on page state.
+Run: ``pytest -m browser tests/ui/test_browser_code_reload.py``. Every wait is on page state.
 """
 
 from __future__ import annotations
