@@ -488,6 +488,19 @@ def cmd_new_skill(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_play_from(args: argparse.Namespace) -> int:
+    """``play-from FILE --frame N --name NAME``: a recorded frame as plays/NAME.yaml (workbench/plays/from_frame.py)."""
+    from workbench.plays.from_frame import PlayFromFrameError, play_from_command
+
+    ws = open_workspace(args.workspace)
+    try:
+        print(play_from_command(ws, args.file, frame_number=args.frame, name=args.name, jitter_m=args.jitter_m,
+                                jitter_deg=args.jitter_deg, opponents=args.opponents, overwrite=args.overwrite))
+    except PlayFromFrameError as exc:
+        raise UsageError(str(exc)) from None
+    return 0
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     from workbench.ui.server import serve
 
@@ -611,6 +624,20 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_list)
+
+    p = sub.add_parser("play-from", help="write a recorded frame's world as a skill play (plays/NAME.yaml)")
+    common(p)
+    p.add_argument("file", help="a recording (.mcap), e.g. one written by run --record-failures")
+    p.add_argument("--frame", type=bounded_int(0, 2**31), required=True, metavar="N",
+                   help="the frame number (as the timeline and replay --summary show it; the first recorded is 1)")
+    p.add_argument("--name", required=True, help="the play's name: plays/NAME.yaml")
+    p.add_argument("--jitter-m", type=float, default=0.0, metavar="M", help="positions drawn within ±M m (default 0)")
+    p.add_argument("--jitter-deg", type=float, default=0.0, metavar="DEG",
+                   help="headings and the ball's direction drawn within ±DEG degrees (default 0)")
+    p.add_argument("--opponents", choices=["static", "recorded"], default="static",
+                   help="opponents stand still (default) or keep their recorded behaviour")
+    p.add_argument("--overwrite", action="store_true", help="replace plays/NAME.yaml if it exists")
+    p.set_defaults(func=cmd_play_from)
 
     p = sub.add_parser("new-skill", help="write a new skill, its params file and its play from a template")
     common(p)

@@ -20,7 +20,7 @@ from workbench.config.params import ParamsError, Problem, node_mapping, read_yam
 from workbench.model.system import SystemParams
 from workbench.plays.validation import ARG_TYPES, KINDS, Mode, Validation
 
-__all__ = ["Behaviour", "Play", "load_play"]
+__all__ = ["Behaviour", "Play", "behaviour_keys", "load_play"]
 
 
 class Behaviour(enum.Enum):
@@ -62,6 +62,8 @@ class RobotSetup:
     target: tuple[Scalar, Scalar] | None = None  # kick_to
     kick_speed_mps: float = 4.0
     wait_s: float = 0.0
+    velocity_mps: tuple[Scalar, Scalar] | None = None  # the velocity it starts with (global frame); None: at rest
+    turn_rate_dps: Scalar | None = None  # the turn rate it starts with; None: not turning
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,6 +73,18 @@ class BallSetup:
     speed_mps: Scalar
     direction_deg: Scalar | None  # heading of the velocity; None: toward ``toward``
     toward: tuple[Scalar, Scalar] | None
+    height_m: Scalar = Scalar(0.0, 0.0)  # of its bottom above the carpet (a chip in flight)
+    vertical_speed_mps: Scalar = Scalar(0.0, 0.0)  # upward
+
+
+def _start_motion(r: _Reader, m: dict[str, tuple[Any, yaml.Node]], key: str) -> dict[str, Any]:
+    """A robot's optional starting motion: ``velocity_mps: [vx, vy]`` and ``turn_rate_dps``."""
+    out: dict[str, Any] = {}
+    if "velocity_mps" in m:
+        out["velocity_mps"] = r.point(*m["velocity_mps"], f"{key}.velocity_mps", ranges=True)
+    if "turn_rate_dps" in m:
+        out["turn_rate_dps"] = r.scalar(*m["turn_rate_dps"], f"{key}.turn_rate_dps")
+    return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -249,7 +263,8 @@ def load_play(path: Path, *, skill_names: set[str] | None = None) -> Play:
 
 
 def _ball(r: _Reader, _: Any, node: yaml.Node) -> BallSetup | None:
-    m = r.mapping(node, "ball", required={"position"}, optional={"speed_mps", "direction_deg", "toward"})
+    m = r.mapping(node, "ball", required={"position"},
+                  optional={"speed_mps", "direction_deg", "toward", "height_m", "vertical_speed_mps"})
     if m is None:
         return None
     x, y = r.point(*m["position"], "ball.position", ranges=True) if "position" in m else (Scalar(0, 0),) * 2
@@ -260,7 +275,11 @@ def _ball(r: _Reader, _: Any, node: yaml.Node) -> BallSetup | None:
         r.fail("ball", "give direction_deg or toward, not both", node)
     if speed.hi > 0 and direction is None and toward is None:
         r.fail("ball", "a moving ball needs direction_deg or toward", node)
-    return BallSetup(x, y, speed, direction, toward)
+    height = r.scalar(*m["height_m"], "ball.height_m") if "height_m" in m else Scalar(0.0, 0.0)
+    if height.lo < 0:
+        r.fail("ball.height_m", f"got {height.lo:g}, expected a height >= 0", m["height_m"][1])
+    rise = r.scalar(*m["vertical_speed_mps"], "ball.vertical_speed_mps") if "vertical_speed_mps" in m else Scalar(0, 0)
+    return BallSetup(x, y, speed, direction, toward, height, rise)
 
 
 def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set[str] | None) -> tuple[RobotSetup, ...]:
@@ -272,9 +291,10 @@ def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set
     ours = team == "ours"
     required = {"id", "position"}
     optional = (
-        {"heading_deg", "skill", "args"}
+        {"heading_deg", "skill", "args", "velocity_mps", "turn_rate_dps"}
         if ours
-        else {"heading_deg", "behaviour", "path", "speed_mps", "distance_m", "target", "kick_speed_mps", "wait_s"}
+        else {"heading_deg", "behaviour", "path", "speed_mps", "distance_m", "target", "kick_speed_mps", "wait_s",
+              "velocity_mps", "turn_rate_dps"}
     )
     for i, item in enumerate(node.value):
         key = f"{team}[{i}]"
@@ -301,7 +321,7 @@ def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set
             if not isinstance(args, dict):
                 r.fail(f"{key}.args", f"got {args!r}, expected a mapping of the skill's arguments", args_node)
                 args = {}
-            setup = RobotSetup(rid, x, y, heading, skill=skill, args=args)
+            setup = RobotSetup(rid, x, y, heading, skill=skill, args=args, **_start_motion(r, m, key))
         else:
             beh_value, beh_node = m.get("behaviour", ("static", None))
             try:
@@ -340,6 +360,7 @@ def _robots(r: _Reader, value: Any, node: yaml.Node, team: str, skill_names: set
                 target=target,
                 kick_speed_mps=kick or 0.0,
                 wait_s=wait or 0.0,
+                **_start_motion(r, m, key),
             )
         out.append(setup)
     return tuple(out)
@@ -416,3 +437,18 @@ def _arg(r: _Reader, kind: str, value: Any, key: str, node: yaml.Node, robot_ids
             r.fail(key, f"got {value!r}, expected 'ours' or 'theirs'", node)
         return value
     return r.number(value, node, key) or 0.0
+
+
+def behaviour_keys(setup: RobotSetup, target: tuple[float, float] | None = None) -> dict[str, Any]:
+    """An opponent's behaviour as the play file's keys (``behaviour`` and its settings), with
+    ``target`` (the point a kick_to drew) for its range: what a play written from a recorded
+    frame gives an opponent that keeps the behaviour it had. Plain values only (JSON-ready)."""
+    keys: dict[str, Any] = {"behaviour": setup.behaviour.value, "speed_mps": setup.speed_mps}
+    match setup.behaviour:
+        case Behaviour.PATH | Behaviour.HOLD_BALL if setup.path:
+            keys["path"] = [[x, y] for x, y in setup.path]
+        case Behaviour.BLOCK:
+            keys["distance_m"] = setup.distance_m
+        case Behaviour.KICK_TO if target is not None:
+            keys.update(target=[target[0], target[1]], kick_speed_mps=setup.kick_speed_mps, wait_s=setup.wait_s)
+    return keys

@@ -88,7 +88,7 @@ def declared_fields(cls: type) -> tuple[FieldInfo, ...]:
                 f.name,
                 hints[f.name],
                 f.metadata,
-                f.default if f.default is not dataclasses.MISSING else dataclasses.MISSING,
+                f.default if f.default_factory is dataclasses.MISSING else f.default_factory(),
             )
             for f in dataclasses.fields(cls)
         )

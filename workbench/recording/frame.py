@@ -259,6 +259,15 @@ class RecordingMeta:
     workbench_version: str = "0.1.0"
     format_version: int = FORMAT_VERSION
     created_utc: str = ""
+    # The play as it ran, beyond its validations: what a play written from one of its frames
+    # keeps (workbench/plays/from_frame.py). Empty in files written before they were recorded.
+    skill: str = ""  # the skill under test
+    description: str = ""
+    timeout_s: float = 0.0
+    field_division: str = ""  # the division of the field it ran on (``division`` may be None: the default)
+    skill_args: dict[int, dict[str, Any]] = field(default_factory=dict)  # our robots' skills' args
+    opponents: dict[int, dict[str, Any]] = field(default_factory=dict)  # their behaviours, as play keys
+    overrides: dict[str, dict[str, Any]] = field(default_factory=dict)  # params overrides (play's, --set)
 
     @property
     def reproduce(self) -> str:

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench.model.world import Team
+from workbench.plays.play import behaviour_keys
 from workbench.recording.codec import declared_fields, field_codec
 from workbench.recording.errors import RecordingError, workbench_version
 from workbench.recording.frame import (
@@ -487,6 +488,13 @@ class Recorder(History):
             play_file=str(play.file),
             workbench_version=workbench_version(),
             created_utc=datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+            skill=play.skill,
+            description=play.description,
+            timeout_s=play.timeout_s,
+            field_division=session.system.division,
+            skill_args={r.robot_id: dict(r.args) for r in play.ours if r.skill is not None},
+            opponents={rid: behaviour_keys(o.setup, o.target) for rid, o in session.opponents.items()},
+            overrides={k: dict(v) for k, v in session.params.overrides.items()},
         )
         capacity = max(1, math.ceil(self.max_duration_s / session.frame_dt_s - 1e-9))
         self._frames = deque(maxlen=capacity)

@@ -106,6 +106,8 @@ class _Setup:
     ours: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
     theirs: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
     targets: dict[int, tuple[float, float]] = field(default_factory=dict)  # their kick_to targets
+    ball_height: tuple[float, float] = (0.0, 0.0)  # z (m) and vz (m/s): a ball in flight
+    motions: dict[RobotKey, tuple[float, float, float]] = field(default_factory=dict)  # vx, vy, omega to start with
 
 
 def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
@@ -118,12 +120,17 @@ def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
         direction = math.atan2(ty - by, tx - bx)
     else:
         direction = math.radians(b.direction_deg.draw(rng)) if b.direction_deg is not None else 0.0
-    setup = _Setup((bx, by, speed * math.cos(direction), speed * math.sin(direction)))
-    for team, out in ((play.ours, setup.ours), (play.theirs, setup.theirs)):
+    setup = _Setup((bx, by, speed * math.cos(direction), speed * math.sin(direction)),
+                   ball_height=(b.height_m.draw(rng), b.vertical_speed_mps.draw(rng)))
+    for team, out, side in ((play.ours, setup.ours, Team.OURS), (play.theirs, setup.theirs, Team.THEIRS)):
         for r in team:
             x, y = r.x.draw(rng), r.y.draw(rng)
             h = math.radians(r.heading_deg.draw(rng)) if r.heading_deg is not None else math.atan2(by - y, bx - x)
             out.append((r, x, y, h))
+            if r.velocity_mps is not None or r.turn_rate_dps is not None:  # a robot that starts moving
+                vx, vy = (v.draw(rng) for v in r.velocity_mps) if r.velocity_mps is not None else (0.0, 0.0)
+                w = math.radians(r.turn_rate_dps.draw(rng)) if r.turn_rate_dps is not None else 0.0
+                setup.motions[(side, r.robot_id)] = (vx, vy, w)
             if r.target is not None:
                 setup.targets[r.robot_id] = (r.target[0].draw(rng), r.target[1].draw(rng))
     return setup
@@ -180,8 +187,10 @@ class Session:
             self.sim.add_robot(Team.OURS, r.robot_id, x, y, h)
         for r, x, y, h in setup.theirs:
             self.sim.add_robot(Team.THEIRS, r.robot_id, x, y, h)
+        for key, (vx, vy, w) in setup.motions.items():
+            self.sim.set_robot_velocity(key, vx, vy, w)
         bx, by, bvx, bvy = setup.ball
-        self.sim.set_ball(bx, by, 0.0, bvx, bvy)
+        self.sim.set_ball(bx, by, setup.ball_height[0], bvx, bvy, setup.ball_height[1])
         # The vision noise has its own stream, so a play's setup does not depend on the preset.
         self.vision = VisionModule(
             self.vision_preset,
@@ -237,6 +246,8 @@ class Session:
             dt=self._frame_dt_s,
             out=sim.drive_commands,
         )
+        for key, (vx, vy, w) in setup.motions.items():  # motion control goes on from that velocity
+            self.motion.set_velocity(key, vx, vy, w)
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
