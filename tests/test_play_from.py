@@ -281,3 +281,48 @@ def test_a_recording_without_the_plays_setup(ws: Workspace, recording_file: Path
     with pytest.raises(PlayFromFrameError, match="out of range"):
         save_play_from_history(rec, len(rec), ws, name="older")
     assert plays_listing(ws) == before
+
+
+# ----- the browser's Save as play, server side (a real viser server, no page) -------------------
+
+
+def test_save_play_panel_saves_the_live_frame_or_the_scrubbed_one(ws: Workspace) -> None:
+    import socket
+
+    import viser
+
+    from workbench.ui.save_play import SavePlayPanel
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    server = viser.ViserServer(host="127.0.0.1", port=port, verbose=False)
+    try:
+        history = live_history(ws, "receive_pass", seed=2, frames=40)
+        notes: list[tuple[str, str]] = []
+        cursor: list[tuple[Recording | None, int | None]] = [(None, None)]  # live: nothing scrubbed
+        panel = SavePlayPanel(server, ws, cursor=lambda: cursor[0], take=lambda: history,
+                              notify=lambda title, body, **_: notes.append((title, body)))
+        panel.name.value = "panel_live"
+        panel.opponents.value = "as recorded"
+        panel.jitter_deg.value = 5.0
+        live = panel.save()
+        assert live is not None and notes[-1][0] == "Play saved"
+        newest = history.frame(-1)
+        assert f"frame {newest.frame_number} (t = " in live.read_text()
+        assert "the live run of receive_pass" in live.read_text()
+        [passer] = play_of(ws, "panel_live").theirs
+        assert passer.behaviour is Behaviour.KICK_TO and passer.heading_deg.hi - passer.heading_deg.lo == 10
+
+        cursor[0] = (history, 5)  # scrubbing frame 5
+        panel.name.value = "panel_scrubbed"
+        scrubbed = panel.save()
+        assert scrubbed is not None and f"frame {history.frame_number(5)} (t = " in scrubbed.read_text()
+        # The same name again with no page to ask on: nothing written, and said so.
+        text = scrubbed.read_text()
+        assert panel.save() is None and notes[-1][0] == "Cannot save the play" and "already exists" in notes[-1][1]
+        assert scrubbed.read_text() == text
+        panel.name.value = "no/slashes"
+        assert panel.save() is None and "bad play name" in notes[-1][1]
+    finally:
+        server.stop()

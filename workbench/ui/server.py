@@ -59,6 +59,7 @@ from workbench.ui.commands import (
     Step,
 )
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
+from workbench.ui.save_play import SavePlayPanel
 from workbench.ui.scene import FieldScene
 from workbench.ui.timeline import FrameView, TimelinePanel, frame_skill_markdown
 from workbench.ui.tune_panel import TunePanel
@@ -189,6 +190,8 @@ class Workbench:
             self.timeline = TimelinePanel(self.server, take=self._take, notify=self._notify_any, wake=self._wake.set,
                                           on_run_from_here=self._run_from_here, on_save=self._save_recording,
                                           on_open=self._open_recording)
+            SavePlayPanel(self.server, ws, cursor=self.timeline.cursor, take=self._take,  # kept by its callbacks
+                          notify=self._notify_any, catalog=self.catalog)
         self._opened: Recording | None = None  # a file opened in the Timeline tab
         self._rebuild(play, seed)
         self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
@@ -800,6 +803,9 @@ class ReplayServer:
             self.header = gui.add_markdown(self._header(recording))
             self.timeline = TimelinePanel(self.server, take=lambda: self.recording, notify=self.notify,
                                           wake=self._wake.set, on_open=self._open)
+            if workspace is not None:  # a frame of the replay as a play of that workspace
+                SavePlayPanel(self.server, workspace, cursor=self.timeline.cursor,
+                              take=lambda: self.recording, notify=self.notify)
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
             self.state = StatePanel(self.server)
         self.scene.attach(self._view(recording.frame(0)))  # type: ignore[arg-type]

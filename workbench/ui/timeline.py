@@ -14,6 +14,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable
+from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
@@ -80,6 +81,7 @@ def load_upload(name: str, content: bytes) -> Recording:
             raise RecordingError(name, exc.reason) from None
         if rec.meta is None or not len(rec):
             raise RecordingError(name, "it holds no frames")
+        rec.path = Path(name)  # the file as the user named it (the temporary copy is gone)
         return rec
     finally:
         with contextlib.suppress(OSError):
