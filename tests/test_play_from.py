@@ -199,6 +199,21 @@ def test_a_failing_recorded_trial_fails_the_same_way(ws: Workspace, tmp_path: Pa
     assert fixed.outcome is Outcome.SUCCESS
 
 
+@pytest.mark.parametrize("play", Workspace(REPO).play_names())
+def test_every_play_can_be_saved_from_a_frame_and_starts(ws: Workspace, play: str) -> None:
+    history = live_history(ws, play, seed=1, frames=45)
+    name = f"every_{play}"
+    save_play_from_history(history, -1, ws, name=name, jitter=Jitter(distance_m=0.05, angle_deg=5),
+                           opponents=OpponentChoice.RECORDED)
+    saved = play_of(ws, name)
+    original = play_of(ws, play)
+    assert (saved.skill, len(saved.ours), len(saved.theirs), len(saved.validations)) == \
+        (original.skill, len(original.ours), len(original.theirs), len(original.validations))
+    session = Session(ws, saved, seed=3)
+    for _ in range(5):
+        session.step()
+
+
 # ----- bad input: one message, nothing written -------------------------------------------------
 
 
