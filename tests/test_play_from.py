@@ -341,3 +341,14 @@ def test_save_play_panel_saves_the_live_frame_or_the_scrubbed_one(ws: Workspace)
         assert panel.save() is None and "bad play name" in notes[-1][1]
     finally:
         server.stop()
+
+
+def test_a_file_that_cannot_be_written_is_one_message(ws: Workspace, recording_file: Path, tmp_path: Path) -> None:
+    odd = copy_workspace(tmp_path / "odd")
+    (odd.plays_dir / "mine.yaml").mkdir()  # a folder where the play would go
+    with pytest.raises(PlayExistsError):
+        play_from_file(recording_file, 5, odd, name="mine")
+    with pytest.raises(PlayFromFrameError, match=r"cannot write .*odd/plays/mine\.yaml: .*nothing written"):
+        play_from_file(recording_file, 5, odd, name="mine", overwrite=True)
+    assert (odd.plays_dir / "mine.yaml").is_dir()
+    assert not [p for p in odd.plays_dir.iterdir() if p.name.endswith(".tmp")]  # no temporary file left

@@ -351,7 +351,10 @@ def save_play_from_history(
     text = play_text(frame, meta, wall_x_m=system.field.wall_x_m, wall_y_m=system.field.wall_y_m, jitter=jitter,
                      opponents=opponents, source=source or where, kicked=_their_kickers(history, index))
     _checked(text, name, workspace, catalog, where)
-    return write_play(workspace, name, text, overwrite=overwrite)
+    try:
+        return write_play(workspace, name, text, overwrite=overwrite)
+    except OSError as exc:  # a read-only or full disk: the temporary file is gone, the target untouched
+        raise PlayFromFrameError(f"cannot write {target}: {exc.strerror or exc}; nothing written") from None
 
 
 def play_from_file(
