@@ -80,9 +80,16 @@ def test_save_a_timeline_frame_as_a_play_and_run_it(page, workspace: Path) -> No
     choose(page, "Play", "zz_saved")
     page.locator("table", has_text="median time").filter(has_text="zz_saved").first.wait_for()
 
-    # The same name again: asked first; Keep it writes nothing, Overwrite replaces the file.
+    # Live, before the new run's first frame: nothing to save yet (the field shows the play's start).
     tab(page, "Timeline")
-    page.get_by_role("button", name="Save as play").click()  # live now (choosing a play left the timeline)
+    page.get_by_role("button", name="Save as play").click()
+    notification(page, "this run has no frame yet")
+    # The same name again, after a Step: asked first; Keep it writes nothing, Overwrite replaces the file.
+    tab(page, "Run")
+    page.get_by_role("button", name="Step").click()
+    wait_until(lambda: frame_number(page) >= 1, CLICK_S, "one frame of the saved play")
+    tab(page, "Timeline")
+    page.get_by_role("button", name="Save as play").click()  # the live frame (choosing a play left the timeline)
     dialog = page.get_by_role("dialog")
     dialog.get_by_text("already exists").first.wait_for()
     dialog.get_by_role("button", name="Keep it").click()

@@ -316,8 +316,10 @@ def test_save_play_panel_saves_the_live_frame_or_the_scrubbed_one(ws: Workspace)
         history = live_history(ws, "receive_pass", seed=2, frames=40)
         notes: list[tuple[str, str]] = []
         cursor: list[tuple[Recording | None, int | None]] = [(None, None)]  # live: nothing scrubbed
+        live_frame = [history.frame_number(len(history) - 1)]  # the session is at the newest recorded frame
         panel = SavePlayPanel(server, ws, cursor=lambda: cursor[0], take=lambda: history,
-                              notify=lambda title, body, **_: notes.append((title, body)))
+                              notify=lambda title, body, **_: notes.append((title, body)),
+                              live_frame_number=lambda: live_frame[0])
         panel.name.value = "panel_live"
         panel.opponents.value = "as recorded"
         panel.jitter_deg.value = 5.0
@@ -329,7 +331,12 @@ def test_save_play_panel_saves_the_live_frame_or_the_scrubbed_one(ws: Workspace)
         [passer] = play_of(ws, "panel_live").theirs
         assert passer.behaviour is Behaviour.KICK_TO and passer.heading_deg.hi - passer.heading_deg.lo == 10
 
-        cursor[0] = (history, 5)  # scrubbing frame 5
+        live_frame[0] = 0  # reset since: the field shows the play's start, which no recorded frame is
+        panel.name.value = "panel_reset"
+        assert panel.save() is None and notes[-1][0] == "Nothing to save"
+        assert not (ws.plays_dir / "panel_reset.yaml").exists()
+
+        cursor[0] = (history, 5)  # scrubbing frame 5 (what the field shows then, reset or not)
         panel.name.value = "panel_scrubbed"
         scrubbed = panel.save()
         assert scrubbed is not None and f"frame {history.frame_number(5)} (t = " in scrubbed.read_text()

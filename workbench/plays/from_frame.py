@@ -110,7 +110,7 @@ def check_play_name(name: str) -> str:
 # ----- the play's text -------------------------------------------------------------------
 
 
-def _num(value: float, digits: int = 6) -> float | int:
+def _num(value: float, digits: int = 6) -> float:
     got = round(float(value), digits)
     return 0.0 if got == 0 else got  # no "-0.0" in the file
 
@@ -168,10 +168,10 @@ def play_text(
         lines.append(f"division: {meta.division}")
     lines.append(f"timeout_s: {_num(meta.timeout_s)}")
 
-    b = frame.ball
     def place(x: float, y: float) -> str:
         return _js([_jittered(x, dm, lo=-wall_x_m, hi=wall_x_m), _jittered(y, dm, lo=-wall_y_m, hi=wall_y_m)])
 
+    b = frame.ball
     lines += ["ball:", f"  position: {place(b.x, b.y)}"]
     speed = math.hypot(b.vx, b.vy)
     if _num(speed) > 0:

@@ -37,7 +37,9 @@ class SavePlayPanel:
     """Name, opponents, jitter and the Save as play button.
 
     ``cursor()`` gives (history, index) under the timeline's cursor, (None, None) when live;
-    ``take()`` the live history (None if nothing is recorded yet). Runs on viser's threads.
+    ``take()`` the live history (None if nothing is recorded yet); ``live_frame_number()`` the
+    live session's frame number, so that a run reset since its last recorded frame (the field
+    shows its start, not that frame) saves nothing. Runs on viser's threads.
     """
 
     def __init__(
@@ -49,6 +51,7 @@ class SavePlayPanel:
         take: Callable[[], History | None],
         notify: Callable[..., None],
         catalog: SkillCatalog | None = None,
+        live_frame_number: Callable[[], int | None] | None = None,
     ) -> None:
         self._server = server
         self._ws = workspace
@@ -56,6 +59,7 @@ class SavePlayPanel:
         self._take = take
         self._notify = notify
         self._catalog = catalog
+        self._live_frame_number = live_frame_number
         gui = server.gui
         with gui.add_folder("Save as play"):
             gui.add_markdown("<small>The frame on the field (under the cursor, or the live one) as a skill play "
@@ -78,13 +82,17 @@ class SavePlayPanel:
         if history is None or index is None:
             history = self._take()
             index = len(history) - 1 if history is not None and len(history) else None
+            live = self._live_frame_number() if self._live_frame_number is not None else None
+            if history is not None and index is not None and live is not None and history.frame_number(index) != live:
+                return None, None  # the newest recorded frame is an earlier run's
         return history, index
 
     def save(self, client: Any = None) -> Path | None:
         """Save the frame on the field with the dialog's settings; an existing play asks first."""
         history, index = self._frame()
         if history is None or index is None:
-            self._notify("Nothing to save", "run the play first: there is no frame yet", kind="error", client=client)
+            self._notify("Nothing to save", "this run has no frame yet (the field shows the play's start): Step or "
+                         "Start it first", kind="error", client=client)
             return None
         name = str(self.name.value)
         try:

@@ -191,7 +191,8 @@ class Workbench:
                                           on_run_from_here=self._run_from_here, on_save=self._save_recording,
                                           on_open=self._open_recording)
             SavePlayPanel(self.server, ws, cursor=self.timeline.cursor, take=self._take,  # kept by its callbacks
-                          notify=self._notify_any, catalog=self.catalog)
+                          notify=self._notify_any, catalog=self.catalog,
+                          live_frame_number=lambda: self.session.frame_number if self.session else None)
         self._opened: Recording | None = None  # a file opened in the Timeline tab
         self._rebuild(play, seed)
         self.watcher = Watcher({"params": ws.params_dir, "plays": ws.plays_dir}, self._on_file_change)
