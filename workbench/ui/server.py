@@ -61,6 +61,7 @@ from workbench.ui.commands import (
     Step,
 )
 from workbench.ui.panels import ControlsPanel, ParamsPanel, PlotPanel, StatePanel, problem_line
+from workbench.ui.save_play import SavePlayPanel
 from workbench.ui.scene import FieldScene
 from workbench.ui.timeline import TimelinePanel
 from workbench.ui.tune_panel import TunePanel
@@ -195,6 +196,9 @@ class Workbench:
             self.timeline = TimelinePanel(self.server, take=self._take, notify=self._notify_any, wake=self._wake.set,
                                           on_run_from_here=self._run_from_here, on_save=self._save_recording,
                                           on_open=self._open_recording)
+            SavePlayPanel(self.server, ws, cursor=self.timeline.cursor, take=self._take,  # kept by its callbacks
+                          notify=self._notify_any, catalog=self.catalog,
+                          live_frame_number=lambda: self.session.frame_number if self.session else None)
         self._opened: Recording | None = None  # a file opened in the Timeline tab
         self._rebuild(play, seed)
         self.code = CodeReloader(ws)
@@ -894,6 +898,9 @@ class ReplayServer:
             self.header = gui.add_markdown(self._header(recording))
             self.timeline = TimelinePanel(self.server, take=lambda: self.recording, notify=self.notify,
                                           wake=self._wake.set, on_open=self._open)
+            if workspace is not None:  # a frame of the replay as a play of that workspace
+                SavePlayPanel(self.server, workspace, cursor=self.timeline.cursor,
+                              take=lambda: self.recording, notify=self.notify)
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
             self.state = StatePanel(self.server)
         self._attached: Recording | None = None  # whose robots the scene has (see _loop)
