@@ -2,7 +2,7 @@
 
 Scrub the timeline to a frame, save it as a play, find the play in the Play dropdown and run
 it; saving under the same name asks before overwriting; a bad name is one message. The
-server, page and helpers are tests/test_browser.py's (same Chromium, same waits on page state).
+server, page and helpers are tests/ui/test_browser.py's (same Chromium, same waits on page state).
 """
 
 from __future__ import annotations

@@ -31,7 +31,7 @@ from workbench.recording import Recorder, Recording, load_recording, record_tria
 from workbench.runtime.runner import Outcome, Session, draw_setup
 from workbench.workspace import Workspace
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def copy_workspace(root: Path) -> Workspace:
