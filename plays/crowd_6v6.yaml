@@ -1,6 +1,6 @@
 # Crowd play: 6 v 6 on Division B (12 robots). Every robot is one of ours, each running a skill that goes
 # for the same ball (the bench_sim crowd): robots crowd the ball as in a game. For 60 s no
-# robot may leave the field and its run-off (0.2 m, what a robot needs to reach a ball by the
+# robot may leave the field (by more than 0.1 m; near the ball it may use the run-off up to the
 # wall), and no skill may raise; navigation keeps them off each other and inside the field.
 description: 12 robots, every one running a skill, 60 s on Division B
 skill: move_to_ball
@@ -25,7 +25,7 @@ ours:
   - {id: 11, position: [3.90, 2.40], heading_deg: [-180, 180], skill: move_to_ball, args: {target: [4.5, 0.0]}}
 validations:
   - always: robots_in_field
-    margin_m: 0.2
+    margin_m: 0.1
   - always: no_skill_error
   - eventually: no_skill_error
     hold_s: 60

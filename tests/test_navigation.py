@@ -15,7 +15,7 @@ import pytest
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
-from workbench.runtime.navigation import ROBOT_CLEARANCE_M, run_off_m
+from workbench.runtime.navigation import PLAY_MARGIN_M, ROBOT_CLEARANCE_M, run_off_m
 from workbench.runtime.runner import Outcome, Session
 
 # A skill that drives to a configured point; it opts out of avoiding robots when told to.
@@ -169,23 +169,35 @@ def test_a_skill_that_opts_out_drives_straight_into_contact(workspace_factory) -
 
 
 @pytest.mark.parametrize("target", [(6.0, 1.5), (6.0, 0.2), (1.0, -4.0), (-5.5, 3.8)])
-def test_a_target_outside_the_field_is_kept_inside_it_and_its_run_off(workspace_factory, target) -> None:
+def test_a_target_outside_the_field_is_kept_inside_it(workspace_factory, target) -> None:
     s = session_of(workspace_factory, goto_play(target, start=(0.0, 0.0), timeout_s=4.0))
     f = s.system.field
-    run_off = run_off_m(s.system)
-    assert 0.1 < run_off < f.boundary_width_m - s.system.robot.radius_m
     while s.outcome is None:
         s.step()
         end = s.navigation.path((Team.OURS, 0))[-1]
-        assert f.in_field(end[0], end[1], run_off + 1e-9)
+        assert f.in_field(end[0], end[1], PLAY_MARGIN_M + 1e-9)
         me = s.robots[(Team.OURS, 0)]
-        assert f.in_field(me.x, me.y, run_off + 0.01), (s.time_s, me)
+        assert f.in_field(me.x, me.y, PLAY_MARGIN_M + 0.03), (s.time_s, me)
         if abs(me.y) < f.goal_width_m / 2 + s.system.robot.radius_m:
             assert abs(me.x) <= f.half_length_m + 0.03  # not into the goal (0.18 m deep)
     # It went as far as it may, toward the target, and stays there.
     end = s.navigation.path((Team.OURS, 0))[-1]
     me = s.robots[(Team.OURS, 0)]
     assert math.hypot(me.x - end[0], me.y - end[1]) < 0.02
+
+
+def test_a_target_at_a_ball_by_the_wall_may_use_the_run_off(workspace_factory) -> None:
+    text = goto_play((2.3, 3.2), start=(2.3, 2.0), timeout_s=3.0).replace("[0.0, 2.5]", "[2.0, 3.25]")
+    s = session_of(workspace_factory, text)
+    f = s.system.field
+    run_off = run_off_m(s.system)
+    assert PLAY_MARGIN_M < run_off < f.boundary_width_m - s.system.robot.radius_m
+    while s.outcome is None:
+        s.step()
+    end = s.navigation.path((Team.OURS, 0))[-1]
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    assert end == pytest.approx((2.3, 3.2))  # near the ball: beyond PLAY_MARGIN_M, short of the wall
+    assert 3.2 < f.half_width_m + run_off
 
 
 def test_run_json_carries_every_skill_error(workspace_factory, tmp_path: Path) -> None:

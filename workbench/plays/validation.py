@@ -234,8 +234,15 @@ KINDS["ball_low_near_point"] = ValidationKind(
 
 
 def _robots_in_field(s: Session, a: dict[str, Any]) -> bool:
-    f, margin = s.system.field, a["margin_m"]
-    return all(f.in_field(r.x, r.y, margin) for r in s.robot_list if r.team is Team.OURS)
+    f, margin, zone, b = s.system.field, a["margin_m"], a["ball_zone_m"], s.ball
+    # Near the ball a robot may use the run-off, to the wall (where it must, for a ball there;
+    # a robot pressed against the wall sinks into it by a fraction of a millimetre).
+    run_off = min(f.boundary_width_m, f.goal_boundary_width_m) - s.system.robot.radius_m + 0.002
+    return all(
+        f.in_field(r.x, r.y, margin) or (math.hypot(r.x - b.x, r.y - b.y) <= zone and f.in_field(r.x, r.y, run_off))
+        for r in s.robot_list
+        if r.team is Team.OURS
+    )
 
 
 def _no_skill_error(s: Session, a: dict[str, Any]) -> bool:
@@ -243,10 +250,11 @@ def _no_skill_error(s: Session, a: dict[str, Any]) -> bool:
 
 
 KINDS["robots_in_field"] = ValidationKind(
-    "every one of our robots inside the field lines, grown by margin_m (the run-off a robot may use: 0.2)",
+    "every one of our robots inside the field lines grown by margin_m, or, within ball_zone_m of the ball, "
+    "inside the run-off short of the wall",
     _robots_in_field,
     {},
-    {"margin_m": 0.2},
+    {"margin_m": 0.1, "ball_zone_m": 0.5},
 )
 KINDS["no_skill_error"] = ValidationKind("no skill of any robot has raised", _no_skill_error, {})
 

@@ -28,9 +28,11 @@ inside an obstacle's reach and moves away from it is free to (it was pushed ther
 leg an obstacle that covers the target is ignored (the skill asked to be there: a tackle, a
 screen, a ball by a robot), so contact is decided by physics.
 
-The field boundary is said here, once: every one of our robots' targets and intermediate points
-are kept within the field lines plus ``run_off_m`` (what a robot needs of the run-off to reach a
-ball lying at the wall), and out of the goals. Skills do not each clamp their own targets.
+The field boundary is said here, once: every one of our robots' targets is kept within the
+field lines plus ``PLAY_MARGIN_M``, or, for a target at the ball (within ``BALL_ZONE_M``), plus
+``run_off_m`` (the run-off to the wall: what a robot needs to reach a ball lying there); out of
+the goals; intermediate points stay inside the field; and a robot that could not stop before
+its box's edge brakes first. Skills do not each clamp their own targets.
 
 The work is ``navigate`` in ``native.c`` (one call a frame for every robot, before
 ``motion_control``): the Session packs each robot's velocity and flags beside the motion
@@ -46,21 +48,24 @@ from workbench.model.destination import Destination
 from workbench.model.system import SystemParams
 from workbench.sim.native import ffi, lib
 
-__all__ = ["HORIZON_S", "NavigationBatch", "flags_of", "run_off_m"]
+__all__ = ["HORIZON_S", "PLAY_MARGIN_M", "NavigationBatch", "flags_of", "run_off_m"]
 
 ROBOT_CLEARANCE_M = 0.03  # between two robots' surfaces on a planned path
 BALL_CLEARANCE_M = 0.05  # between a robot's surface and the ball's, when a skill avoids it
 DEFENSE_CLEARANCE_M = 0.03  # between a robot's surface and a defense area's edge
 HORIZON_S = 1.0  # moving obstacles are predicted at most this far ahead
 VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless this much shorter
-WALL_GAP_M = 0.03  # a robot's surface keeps this far from the wall (what an overshoot needs)
+WALL_GAP_M = 0.005  # a robot's surface keeps this far from the wall
+PLAY_MARGIN_M = 0.05  # how far beyond the field lines a robot goes when its target is not at the ball
+BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (the ball by the wall)
 
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 
 
 def run_off_m(system: SystemParams) -> float:
-    """How far beyond the field lines a robot's centre may go: to a robot radius (and a
-    3 cm) short of the nearer wall, which lets it reach a ball lying against the wall."""
+    """How far beyond the field lines a robot's centre may go when its target is at the ball:
+    to a robot radius (and half a centimetre) short of the nearer wall, which lets it reach a
+    ball lying against the wall or in a corner. Any other target stays within ``PLAY_MARGIN_M``."""
     f, r = system.field, system.robot.radius_m
     return min(f.boundary_width_m, f.goal_boundary_width_m) - r - WALL_GAP_M
 
@@ -103,6 +108,9 @@ class NavigationBatch:
                 "horizon": HORIZON_S,
                 "box_x": f.half_length_m + run_off,
                 "box_y": f.half_width_m + run_off,
+                "play_x": f.half_length_m + PLAY_MARGIN_M,
+                "play_y": f.half_width_m + PLAY_MARGIN_M,
+                "ball_zone": BALL_ZONE_M,
                 "goal_line_x": f.half_length_m,
                 "goal_mouth_y": f.goal_width_m / 2 + rc.radius_m,
                 "defense_x": f.half_length_m - f.defense_area_depth_m - grown,

@@ -306,10 +306,12 @@ static double rest_to_rest_s(double d, double v_max, double a_max) {
 
 static double clamp_to(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths. */
-static void keep_in_field(const NavLimits *n, double *x, double *y) {
-    *x = clamp_to(*x, -n->box_x, n->box_x);
-    *y = clamp_to(*y, -n->box_y, n->box_y);
+/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths: the
+ * playing area and a little more, or (wide: a target at a ball in the run-off) up to the wall. */
+static void keep_in_field(const NavLimits *n, double *x, double *y, int wide) {
+    double hx = wide ? n->box_x : n->play_x, hy = wide ? n->box_y : n->play_y;
+    *x = clamp_to(*x, -hx, hx);
+    *y = clamp_to(*y, -hy, hy);
     if (fabs(*y) < n->goal_mouth_y) *x = clamp_to(*x, -n->goal_line_x, n->goal_line_x);
 }
 
@@ -436,32 +438,38 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
  * thirds of its limit drives at where it is: motion control brakes it at its full limit (a
  * target across the edge alone would share the acceleration with the motion along it).
  * Braking along its velocity, it covers |v_n| |v| / 2a across the edge before it stops. */
-static void brake_at_box(const NavLimits *n, double *r, double vx, double vy) {
+static void brake_at_box(const NavLimits *n, double *r, double vx, double vy, int wide) {
     double two_a = 2.0 * n->a_max * 0.667;
     double speed = sqrt(vx * vx + vy * vy);
     double ax = fabs(vx) * speed, ay = fabs(vy) * speed;
-    if ((vx > 0.0 && ax > two_a * (n->box_x - r[0])) || (vx < 0.0 && ax > two_a * (r[0] + n->box_x)) ||
-        (vy > 0.0 && ay > two_a * (n->box_y - r[1])) || (vy < 0.0 && ay > two_a * (r[1] + n->box_y))) {
+    double hx = wide ? n->box_x : n->play_x, hy = wide ? n->box_y : n->play_y;
+    const double still = 0.02; /* slower than this a robot is not heading anywhere (it may leave) */
+    if ((vx > still && ax > two_a * (hx - r[0])) || (vx < -still && ax > two_a * (r[0] + hx)) ||
+        (vy > still && ay > two_a * (hy - r[1])) || (vy < -still && ay > two_a * (r[1] + hy))) {
         r[3] = r[0];
         r[4] = r[1];
     }
 }
 
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via);
+                     double *via, int wide);
 
 void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
-        plan_one(n, i, count, motion, nav, ball, via);
-        brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1]);
+        /* Into the run-off only for a target at the ball (a robot reaching a ball by the wall). */
+        double *r = motion + 7 * i;
+        double bx = r[3] - ball[0], by = r[4] - ball[1];
+        int wide = bx * bx + by * by <= n->ball_zone * n->ball_zone;
+        plan_one(n, i, count, motion, nav, ball, via, wide);
+        brake_at_box(n, r, nav[3 * i], nav[3 * i + 1], wide);
     }
 }
 
 /* One robot's path: the target kept in the field (and out of the defense areas), the straight
  * way tested, and, when it is blocked, the best intermediate point. */
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via) {
+                     double *via, int wide) {
     static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
                                      -0.9599310885968813, 2.181661564992912, -2.181661564992912};
     {
@@ -470,7 +478,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double *v = via + 5 * i;
         double gx = r[3], gy = r[4];
         if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
-        keep_in_field(n, &gx, &gy);
+        keep_in_field(n, &gx, &gy, wide);
         if (flags & NAV_ROBOTS) {
             /* A target on a team-mate moves out to its reach: ours do not shove each other
              * (an opponent on the target is contact the skill asked for). */
@@ -486,7 +494,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
                 gx = px + ox / o * n->robot_reach;
                 gy = py + oy / o * n->robot_reach;
             }
-            keep_in_field(n, &gx, &gy);
+            keep_in_field(n, &gx, &gy, wide);
         }
         r[3] = v[3] = gx;
         r[4] = v[4] = gy;
@@ -556,9 +564,9 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         for (int c = 0; c < k; c++) {
             /* Intermediate points keep a robot radius inside the box: they are driven through
              * at speed, not stopped at. */
-            double cx = clamp_to(cand[c][0], -n->box_x + 0.1, n->box_x - 0.1);
-            double cy = clamp_to(cand[c][1], -n->box_y + 0.1, n->box_y - 0.1);
-            keep_in_field(n, &cx, &cy);
+            double cx = clamp_to(cand[c][0], -n->play_x + 0.1, n->play_x - 0.1);
+            double cy = clamp_to(cand[c][1], -n->play_y + 0.1, n->play_y - 0.1);
+            keep_in_field(n, &cx, &cy, 0);
             if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
             double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
             double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));

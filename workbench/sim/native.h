@@ -73,7 +73,9 @@ typedef struct {
     double ball_reach;   /* centre to ball centre a robot keeps from the ball when it avoids it */
     double v_max, a_max; /* the robot's limits, for the time along a path */
     double horizon;      /* seconds a moving obstacle is predicted ahead, at most */
-    double box_x, box_y; /* a robot's centre keeps within |x| <= box_x, |y| <= box_y */
+    double box_x, box_y; /* a robot's centre keeps within |x| <= box_x, |y| <= box_y (to the wall) */
+    double play_x, play_y; /* and within these, unless its target is at the ball */
+    double ball_zone;    /* a target this close to the ball may be in the run-off */
     double goal_line_x, goal_mouth_y; /* within |y| < goal_mouth_y, within |x| <= goal_line_x */
     double defense_x, defense_y; /* defense areas grown by a robot's reach: |x| >= defense_x, |y| <= defense_y */
     double via_bonus;    /* metres of path the last frame's intermediate point is preferred by */
