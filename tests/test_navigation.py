@@ -197,7 +197,7 @@ def test_a_target_at_a_ball_by_the_wall_may_use_the_run_off(workspace_factory) -
     end = s.navigation.path((Team.OURS, 0))[-1]
     assert s.outcome is Outcome.SUCCESS, s.reason
     assert end == pytest.approx((2.3, 3.2))  # near the ball: beyond PLAY_MARGIN_M, short of the wall
-    assert 3.2 < f.half_width_m + run_off
+    assert f.half_width_m + run_off > 3.2
 
 
 def test_run_json_carries_every_skill_error(workspace_factory, tmp_path: Path) -> None:
