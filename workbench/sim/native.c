@@ -395,6 +395,12 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
             px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
             reach = n->robot_reach;
         }
+        { /* far from the leg's box, whatever it does within the horizon: not in the way */
+            double reach_out = reach + (fabs(vx) + fabs(vy)) * h1;
+            if (px + reach_out < (ax < bx ? ax : bx) || px - reach_out > (ax > bx ? ax : bx) ||
+                py + reach_out < (ay < by ? ay : by) || py - reach_out > (ay > by ? ay : by))
+                continue;
+        }
         /* Where it will be, along its velocity but never through the field's box (the wall). */
         double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
         double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
@@ -421,13 +427,14 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
         if (t >= 0.0 && t < best) {
             best = t;
             found = j;
+            if (first_t == 0) return found; /* any obstacle will do: no need for the first */
         }
     }
     if (found < 0 && (flags & NAV_DEFENSE_AREAS)) {
         found = crosses_defense(n, ax, ay, bx, by);
         best = 0.5;
     }
-    *first_t = best;
+    if (first_t != 0) *first_t = best;
     return found;
 }
 
@@ -510,6 +517,15 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double hit_t;
         int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
         if (blocker == -1) return; /* the straight way is free */
+        if (d < 2.0 * n->robot_reach && blocker >= 0 && blocker < count) {
+            /* A target a body or two away behind a robot (a scrum at the ball): no detour
+             * helps; a team-mate is waited for, an opponent driven at (contact decides). */
+            if ((int)nav[3 * blocker + 2] & NAV_PLAN) {
+                r[3] = sx;
+                r[4] = sy;
+            }
+            return;
+        }
         /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
          * be when the robot gets there) at six angles from the way, two distances out; beside
          * the way, half and one metre off; a defense area's four grown corners. */
@@ -559,8 +575,25 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             cand[k][1] = sy + uy * along + ux * off * side;
             k++;
         }
-        double best_cost = INFINITY, best_x = gx, best_y = gy;
-        int best_first_free = 0;
+        if (had_via) { /* last frame's point while both its legs are still free: no sampling */
+            double cx = v[0], cy = v[1];
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
+            double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
+            if (l1 >= 0.02 && l1 + l2 < d + 2.0 &&
+                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) == -1 &&
+                first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1) {
+                v[2] = 1.0;
+                r[3] = sx + (cx - sx) / l1 * (l1 + l2);
+                r[4] = sy + (cy - sy) / l1 * (l1 + l2);
+                return;
+            }
+        }
+        /* Each candidate's length, then tried shortest first: the first one with both legs
+         * free is the best (one with only its first leg free counts 5 m longer). */
+        double cost[NAV_CANDIDATES], px_[NAV_CANDIDATES], py_[NAV_CANDIDATES];
+        int order[NAV_CANDIDATES], m = 0;
         for (int c = 0; c < k; c++) {
             /* Intermediate points keep a robot radius inside the box: they are driven through
              * at speed, not stopped at. */
@@ -569,25 +602,37 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             keep_in_field(n, &cx, &cy, 0);
             if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
             double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
-            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             if (l1 < 0.02) continue; /* no way through a point the robot is on */
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            cost[c] = l1 + l2 - (had_via && c == 0 ? n->via_bonus : 0.0);
+            px_[c] = cx, py_[c] = cy;
+            int at = m++;
+            while (at > 0 && cost[order[at - 1]] > cost[c]) {
+                order[at] = order[at - 1];
+                at--;
+            }
+            order[at] = c;
+        }
+        double best_cost = INFINITY, best_x = gx, best_y = gy;
+        int best_first_free = 0;
+        for (int q = 0; q < m; q++) {
+            int c = order[q];
+            if (cost[c] >= best_cost) break;
+            double cx = px_[c], cy = py_[c];
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
-            double ignored;
-            double cost = l1 + l2;
-            if (had_via && c == 0) cost -= n->via_bonus;
-            if (cost >= best_cost) continue;
-            int first_free =
-                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &ignored) == -1;
-            if (!first_free) continue;
-            if (first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &ignored) != -1) {
-                cost += 5.0; /* a first leg that is free makes progress; a free second one is better */
-                if (cost >= best_cost) continue;
+            if (first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) != -1) continue;
+            int second_free = first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1;
+            double c_cost = cost[c] + (second_free ? 0.0 : 5.0);
+            if (c_cost < best_cost) {
+                best_cost = c_cost;
+                best_x = cx;
+                best_y = cy;
+                best_first_free = 1;
             }
-            best_cost = cost;
-            best_x = cx;
-            best_y = cy;
-            best_first_free = 1;
+            if (second_free) break;
         }
         if (!best_first_free) {
             /* No way round: a team-mate in the way is waited for (ours do not shove each
