@@ -8,7 +8,7 @@ lead_time_s: 0.4            # arrive this long before the ball; raise it if the 
 lead_time_step_s: 0.1       # added to the lead time after each miss; 0 turns adaptation off
 max_lead_time_s: 0.8        # the adapted lead time stays below this
 search_steps_count: 5       # bisection steps along the ball's path; more is more precise, slower
-path_samples_count: 16      # points tried along the ball's path (the first one in time is then bisected)
+path_samples_count: 8       # points tried along the ball's path (the first one in time is then bisected)
 arrive_speed_mps: 0.0       # arrive at the meeting point standing; raise it to meet the ball on the run
 keep_slack_s: 0.2           # keep last frame's meeting point while at most this late for it (no jumping)
 late_frames_count: 3        # ... and look for a new one only after this many frames running too late for it
