@@ -306,10 +306,12 @@ static double rest_to_rest_s(double d, double v_max, double a_max) {
 
 static double clamp_to(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths. */
-static void keep_in_field(const NavLimits *n, double *x, double *y) {
-    *x = clamp_to(*x, -n->box_x, n->box_x);
-    *y = clamp_to(*y, -n->box_y, n->box_y);
+/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths: the
+ * playing area and a little more, or (wide: a target at a ball in the run-off) up to the wall. */
+static void keep_in_field(const NavLimits *n, double *x, double *y, int wide) {
+    double hx = wide ? n->box_x : n->play_x, hy = wide ? n->box_y : n->play_y;
+    *x = clamp_to(*x, -hx, hx);
+    *y = clamp_to(*y, -hy, hy);
     if (fabs(*y) < n->goal_mouth_y) *x = clamp_to(*x, -n->goal_line_x, n->goal_line_x);
 }
 
@@ -393,6 +395,12 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
             px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
             reach = n->robot_reach;
         }
+        { /* far from the leg's box, whatever it does within the horizon: not in the way */
+            double reach_out = reach + (fabs(vx) + fabs(vy)) * h1;
+            if (px + reach_out < (ax < bx ? ax : bx) || px - reach_out > (ax > bx ? ax : bx) ||
+                py + reach_out < (ay < by ? ay : by) || py - reach_out > (ay > by ? ay : by))
+                continue;
+        }
         /* Where it will be, along its velocity but never through the field's box (the wall). */
         double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
         double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
@@ -419,13 +427,14 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
         if (t >= 0.0 && t < best) {
             best = t;
             found = j;
+            if (first_t == 0) return found; /* any obstacle will do: no need for the first */
         }
     }
     if (found < 0 && (flags & NAV_DEFENSE_AREAS)) {
         found = crosses_defense(n, ax, ay, bx, by);
         best = 0.5;
     }
-    *first_t = best;
+    if (first_t != 0) *first_t = best;
     return found;
 }
 
@@ -436,32 +445,38 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
  * thirds of its limit drives at where it is: motion control brakes it at its full limit (a
  * target across the edge alone would share the acceleration with the motion along it).
  * Braking along its velocity, it covers |v_n| |v| / 2a across the edge before it stops. */
-static void brake_at_box(const NavLimits *n, double *r, double vx, double vy) {
+static void brake_at_box(const NavLimits *n, double *r, double vx, double vy, int wide) {
     double two_a = 2.0 * n->a_max * 0.667;
     double speed = sqrt(vx * vx + vy * vy);
     double ax = fabs(vx) * speed, ay = fabs(vy) * speed;
-    if ((vx > 0.0 && ax > two_a * (n->box_x - r[0])) || (vx < 0.0 && ax > two_a * (r[0] + n->box_x)) ||
-        (vy > 0.0 && ay > two_a * (n->box_y - r[1])) || (vy < 0.0 && ay > two_a * (r[1] + n->box_y))) {
+    double hx = wide ? n->box_x : n->play_x, hy = wide ? n->box_y : n->play_y;
+    const double still = 0.02; /* slower than this a robot is not heading anywhere (it may leave) */
+    if ((vx > still && ax > two_a * (hx - r[0])) || (vx < -still && ax > two_a * (r[0] + hx)) ||
+        (vy > still && ay > two_a * (hy - r[1])) || (vy < -still && ay > two_a * (r[1] + hy))) {
         r[3] = r[0];
         r[4] = r[1];
     }
 }
 
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via);
+                     double *via, int wide);
 
 void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
-        plan_one(n, i, count, motion, nav, ball, via);
-        brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1]);
+        /* Into the run-off only for a target at the ball (a robot reaching a ball by the wall). */
+        double *r = motion + 7 * i;
+        double bx = r[3] - ball[0], by = r[4] - ball[1];
+        int wide = bx * bx + by * by <= n->ball_zone * n->ball_zone;
+        plan_one(n, i, count, motion, nav, ball, via, wide);
+        brake_at_box(n, r, nav[3 * i], nav[3 * i + 1], wide);
     }
 }
 
 /* One robot's path: the target kept in the field (and out of the defense areas), the straight
  * way tested, and, when it is blocked, the best intermediate point. */
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via) {
+                     double *via, int wide) {
     static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
                                      -0.9599310885968813, 2.181661564992912, -2.181661564992912};
     {
@@ -470,7 +485,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double *v = via + 5 * i;
         double gx = r[3], gy = r[4];
         if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
-        keep_in_field(n, &gx, &gy);
+        keep_in_field(n, &gx, &gy, wide);
         if (flags & NAV_ROBOTS) {
             /* A target on a team-mate moves out to its reach: ours do not shove each other
              * (an opponent on the target is contact the skill asked for). */
@@ -486,7 +501,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
                 gx = px + ox / o * n->robot_reach;
                 gy = py + oy / o * n->robot_reach;
             }
-            keep_in_field(n, &gx, &gy);
+            keep_in_field(n, &gx, &gy, wide);
         }
         r[3] = v[3] = gx;
         r[4] = v[4] = gy;
@@ -502,6 +517,15 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double hit_t;
         int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
         if (blocker == -1) return; /* the straight way is free */
+        if (d < 2.0 * n->robot_reach && blocker >= 0 && blocker < count) {
+            /* A target a body or two away behind a robot (a scrum at the ball): no detour
+             * helps; a team-mate is waited for, an opponent driven at (contact decides). */
+            if ((int)nav[3 * blocker + 2] & NAV_PLAN) {
+                r[3] = sx;
+                r[4] = sy;
+            }
+            return;
+        }
         /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
          * be when the robot gets there) at six angles from the way, two distances out; beside
          * the way, half and one metre off; a defense area's four grown corners. */
@@ -551,35 +575,64 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             cand[k][1] = sy + uy * along + ux * off * side;
             k++;
         }
-        double best_cost = INFINITY, best_x = gx, best_y = gy;
-        int best_first_free = 0;
+        if (had_via) { /* last frame's point while both its legs are still free: no sampling */
+            double cx = v[0], cy = v[1];
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
+            double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
+            if (l1 >= 0.02 && l1 + l2 < d + 2.0 &&
+                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) == -1 &&
+                first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1) {
+                v[2] = 1.0;
+                r[3] = sx + (cx - sx) / l1 * (l1 + l2);
+                r[4] = sy + (cy - sy) / l1 * (l1 + l2);
+                return;
+            }
+        }
+        /* Each candidate's length, then tried shortest first: the first one with both legs
+         * free is the best (one with only its first leg free counts 5 m longer). */
+        double cost[NAV_CANDIDATES], px_[NAV_CANDIDATES], py_[NAV_CANDIDATES];
+        int order[NAV_CANDIDATES], m = 0;
         for (int c = 0; c < k; c++) {
             /* Intermediate points keep a robot radius inside the box: they are driven through
              * at speed, not stopped at. */
-            double cx = clamp_to(cand[c][0], -n->box_x + 0.1, n->box_x - 0.1);
-            double cy = clamp_to(cand[c][1], -n->box_y + 0.1, n->box_y - 0.1);
-            keep_in_field(n, &cx, &cy);
+            double cx = clamp_to(cand[c][0], -n->play_x + 0.1, n->play_x - 0.1);
+            double cy = clamp_to(cand[c][1], -n->play_y + 0.1, n->play_y - 0.1);
+            keep_in_field(n, &cx, &cy, 0);
             if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
             double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
-            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             if (l1 < 0.02) continue; /* no way through a point the robot is on */
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            cost[c] = l1 + l2 - (had_via && c == 0 ? n->via_bonus : 0.0);
+            px_[c] = cx, py_[c] = cy;
+            int at = m++;
+            while (at > 0 && cost[order[at - 1]] > cost[c]) {
+                order[at] = order[at - 1];
+                at--;
+            }
+            order[at] = c;
+        }
+        double best_cost = INFINITY, best_x = gx, best_y = gy;
+        int best_first_free = 0;
+        for (int q = 0; q < m; q++) {
+            int c = order[q];
+            if (cost[c] >= best_cost) break;
+            double cx = px_[c], cy = py_[c];
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
-            double ignored;
-            double cost = l1 + l2;
-            if (had_via && c == 0) cost -= n->via_bonus;
-            if (cost >= best_cost) continue;
-            int first_free =
-                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &ignored) == -1;
-            if (!first_free) continue;
-            if (first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &ignored) != -1) {
-                cost += 5.0; /* a first leg that is free makes progress; a free second one is better */
-                if (cost >= best_cost) continue;
+            if (first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) != -1) continue;
+            int second_free = first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1;
+            double c_cost = cost[c] + (second_free ? 0.0 : 5.0);
+            if (c_cost < best_cost) {
+                best_cost = c_cost;
+                best_x = cx;
+                best_y = cy;
+                best_first_free = 1;
             }
-            best_cost = cost;
-            best_x = cx;
-            best_y = cy;
-            best_first_free = 1;
+            if (second_free) break;
         }
         if (!best_first_free) {
             /* No way round: a team-mate in the way is waited for (ours do not shove each
