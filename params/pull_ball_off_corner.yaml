@@ -9,7 +9,7 @@ line_up_tolerance_deg: 8.0     # facing the ball within this before going in
 creep_speed_mps: 0.4           # last approach speed, dribbler on; lower it if the ball bounces off
 min_creep_speed_mps: 0.15      # adaptation never slows the creep below this
 hold_before_pull_s: 0.1        # holds the ball this long before pulling, so the dribbler has it
-pull_distance_m: 0.33          # done with the ball centre this far from both walls (0.32 puts it back inside the field lines)
+pull_inside_m: 0.03            # done with the ball centre this far inside both field lines; raise it to bring the ball further out
 pull_overshoot_m: 0.1          # aims the pull this much further out; raise it if the pull stops short
 pull_speed_mps: 0.6            # top speed while pulling; lower it if the ball slips out
 min_pull_speed_mps: 0.2        # adaptation never slows the pull below this

@@ -5,8 +5,11 @@ facing into the corner, then go in with the dribbler on and work the ball out. T
 did the working-out one way, spinning on the spot toward the field (``spin``). This one starts
 by backing straight out along the diagonal with the ball (``straight``) and turns to face the
 field once clear of both walls; when a pull loses the ball, ``update`` switches to the other
-technique and pulls slower. Finished when the ball is held at least ``pull_distance_m`` from
-both walls.
+technique and pulls slower. Finished when the ball is held at least ``pull_inside_m`` inside
+both field lines (the run-off behind the goal line is deeper in Division A than beside it).
+
+Not valid for a ball that is not in a corner (or too fast): then it holds still, saying so,
+instead of going for a ball that is some other skill's.
 """
 
 from __future__ import annotations
@@ -36,8 +39,8 @@ class PullBallOffCornerParams:
     )
     min_creep_speed_mps: float = param(doc="adaptation never slows the creep below this", min=0.05, max=1.5, step=0.05)
     hold_before_pull_s: float = param(doc="holds the ball this long before pulling", min=0.0, max=1.0, step=0.02)
-    pull_distance_m: float = param(
-        doc="finished with the ball centre this far from both walls", min=0.1, max=1.0, step=0.01
+    pull_inside_m: float = param(
+        doc="finished with the ball centre this far inside both field lines", min=0.0, max=0.7, step=0.01
     )
     pull_overshoot_m: float = param(
         doc="aims the pull this much further out, to finish cleanly", min=0.0, max=0.5, step=0.01
@@ -102,6 +105,11 @@ class PullBallOffCorner(Skill):
         sy = 1.0 if ball.y >= 0 else -1.0
         return sx, sy, f.wall_x_m - abs(ball.x), f.wall_y_m - abs(ball.y)
 
+    def needed_gaps(self) -> tuple[float, float]:
+        """How far from the end wall and the side wall the ball must be to be pulled out."""
+        f, inside = self.system.field, self.params.pull_inside_m
+        return f.goal_boundary_width_m + inside, f.boundary_width_m + inside
+
     def is_valid(self) -> bool:
         """A slow ball within corner_threshold_m of two walls (or one we are pulling out)."""
         if self.state in (State.PULL, State.DONE) and self.initialized and self.has_ball(0.03):
@@ -123,6 +131,11 @@ class PullBallOffCorner(Skill):
         p, me, ball = self.params, self.me, self.frame.ball
         now = self.frame.time_s
         sx, sy, self.gap_x_m, self.gap_y_m = self.corner()
+        if not self.is_valid():
+            # Not a corner ball (or not any more): not ours. Hold still, dribbler off.
+            self.command.set_pose(me.x, me.y, me.heading)
+            self.command.dribble = False
+            return
         # Into the corner along its diagonal: (dx, dy) points out of it, into the field.
         dx, dy = -sx / math.sqrt(2), -sy / math.sqrt(2)
         h_in = math.atan2(-dy, -dx)
@@ -189,12 +202,13 @@ class PullBallOffCorner(Skill):
             cmd.max_speed_mps = 0.0
             return
         self.state = State.PULL
-        # The ball's goal: pull_distance_m (and a bit) from both walls.
-        out = p.pull_distance_m + p.pull_overshoot_m
-        px, py = sx * (f.wall_x_m - out), sy * (f.wall_y_m - out)
+        # The ball's goal: pull_inside_m (and a bit) inside both field lines.
+        inside = p.pull_inside_m + p.pull_overshoot_m
+        px, py = sx * (f.half_length_m - inside), sy * (f.half_width_m - inside)
         # Face the field once out: along the end wall toward the middle of the field.
         face_field = math.atan2(-sy, 0.0)
-        clear = min(self.gap_x_m, self.gap_y_m) >= p.pull_distance_m * 0.6
+        need_x, need_y = self.needed_gaps()
+        clear = min(self.gap_x_m / need_x, self.gap_y_m / need_y) >= 0.6
         step = math.radians(p.spin_step_deg)
         if self.technique is Technique.SPIN or clear:
             h = me.heading + clamp(angle_diff(face_field, me.heading), -step, step)
@@ -225,7 +239,8 @@ class PullBallOffCorner(Skill):
         if self.state is State.DONE:
             return True
         me, ball = self.me, self.frame.ball
-        short = max(self.params.pull_distance_m - min(self.gap_x_m, self.gap_y_m), 0.0)
+        need_x, need_y = self.needed_gaps()
+        short = max(need_x - self.gap_x_m, need_y - self.gap_y_m, 0.0)
         remaining = distance(me.x, me.y, ball.x, ball.y) + short
         t = self.timer.elapsed_s()
         if remaining < self.best_m - 0.05:
@@ -248,9 +263,10 @@ class PullBallOffCorner(Skill):
             self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()
 
     def is_finished(self, tolerance: float = 0.0) -> bool:
-        """The ball held, its centre at least pull_distance_m - ``tolerance`` from both walls."""
+        """The ball held, its centre at least pull_inside_m - ``tolerance`` inside both field lines."""
         _, _, gx, gy = self.corner()
-        return self.has_ball(0.03) and min(gx, gy) >= self.params.pull_distance_m - tolerance
+        need_x, need_y = self.needed_gaps()
+        return self.has_ball(0.03) and gx >= need_x - tolerance and gy >= need_y - tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

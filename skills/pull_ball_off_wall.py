@@ -11,6 +11,9 @@ and into the field. A ball in a corner is the corner skill's: this one hands ove
 If the robot bumps the ball away instead of catching it, it comes in squarer to the wall and
 slower next time; if it loses the ball while pulling, it pulls slower. If an opponent stands on
 the preferred side, it comes from the other one.
+
+A fast ball (intercept_ball's) or one in our defense area is not its job: ``is_valid`` says so
+and the robot holds still rather than chasing the ball along the wall.
 """
 
 from __future__ import annotations
@@ -49,8 +52,8 @@ class PullBallOffWallParams:
     )
     min_creep_speed_mps: float = param(doc="adaptation never slows the creep below this", min=0.05, max=1.5, step=0.05)
     hold_before_pull_s: float = param(doc="holds the ball this long before pulling", min=0.0, max=1.0, step=0.02)
-    pull_distance_m: float = param(
-        doc="pulls until the ball centre is this far from the wall", min=0.1, max=1.0, step=0.01
+    pull_inside_m: float = param(
+        doc="pulls until the ball centre is this far inside the field line", min=0.0, max=0.7, step=0.01
     )
     pull_overshoot_m: float = param(
         doc="aims the pull this much further out, to finish cleanly", min=0.0, max=0.5, step=0.01
@@ -141,6 +144,12 @@ class PullBallOffWall(Skill):
         f, ball = self.system.field, self.frame.ball
         return nearest_wall(ball.x, ball.y, f.wall_x_m, f.wall_y_m)
 
+    def needed_gap_m(self, wall: Wall) -> float:
+        """How far from ``wall`` the ball must be to be back in the field (deeper behind a goal line in A)."""
+        f = self.system.field
+        run_off_m = f.boundary_width_m if wall.side else f.goal_boundary_width_m
+        return run_off_m + self.params.pull_inside_m
+
     def is_valid(self) -> bool:
         """A slow ball on a wall, outside our defense area (never pull the ball about there)."""
         ball, f = self.frame.ball, self.system.field
@@ -182,6 +191,11 @@ class PullBallOffWall(Skill):
     def execute(self) -> None:
         p, me, ball = self.params, self.me, self.frame.ball
         now = self.frame.time_s
+        if not self.is_valid():
+            # Not a wall ball of ours: hold still, dribbler off, and let another skill have it.
+            self.command.set_pose(me.x, me.y, me.heading)
+            self.command.dribble = False
+            return
         corner = self.skill_set.get_skill("pull_ball_off_corner")
         if self.state is not State.PULL and self.state is not State.DONE and corner.is_valid():
             self.state = State.CORNER
@@ -259,10 +273,10 @@ class PullBallOffWall(Skill):
                 self.side_chosen = False
                 return
             w = self.pull_wall or wall
-            # Where the ball goes: straight out from where it lay, to pull_distance_m (and a bit) from the wall.
+            # Where the ball goes: straight out from where it lay, to pull_inside_m (and a bit) inside the line.
             side = self.from_side
             bx0, by0 = self.pull_from
-            out_m = p.pull_distance_m + p.pull_overshoot_m - w.gap_m
+            out_m = self.needed_gap_m(w) + p.pull_overshoot_m - w.gap_m
             px, py = bx0 + w.nx * out_m, by0 + w.ny * out_m
             turn = math.radians(p.pull_turn_deg)
             fx = side * w.tx * math.cos(turn) + w.nx * math.sin(turn)
@@ -297,7 +311,7 @@ class PullBallOffWall(Skill):
             return True
         me, ball = self.me, self.frame.ball
         # Progress: closer to the ball until we have it, then further from the wall.
-        remaining = distance(me.x, me.y, ball.x, ball.y) + max(self.params.pull_distance_m - self.gap_m, 0.0)
+        remaining = distance(me.x, me.y, ball.x, ball.y) + max(self.needed_gap_m(self.wall()) - self.gap_m, 0.0)
         t = self.timer.elapsed_s()
         if remaining < self.best_m - 0.05:
             self.best_m, self.best_at_s = remaining, t
@@ -324,8 +338,9 @@ class PullBallOffWall(Skill):
             self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()
 
     def is_finished(self, tolerance: float = 0.0) -> bool:
-        """The ball held in the mouth, its centre at least pull_distance_m - ``tolerance`` from the wall."""
-        return self.has_ball(0.03) and self.wall().gap_m >= self.params.pull_distance_m - tolerance
+        """The ball held in the mouth, its centre at least pull_inside_m - ``tolerance`` inside the field line."""
+        wall = self.wall()
+        return self.has_ball(0.03) and wall.gap_m >= self.needed_gap_m(wall) - tolerance
 
     def exposed_values(self) -> dict[str, float | str | bool]:
         return {

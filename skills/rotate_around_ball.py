@@ -72,10 +72,19 @@ class RotateAroundBall(Skill):
     def radius_m(self) -> float:
         return self.params.orbit_radius_m + self.extra_radius_m
 
+    def behind_spot(self) -> tuple[float, float]:
+        """Where the orbit ends: on the circle round the pivot, on the far side from the target."""
+        bx, by = self._pivot()
+        tx, ty = self.aim()
+        return point_at(bx, by, angle_to(tx, ty, bx, by), self.radius_m())
+
     def is_valid(self) -> bool:
-        """A ball to orbit: seen, and slow enough to follow round."""
-        ball = self.frame.ball
-        return ball.seen and ball.speed < 1.0
+        """A ball to orbit: seen, slow enough to follow round, and the spot behind it inside the walls."""
+        ball, f, rob = self.frame.ball, self.system.field, self.system.robot
+        if not ball.seen or ball.speed >= 1.0:
+            return False
+        sx, sy = self.behind_spot()
+        return abs(sx) <= f.wall_x_m - rob.radius_m and abs(sy) <= f.wall_y_m - rob.radius_m
 
     def initialize(self) -> None:
         self.state = State.APPROACH
@@ -90,6 +99,11 @@ class RotateAroundBall(Skill):
 
     def execute(self) -> None:
         p, me = self.params, self.me
+        if not self.is_valid():
+            # No orbit to the spot behind the ball (it is beyond a wall) or no ball to follow: hold still.
+            self.command.set_pose(me.x, me.y, me.heading)
+            self.command.dribble = False
+            return
         bx, by = self._pivot()
         tx, ty = self.aim()
         radius = self.radius_m()

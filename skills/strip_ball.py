@@ -146,16 +146,20 @@ class StripBall(Skill):
         return self.params.approach_angle_deg if self.approach_angle_deg is None else self.approach_angle_deg
 
     def is_valid(self) -> bool:
-        """An opponent holds the ball, or a strip is under way and the ball is still near one."""
+        """An opponent holds the ball, or a strip is under way and the ball is still near one.
+
+        A ball nobody has held since the strip began is loose: not this skill's to collect.
+        """
         if holder_of_ball(self) is not None:
             return True
-        if not self.initialized:
+        if not self.initialized or self.holder_id is None:
             return False
         ball = self.frame.ball
         return any(distance(r.x, r.y, ball.x, ball.y) < 0.5 for r in self.frame.theirs.values())
 
     def initialize(self) -> None:
         self.state = State.APPROACH
+        self.holder_id = None
         self.side_chosen = False
         self.state_since_s = self.frame.time_s
         self.best_m, self.best_at_s = math.inf, self.frame.time_s
@@ -173,6 +177,11 @@ class StripBall(Skill):
         elif self.holder_id in self.frame.theirs:
             h = self.frame.theirs[self.holder_id]
             self.holder_xy = (h.x, h.y)
+        if self.holder_id is None:
+            # Nobody holds the ball, nor has since we started: nothing to strip. Hold still.
+            self.command.set_pose(self.me.x, self.me.y, self.me.heading)
+            self.command.dribble = False
+            return
         intercept = self.skill_set.get_skill("intercept_ball")
         self.lost_ball = False
         in_mouth = self.has_ball(0.01 if self.state is not State.SCOOP else 0.03)
