@@ -159,7 +159,8 @@ class PullBallOffWall(Skill):
             return True
         if ball.speed > self.params.ball_speed_threshold_mps and not self.has_ball(0.03):
             return False
-        return self.wall().gap_m < self.params.wall_threshold_m or self.state in (State.PULL, State.DONE)
+        pulling = self.initialized and self.state in (State.PULL, State.DONE)
+        return self.wall().gap_m < self.params.wall_threshold_m or pulling
 
     def initialize(self) -> None:
         self.state = State.GO_BEHIND

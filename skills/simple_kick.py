@@ -1,4 +1,9 @@
-"""Simple kick: take the ball and kick it into the widest opening of their goal."""
+"""Simple kick: take the ball and kick it into the widest opening of their goal.
+
+It gets the ball with move_to_ball. A ball against a wall or in a corner cannot be got behind:
+it hands that one to pull_ball_off_wall (which hands a corner ball on to pull_ball_off_corner)
+until the ball is back in the field on the dribbler, then shoots from there.
+"""
 
 from __future__ import annotations
 
@@ -31,6 +36,7 @@ class SimpleKickParams:
 
 class State(enum.Enum):
     GET_BALL = "get ball"
+    OFF_WALL = "off the wall"  # pull_ball_off_wall brings a wall or corner ball back into the field
     AIM = "aim"
     KICKED = "kicked"
 
@@ -103,6 +109,14 @@ class SimpleKick(Skill):
                 self.command.dribble = False
                 return
             self.state = State.GET_BALL  # the kick did not take: go again
+        off_wall = self.skill_set.get_skill("pull_ball_off_wall")
+        if self.state is State.GET_BALL and not self.has_ball(0.03) and off_wall.is_valid():
+            self.state = State.OFF_WALL
+        if self.state is State.OFF_WALL:
+            if off_wall.is_valid() and not off_wall.is_finished():
+                off_wall.run()
+                return
+            self.state = State.GET_BALL
         angle, opening = self.widest_opening(ball.x, ball.y)
         self.opening_deg = math.degrees(opening)
         gx = self.system.field.half_length_m
