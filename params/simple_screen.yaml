@@ -12,6 +12,7 @@ detour_m: 0.12             # goes round an opponent in the way this far from it;
 ball_clearance_m: 0.04     # passes the ball this far from it on the way; raise it if it knocks the ball
 ball_lookahead_s: 0.3      # avoids where a rolling ball will be this much later; raise it for faster balls
 approach_decel_mps2: 2.0   # brakes for the screen point as if it could only decelerate this hard; lower it if it overshoots
+brace_m: 0.1                # leans this far into an opponent pushing against the screen; raise it if it gets shoved back, 0 turns it off
 off_line_m: 0.1            # farther than this off the opponent-ball line is not screening
 arrive_m: 0.06             # within this of the opponent-ball line is in position (is_finished)
 patience_s: 0.8            # frustrated after this long neither screening nor getting closer; lower it to adapt sooner

@@ -15,7 +15,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_to, clamp_point, distance, param, time_to_reach
+from workbench.api import Skill, angle_to, clamp_point, distance, param, point_at, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -52,6 +52,9 @@ class SimpleScreenParams:
         min=0.5,
         max=6.0,
         step=0.1,
+    )
+    brace_m: float = param(
+        doc="leans this far into an opponent that pushes against the screen", min=0.0, max=0.3, step=0.01
     )
     off_line_m: float = param(
         doc="farther than this off the opponent-ball line is not screening", min=0.02, max=0.5, step=0.01
@@ -179,6 +182,11 @@ class SimpleScreen(Skill):
         # Brake early for the screen point (vision lags); no need to for a detour's waypoint.
         dist = distance(tx, ty, me.x, me.y)
         cmd.max_speed_mps = 0.0 if way is not None else max(math.sqrt(2 * p.approach_decel_mps2 * dist), 0.3)
+        gap = distance(me.x, me.y, opp.x, opp.y)
+        if self.state is State.SCREEN and gap < self.screen_distance_m() + 0.03:
+            # In contact with it: lean in, or motion control (easing off near the target) lets it shove us back.
+            gx, gy = point_at(tx, ty, angle_to(tx, ty, opp.x, opp.y), p.brace_m)
+            cmd.max_speed_mps = 0.0
         cmd.set_pose(gx, gy, face_ball)
         self.debug.line(opp.x, opp.y, ball.x, ball.y, "orange")
         self.debug.circle(tx, ty, 0.05, "orange")
