@@ -133,8 +133,7 @@ class PullBallOffCorner(Skill):
         sx, sy, self.gap_x_m, self.gap_y_m = self.corner()
         if not self.is_valid():
             # Not a corner ball (or not any more): not ours. Hold still, dribbler off.
-            self.command.set_pose(me.x, me.y, me.heading)
-            self.command.dribble = False
+            self.command.hold(me.x, me.y, me.heading)
             return
         # Into the corner along its diagonal: (dx, dy) points out of it, into the field.
         dx, dy = -sx / math.sqrt(2), -sy / math.sqrt(2)

@@ -194,8 +194,7 @@ class PullBallOffWall(Skill):
         now = self.frame.time_s
         if not self.is_valid():
             # Not a wall ball of ours: hold still, dribbler off, and let another skill have it.
-            self.command.set_pose(me.x, me.y, me.heading)
-            self.command.dribble = False
+            self.command.hold(me.x, me.y, me.heading)
             return
         corner = self.skill_set.get_skill("pull_ball_off_corner")
         if self.state is not State.PULL and self.state is not State.DONE and corner.is_valid():

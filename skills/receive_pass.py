@@ -24,7 +24,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_to, clamp_point, distance, in_frame, param, point_at, time_to_reach
+from workbench.api import Skill, angle_to, distance, in_frame, param, point_at, time_to_reach
 
 # The ball's path is the line through its last positions: this many frames, once they span this far.
 _TRACK_FRAMES = 20
@@ -246,7 +246,7 @@ class ReceivePass(Skill):
             self._enter(State.CUSHION)
             # Back off along the path at a fraction of the ball's speed, mouth on the line.
             back = 0.5
-            px, py = self._in_field(ball.x + ux * (gap + contact + back), ball.y + uy * (gap + contact + back))
+            px, py = ball.x + ux * (gap + contact + back), ball.y + uy * (gap + contact + back)
             self._set_led(px, py, facing_ball)
             cmd.max_speed_mps = max(self.give() * speed, 0.05)
             cmd.dribble = True
@@ -287,7 +287,7 @@ class ReceivePass(Skill):
         if lateral < 2 * limits.radius_m:
             # Nearly in the path already: stay where we are along it (no jumping back and forth).
             self.meet_at = None
-            return self._in_field(ball.x + ux * s0, ball.y + uy * s0)
+            return ball.x + ux * s0, ball.y + uy * s0
         # Across the path we must stop on the line (an accelerate-brake move); along it, not.
         v, a = limits.max_speed_mps, limits.max_acceleration_mps2
         t_lateral = 2 * math.sqrt(lateral / a) if lateral < v * v / a else lateral / v + v / a
@@ -321,14 +321,10 @@ class ReceivePass(Skill):
         return self._keep(ball.x + ux * s, ball.y + uy * s)
 
     def _keep(self, x: float, y: float) -> tuple[float, float]:
-        """Remember (x, y), moved into the field, as the meeting point; return it."""
-        self.meet_at = self._in_field(x, y)
+        """Remember (x, y) as the meeting point; return it. (Navigation keeps every target
+        within the field and the run-off a robot may use by the wall.)"""
+        self.meet_at = (x, y)
         return self.meet_at
-
-    def _in_field(self, x: float, y: float) -> tuple[float, float]:
-        """The point, moved inside the field lines by a robot radius."""
-        f, r = self.system.field, self.system.robot.radius_m
-        return clamp_point(x, y, f.half_length_m - r, f.half_width_m - r)
 
     def _enter(self, state: State) -> None:
         if state is not State.GET_IN_LINE:

@@ -101,8 +101,7 @@ class RotateAroundBall(Skill):
         p, me = self.params, self.me
         if not self.is_valid():
             # No orbit to the spot behind the ball (it is beyond a wall) or no ball to follow: hold still.
-            self.command.set_pose(me.x, me.y, me.heading)
-            self.command.dribble = False
+            self.command.hold(me.x, me.y, me.heading)
             return
         bx, by = self._pivot()
         tx, ty = self.aim()

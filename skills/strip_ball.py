@@ -179,8 +179,7 @@ class StripBall(Skill):
             self.holder_xy = (h.x, h.y)
         if self.holder_id is None:
             # Nobody holds the ball, nor has since we started: nothing to strip. Hold still.
-            self.command.set_pose(self.me.x, self.me.y, self.me.heading)
-            self.command.dribble = False
+            self.command.hold(self.me.x, self.me.y, self.me.heading)
             return
         intercept = self.skill_set.get_skill("intercept_ball")
         self.lost_ball = False
@@ -219,6 +218,7 @@ class StripBall(Skill):
         cmd.set_pose(*clamp_to_field(self, *point_at(bx, by, to_ball, -through)), to_ball)
         cmd.dribble = True
         cmd.max_speed_mps = 0.0
+        cmd.avoid(robots=False)  # the ball may still touch the holder: go in regardless
 
     def _attack_holder(self, holder: RobotObservation) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
@@ -248,6 +248,8 @@ class StripBall(Skill):
         elif self.state is State.ATTACK and distance(me.x, me.y, bx, by) > p.standoff_m + 0.15:
             self._enter(State.APPROACH)  # pushed off or the holder drove away: line up again
         cmd.dribble = self.state is State.ATTACK
+        # Navigation would keep us off the holder: the approach goes round it on its own, and the attack is contact.
+        cmd.avoid(robots=False)
         if self.state is State.APPROACH:
             # Round the holder's keep-off circle to the standoff, in the holder's moving frame.
             cx, cy = (holder.x + bx) / 2, (holder.y + by) / 2
