@@ -135,7 +135,8 @@ class SimpleScreen(Skill):
         keep_off_ball = rob.radius_m + self.system.ball.radius_m + p.ball_gap_m
         d_max = max(n - keep_off_ball, 0.0)
         d_hug = min(self.screen_distance_m(), d_max)
-        # Racing an opponent that comes on: the point nearest to it that we reach first.
+        # Racing an opponent that comes on: the point nearest to it that we reach first, braked
+        # to 1 m/s there (flying past the line at full speed, it would have to come back).
         ux, uy = dx / n, dy / n
         closing = max(opp.vx * ux + opp.vy * uy, p.min_opponent_speed_mps)
         d = d_max
@@ -143,7 +144,8 @@ class SimpleScreen(Skill):
         for i in range(steps + 1):
             di = d_hug + (d_max - d_hug) * i / steps
             t_opp = max(di - 2 * rob.radius_m, 0.0) / closing
-            if time_to_reach(self.me, ax + ux * di, ay + uy * di, rob) + p.race_margin_s <= t_opp:
+            t_me = time_to_reach(self.me, ax + ux * di, ay + uy * di, rob, final_speed_mps=1.0)
+            if t_me + p.race_margin_s <= t_opp:
                 d = di
                 break
         x, y = ax + ux * d, ay + uy * d
