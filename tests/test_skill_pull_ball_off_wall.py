@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from helpers import repo_skill_files, step_until
 
 from workbench.model.world import Team
@@ -61,4 +63,52 @@ def test_losing_the_ball_while_pulling_frustrates_it_and_it_pulls_slower(workspa
     assert skill.losses == 1
     assert skill.pull_speed() < pull
     step_until(s, lambda: skill.is_finished(), 8.0)
+    assert s.sim.possession() == (Team.OURS, 0)
+
+
+def test_a_fast_ball_along_the_wall_is_not_its_job_and_it_holds_still(workspace_factory) -> None:
+    s = session(workspace_factory)
+    skill = s.assigned_skill(0)
+    for _ in range(10):
+        s.step()
+    s.move_ball(0.5, 3.27, vx=1.5)
+    s.step()
+    assert not skill.is_valid()
+    for _ in range(40):
+        s.step()
+        if skill.is_valid():
+            break
+        r = s.sim.robot((Team.OURS, 0))
+    assert math.hypot(r.vx, r.vy) < 0.05, "it stops rather than chase the ball along the wall"
+
+
+END_WALL_A = """
+skill: pull_ball_off_wall
+division: A
+timeout_s: 12
+ball:
+  position: [6.26, 2.5]
+ours:
+  - id: 0
+    position: [5.0, 1.5]
+    heading_deg: 0
+    skill: pull_ball_off_wall
+validations:
+  - eventually: skill_finished
+    robot: 0
+"""
+
+
+def test_in_division_a_it_pulls_an_end_wall_ball_back_inside_the_goal_line(workspace_factory) -> None:
+    files = repo_skill_files(*SKILLS)
+    files["plays/end.yaml"] = END_WALL_A
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("end")), seed=1)
+    skill = s.assigned_skill(0)
+    f = s.system.field
+    assert f.goal_boundary_width_m > f.boundary_width_m  # 0.6 m behind the goal line in A
+    assert f.wall_x_m - 6.26 < skill.params.wall_threshold_m  # on the end wall, and 0.26 m beyond the goal line
+    step_until(s, lambda: skill.is_finished(), 11.0)
+    ball = s.sim.ball()
+    assert ball.x <= f.half_length_m, "finished only once the ball is back over the goal line"
     assert s.sim.possession() == (Team.OURS, 0)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files
+from helpers import repo_skill_files, step_until
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
@@ -78,3 +78,43 @@ def test_touching_the_ball_frustrates_it_and_it_orbits_wider(workspace_factory) 
     s.step()
     assert skill.last_evaluation is False
     assert skill.radius_m() > radius
+
+
+WALL_PLAY = """
+skill: rotate_around_ball
+timeout_s: 10
+ball:
+  position: [0.0, 2.0]
+ours:
+  - id: 0
+    position: [0.6, 1.5]
+    heading_deg: 180
+    skill: rotate_around_ball
+validations:
+  - eventually: skill_finished
+    robot: 0
+"""
+
+
+def test_with_the_spot_behind_the_ball_beyond_a_wall_it_says_so_and_holds_still(workspace_factory) -> None:
+    files = repo_skill_files(*SKILLS)
+    files["plays/wall.yaml"] = WALL_PLAY
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    skill = s.assigned_skill(0)
+    key = (Team.OURS, 0)
+    for _ in range(15):  # on its way round
+        s.step()
+    assert skill.is_valid()
+    # The ball is put against the touch-line wall: the spot behind it (from their goal) is beyond the wall.
+    s.move_ball(0.0, s.system.field.wall_y_m - 0.03)
+    s.step()
+    assert not skill.is_valid()
+    for _ in range(60):
+        s.step()
+    r = s.sim.robot(key)
+    assert math.hypot(r.vx, r.vy) < 0.05, "it stops instead of pressing on toward the wall"
+    assert s.sim.ball().y > s.system.field.wall_y_m - 0.05, "and leaves the ball where it is"
+    # Back in the open, it is its job again and it gets round.
+    s.move_ball(0.0, 2.0)
+    step_until(s, lambda: skill.is_finished(), 6.0)

@@ -70,3 +70,39 @@ def test_an_attack_the_holder_survives_frustrates_it_and_it_comes_in_wider_from_
     # From there, the wider attack from the other side takes the ball.
     assert s.run_to_end().outcome is Outcome.SUCCESS
     assert skill.failed_attacks == 1
+
+
+LOOSE_PLAY = """
+skill: strip_ball
+timeout_s: 8
+ball:
+  position: [0.0, 0.0]
+ours:
+  - id: 0
+    position: [-1.5, 0.8]
+    heading_deg: 0
+    skill: strip_ball
+theirs:
+  - id: 0
+    position: [1.5, 0.0]
+    heading_deg: 180
+    behaviour: static
+validations:
+  - eventually: robot_has_ball
+    robot: 0
+"""
+
+
+def test_a_loose_ball_nobody_held_is_not_its_job_and_it_holds_still(workspace_factory) -> None:
+    files = repo_skill_files(*SKILLS)
+    files["plays/loose.yaml"] = LOOSE_PLAY
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("loose")), seed=1)
+    skill = s.assigned_skill(0)
+    start = s.sim.robot((Team.OURS, 0))
+    for _ in range(60):
+        s.step()
+        assert not skill.is_valid()
+    r = s.sim.robot((Team.OURS, 0))
+    assert abs(r.x - start.x) < 0.02 and abs(r.y - start.y) < 0.02, "it did not go for a ball nobody holds"
+    assert skill.is_finished() is False

@@ -1,0 +1,43 @@
+"""simple_kick: a ball it cannot get behind (on a wall) goes to pull_ball_off_wall first, then it shoots."""
+
+from __future__ import annotations
+
+from helpers import repo_skill_files, step_until
+
+from workbench.plays.play import load_play
+from workbench.runtime.runner import Outcome, Session
+
+SKILLS = ("simple_kick", "move_to_ball", "pull_ball_off_wall", "pull_ball_off_corner")
+
+PLAY = """
+skill: simple_kick
+timeout_s: 12
+ball:
+  position: [2.0, 3.25]
+ours:
+  - id: 0
+    position: [0.0, 1.0]
+    heading_deg: 0
+    skill: simple_kick
+validations:
+  - eventually: ball_in_goal
+    goal: theirs
+"""
+
+
+def test_a_wall_ball_is_pulled_off_the_wall_first_then_shot_into_the_goal(workspace_factory) -> None:
+    files = repo_skill_files(*SKILLS)
+    files["plays/wall.yaml"] = PLAY
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    skill = s.assigned_skill(0)
+    off_wall = skill.skill_set.get_skill("pull_ball_off_wall")
+    s.step()
+    assert skill.state.value == "off the wall"
+    assert off_wall.initialized  # running beneath simple_kick
+    # It hands back once the ball is on the dribbler inside the field, and shoots from there.
+    step_until(s, lambda: skill.state.value != "off the wall", 8.0)
+    assert s.sim.ball().y <= s.system.field.half_width_m
+    while s.outcome is None:
+        s.step()
+    assert s.outcome is Outcome.SUCCESS, s.reason
