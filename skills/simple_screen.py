@@ -191,7 +191,7 @@ class SimpleScreen(Skill):
             cmd.max_speed_mps = 0.0
         cmd.set_pose(gx, gy, face_ball)
         # Hugging the opponent is the point (navigation would keep us off it); the way round it is our own detour.
-        cmd.avoid(robots=False)
+        cmd.avoid_robots = False
         self.debug.line(opp.x, opp.y, ball.x, ball.y, "orange")
         self.debug.circle(tx, ty, 0.05, "orange")
 

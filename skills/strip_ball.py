@@ -218,7 +218,7 @@ class StripBall(Skill):
         cmd.set_pose(*clamp_to_field(self, *point_at(bx, by, to_ball, -through)), to_ball)
         cmd.dribble = True
         cmd.max_speed_mps = 0.0
-        cmd.avoid(robots=False)  # the ball may still touch the holder: go in regardless
+        cmd.avoid_robots = False  # the ball may still touch the holder: go in regardless
 
     def _attack_holder(self, holder: RobotObservation) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
@@ -249,7 +249,7 @@ class StripBall(Skill):
             self._enter(State.APPROACH)  # pushed off or the holder drove away: line up again
         cmd.dribble = self.state is State.ATTACK
         # Navigation would keep us off the holder: the approach goes round it on its own, and the attack is contact.
-        cmd.avoid(robots=False)
+        cmd.avoid_robots = False
         if self.state is State.APPROACH:
             # Round the holder's keep-off circle to the standoff, in the holder's moving frame.
             cx, cy = (holder.x + bx) / 2, (holder.y + by) / 2
