@@ -5,7 +5,9 @@ round the ball (its "next angle", at most ``orbit_step_deg`` ahead of where it i
 the pivot. Unlike the 2002 skill, which pivoted with the dribbler on the ball, this one keeps an
 orbit radius, so it can line up a kick or a pass without disturbing a ball it does not own yet.
 The orbit goes the short way round; when that way is blocked (no progress for ``patience_s``),
-``update`` turns it round.
+``update`` turns it round. When the spot behind the ball lies beyond a wall (a ball against the
+touch line, the target across the field) there is no orbit to do: ``is_valid`` says so and the
+robot holds still, clear of the ball.
 """
 
 from __future__ import annotations

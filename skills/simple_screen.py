@@ -7,6 +7,9 @@ After the 2002 system's SimpleScreenSkill: on the line from the opponent (point 
 ``evaluate`` is frustrated when the robot has not been between the opponent and the ball for
 too long (the opponent is getting round it); ``update`` then predicts the opponent further
 ahead, so the screen moves where the opponent is going rather than where it was.
+
+Hugging the opponent is the point, so it opts out of navigation's robot avoidance (it goes
+round the opponent its own way, ``detour_m``), and in contact it leans in (``brace_m``).
 """
 
 from __future__ import annotations

@@ -6,7 +6,9 @@ dribbler on so that the ball is pushed out along the holder's flat front and int
 then scoop it away: back off holding it, and turn for home once clear. If the ball comes
 loose it is collected with intercept_ball. Frustrated when the holder keeps the ball through
 an attack, the approach makes no progress or the ball is lost again; ``update`` then attacks
-from the other side at a wider angle.
+from the other side at a wider angle. A ball nobody has held since the strip began is not its
+job (``is_valid``): it holds still. Its approach goes round the holder on its own and its attack
+is contact, so those opt out of navigation's robot avoidance.
 """
 
 from __future__ import annotations
