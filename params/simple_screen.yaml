@@ -3,7 +3,7 @@
 
 clearance_m: 0.05          # gap kept to the opponent beyond both radii; lower it to screen tighter, raise it to avoid contact
 ball_gap_m: 0.2            # never closer to the ball than this, surface to surface: it holds its ground there; lower it to hug the opponent longer
-race_margin_s: 0.3         # racing an opponent to the line, takes the point it reaches this long before it; raise it if it arrives late
+race_margin_s: 0.5         # racing an opponent to the line, takes the point it reaches this long before it; raise it if it arrives late
 min_opponent_speed_mps: 0.5  # assumes the opponent comes on at least this fast; raise it against sudden starts
 lead_time_s: 0.1           # screens where the opponent will be this much later; raise it against a quick opponent
 lead_time_step_s: 0.05     # added to the lead time after each frustration; 0 turns adaptation off
