@@ -5,7 +5,9 @@ round the ball (its "next angle", at most ``orbit_step_deg`` ahead of where it i
 the pivot. Unlike the 2002 skill, which pivoted with the dribbler on the ball, this one keeps an
 orbit radius, so it can line up a kick or a pass without disturbing a ball it does not own yet.
 The orbit goes the short way round; when that way is blocked (no progress for ``patience_s``),
-``update`` turns it round.
+``update`` turns it round. When the spot behind the ball lies beyond a wall (a ball against the
+touch line, the target across the field) there is no orbit to do: ``is_valid`` says so and the
+robot holds still, clear of the ball.
 """
 
 from __future__ import annotations
@@ -72,10 +74,19 @@ class RotateAroundBall(Skill):
     def radius_m(self) -> float:
         return self.params.orbit_radius_m + self.extra_radius_m
 
+    def behind_spot(self) -> tuple[float, float]:
+        """Where the orbit ends: on the circle round the pivot, on the far side from the target."""
+        bx, by = self._pivot()
+        tx, ty = self.aim()
+        return point_at(bx, by, angle_to(tx, ty, bx, by), self.radius_m())
+
     def is_valid(self) -> bool:
-        """A ball to orbit: seen, and slow enough to follow round."""
-        ball = self.frame.ball
-        return ball.seen and ball.speed < 1.0
+        """A ball to orbit: seen, slow enough to follow round, and the spot behind it inside the walls."""
+        ball, f, rob = self.frame.ball, self.system.field, self.system.robot
+        if not ball.seen or ball.speed >= 1.0:
+            return False
+        sx, sy = self.behind_spot()
+        return abs(sx) <= f.wall_x_m - rob.radius_m and abs(sy) <= f.wall_y_m - rob.radius_m
 
     def initialize(self) -> None:
         self.state = State.APPROACH
@@ -90,6 +101,10 @@ class RotateAroundBall(Skill):
 
     def execute(self) -> None:
         p, me = self.params, self.me
+        if not self.is_valid():
+            # No orbit to the spot behind the ball (it is beyond a wall) or no ball to follow: hold still.
+            self.command.hold(me.x, me.y, me.heading)
+            return
         bx, by = self._pivot()
         tx, ty = self.aim()
         radius = self.radius_m()

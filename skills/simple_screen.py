@@ -7,6 +7,9 @@ After the 2002 system's SimpleScreenSkill: on the line from the opponent (point 
 ``evaluate`` is frustrated when the robot has not been between the opponent and the ball for
 too long (the opponent is getting round it); ``update`` then predicts the opponent further
 ahead, so the screen moves where the opponent is going rather than where it was.
+
+Hugging the opponent is the point, so it opts out of navigation's robot avoidance (it goes
+round the opponent its own way, ``detour_m``), and in contact it leans in (``brace_m``).
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_to, clamp_point, distance, param, time_to_reach
+from workbench.api import Skill, angle_to, clamp_point, distance, param, point_at, time_to_reach
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,9 @@ class SimpleScreenParams:
         min=0.5,
         max=6.0,
         step=0.1,
+    )
+    brace_m: float = param(
+        doc="leans this far into an opponent that pushes against the screen", min=0.0, max=0.3, step=0.01
     )
     off_line_m: float = param(
         doc="farther than this off the opponent-ball line is not screening", min=0.02, max=0.5, step=0.01
@@ -132,7 +138,8 @@ class SimpleScreen(Skill):
         keep_off_ball = rob.radius_m + self.system.ball.radius_m + p.ball_gap_m
         d_max = max(n - keep_off_ball, 0.0)
         d_hug = min(self.screen_distance_m(), d_max)
-        # Racing an opponent that comes on: the point nearest to it that we reach first.
+        # Racing an opponent that comes on: the point nearest to it that we reach first, braked
+        # to 1 m/s there (flying past the line at full speed, it would have to come back).
         ux, uy = dx / n, dy / n
         closing = max(opp.vx * ux + opp.vy * uy, p.min_opponent_speed_mps)
         d = d_max
@@ -140,7 +147,8 @@ class SimpleScreen(Skill):
         for i in range(steps + 1):
             di = d_hug + (d_max - d_hug) * i / steps
             t_opp = max(di - 2 * rob.radius_m, 0.0) / closing
-            if time_to_reach(self.me, ax + ux * di, ay + uy * di, rob) + p.race_margin_s <= t_opp:
+            t_me = time_to_reach(self.me, ax + ux * di, ay + uy * di, rob, final_speed_mps=1.0)
+            if t_me + p.race_margin_s <= t_opp:
                 d = di
                 break
         x, y = ax + ux * d, ay + uy * d
@@ -179,7 +187,14 @@ class SimpleScreen(Skill):
         # Brake early for the screen point (vision lags); no need to for a detour's waypoint.
         dist = distance(tx, ty, me.x, me.y)
         cmd.max_speed_mps = 0.0 if way is not None else max(math.sqrt(2 * p.approach_decel_mps2 * dist), 0.3)
+        gap = distance(me.x, me.y, opp.x, opp.y)
+        if self.state is State.SCREEN and gap < self.screen_distance_m() + 0.03:
+            # In contact with it: lean in, or motion control (easing off near the target) lets it shove us back.
+            gx, gy = point_at(tx, ty, angle_to(tx, ty, opp.x, opp.y), p.brace_m)
+            cmd.max_speed_mps = 0.0
         cmd.set_pose(gx, gy, face_ball)
+        # Hugging the opponent is the point (navigation would keep us off it); the way round it is our own detour.
+        cmd.avoid_robots = False
         self.debug.line(opp.x, opp.y, ball.x, ball.y, "orange")
         self.debug.circle(tx, ty, 0.05, "orange")
 

@@ -6,7 +6,9 @@ dribbler on so that the ball is pushed out along the holder's flat front and int
 then scoop it away: back off holding it, and turn for home once clear. If the ball comes
 loose it is collected with intercept_ball. Frustrated when the holder keeps the ball through
 an attack, the approach makes no progress or the ball is lost again; ``update`` then attacks
-from the other side at a wider angle.
+from the other side at a wider angle. A ball nobody has held since the strip began is not its
+job (``is_valid``): it holds still. Its approach goes round the holder on its own and its attack
+is contact, so those opt out of navigation's robot avoidance.
 """
 
 from __future__ import annotations
@@ -146,16 +148,20 @@ class StripBall(Skill):
         return self.params.approach_angle_deg if self.approach_angle_deg is None else self.approach_angle_deg
 
     def is_valid(self) -> bool:
-        """An opponent holds the ball, or a strip is under way and the ball is still near one."""
+        """An opponent holds the ball, or a strip is under way and the ball is still near one.
+
+        A ball nobody has held since the strip began is loose: not this skill's to collect.
+        """
         if holder_of_ball(self) is not None:
             return True
-        if not self.initialized:
+        if not self.initialized or self.holder_id is None:
             return False
         ball = self.frame.ball
         return any(distance(r.x, r.y, ball.x, ball.y) < 0.5 for r in self.frame.theirs.values())
 
     def initialize(self) -> None:
         self.state = State.APPROACH
+        self.holder_id = None
         self.side_chosen = False
         self.state_since_s = self.frame.time_s
         self.best_m, self.best_at_s = math.inf, self.frame.time_s
@@ -173,6 +179,10 @@ class StripBall(Skill):
         elif self.holder_id in self.frame.theirs:
             h = self.frame.theirs[self.holder_id]
             self.holder_xy = (h.x, h.y)
+        if self.holder_id is None:
+            # Nobody holds the ball, nor has since we started: nothing to strip. Hold still.
+            self.command.hold(self.me.x, self.me.y, self.me.heading)
+            return
         intercept = self.skill_set.get_skill("intercept_ball")
         self.lost_ball = False
         in_mouth = self.has_ball(0.01 if self.state is not State.SCOOP else 0.03)
@@ -210,6 +220,7 @@ class StripBall(Skill):
         cmd.set_pose(*clamp_to_field(self, *point_at(bx, by, to_ball, -through)), to_ball)
         cmd.dribble = True
         cmd.max_speed_mps = 0.0
+        cmd.avoid_robots = False  # the ball may still touch the holder: go in regardless
 
     def _attack_holder(self, holder: RobotObservation) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
@@ -239,6 +250,8 @@ class StripBall(Skill):
         elif self.state is State.ATTACK and distance(me.x, me.y, bx, by) > p.standoff_m + 0.15:
             self._enter(State.APPROACH)  # pushed off or the holder drove away: line up again
         cmd.dribble = self.state is State.ATTACK
+        # Navigation would keep us off the holder: the approach goes round it on its own, and the attack is contact.
+        cmd.avoid_robots = False
         if self.state is State.APPROACH:
             # Round the holder's keep-off circle to the standoff, in the holder's moving frame.
             cx, cy = (holder.x + bx) / 2, (holder.y + by) / 2
