@@ -1,4 +1,10 @@
-"""Move to ball: arrive at the ball with the mouth on it, facing a target."""
+"""Move to ball: arrive at the ball with the mouth on it, facing a target.
+
+Its job ends at the walls: a ball so close to a wall that the robot's body cannot sit behind it
+on the line to the target (the run-off is 0.3 m, the robot 0.18 m across) is pull_ball_off_wall's.
+There ``is_valid`` is false and the robot waits beside the ball, clear of the wall, instead of
+pushing into it; it goes on as soon as the ball is free again.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +12,17 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_diff, angle_to, distance, in_frame, param, point_segment_distance
+from workbench.api import (
+    Skill,
+    angle_diff,
+    angle_to,
+    clamp_point,
+    distance,
+    in_frame,
+    param,
+    point_at,
+    point_segment_distance,
+)
 
 ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
 ORBIT_STEP_RAD = math.radians(60)
@@ -30,12 +46,19 @@ class MoveToBallParams:
     widen_step_m: float = param(
         doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01
     )
+    wall_margin_m: float = param(
+        doc="the robot's body keeps this far from the walls (closer: the ball is not this skill's)",
+        min=0.0,
+        max=0.2,
+        step=0.005,
+    )
 
 
 class State(enum.Enum):
     GO_BEHIND = "go behind"
     APPROACH = "approach"
     ARRIVED = "arrived"
+    WAIT = "wait"  # the ball is against a wall: not this skill's job, wait beside it
 
 
 class MoveToBall(Skill):
@@ -58,6 +81,18 @@ class MoveToBall(Skill):
     def aim(self) -> tuple[float, float]:
         return self.target if self.target is not None else self.system.field.their_goal
 
+    def inside_walls(self, x: float, y: float) -> bool:
+        """A robot centred on (x, y) keeps wall_margin_m from every wall."""
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        return abs(x) <= f.wall_x_m - keep_m and abs(y) <= f.wall_y_m - keep_m
+
+    def is_valid(self) -> bool:
+        """The robot fits behind the ball, mouth on it, facing the target (not against a wall)."""
+        ball, (tx, ty) = self.frame.ball, self.aim()
+        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
+        x, y = point_at(ball.x, ball.y, angle_to(ball.x, ball.y, tx, ty), -contact)
+        return self.inside_walls(x, y)
+
     def initialize(self) -> None:
         self.state = State.GO_BEHIND
         self.extra_clearance_m = 0.0
@@ -79,6 +114,13 @@ class MoveToBall(Skill):
         self.distance_m = distance(me.x, me.y, final_x, final_y)
         self.along_m, self.lateral_m = along, lateral
 
+        cmd = self.command
+        cmd.dribble = False
+        if not self.is_valid():
+            self._wait_beside_ball()
+            return
+        if self.state is State.WAIT:
+            self.state = State.GO_BEHIND
         if self.state is State.GO_BEHIND:
             lined_up = (
                 along < -contact + 0.02
@@ -92,8 +134,6 @@ class MoveToBall(Skill):
         if self.state is not State.GO_BEHIND:
             self.state = State.ARRIVED if self.is_finished() else State.APPROACH
 
-        cmd = self.command
-        cmd.dribble = False
         if self.state is State.GO_BEHIND:
             behind = p.behind_distance_m + self.extra_clearance_m
             gx, gy = bx - ux * behind, by - uy * behind
@@ -116,8 +156,19 @@ class MoveToBall(Skill):
             cmd.max_speed_mps = p.approach_speed_mps
         self.debug.line(bx, by, tx, ty, "yellow")
 
+    def _wait_beside_ball(self) -> None:
+        """Stand off the ball on the robot's side of it, clear of the wall, facing it."""
+        self.state = State.WAIT
+        me, ball, cmd = self.me, self.frame.ball, self.command
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        x, y = point_at(ball.x, ball.y, angle_to(ball.x, ball.y, me.x, me.y), self.params.behind_distance_m)
+        x, y = clamp_point(x, y, f.wall_x_m - keep_m, f.wall_y_m - keep_m)
+        cmd.set_pose(x, y, angle_to(x, y, ball.x, ball.y))
+        cmd.max_speed_mps = 0.0
+        self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()  # waiting is not being stuck
+
     def evaluate(self) -> bool:
-        if self.is_finished():
+        if self.is_finished() or self.state is State.WAIT:
             return True
         t = self.timer.elapsed_s()
         if self.distance_m < self.best_m - 0.02:

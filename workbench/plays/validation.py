@@ -229,6 +229,28 @@ KINDS["ball_low_near_point"] = ValidationKind(
     {"height_m": 0.05},
 )
 
+# ----- the edges of a skill's domain (issue 13: a skill says when a situation is not its job) --
+
+
+def _skill_not_valid(s: Session, a: dict[str, Any]) -> bool:
+    skill = s.assigned_skill(a["robot"])
+    return skill is not None and not skill.is_valid()
+
+
+def _robot_speed_below(s: Session, a: dict[str, Any]) -> bool:
+    r = _robot(s, a)
+    return math.hypot(r.vx, r.vy) < a["speed_mps"]
+
+
+KINDS["skill_not_valid"] = ValidationKind(
+    "the robot's assigned skill says the situation is outside its job (is_valid is false)",
+    _skill_not_valid,
+    {"robot": "robot"},
+)
+KINDS["robot_speed_below"] = ValidationKind(
+    "our robot slower than speed_mps (it has stopped)", _robot_speed_below, {"robot": "robot", "speed_mps": "float"}
+)
+
 
 @dataclass(frozen=True, slots=True)
 class Validation:

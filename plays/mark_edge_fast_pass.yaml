@@ -1,0 +1,35 @@
+# Edge play (issue 13): mark against a hard pass (6 m/s, the most the rules allow) from 2.5-3.5 m:
+# the marker has a fraction of a second to step onto the ball's path in front of opponent 1.
+description: shadow an opponent and cut out a 6 m/s pass to it
+skill: mark
+timeout_s: 9
+ball:
+  position: [[0.1, 0.7], [0.2, 0.9]]
+ours:
+  - id: 0
+    position: [[-1.6, -0.6], [-2.2, -1.4]]
+    heading_deg: [-180, 180]
+    skill: mark
+    args: {opponent_id: 1}
+theirs:
+  - id: 0
+    position: [[1.0, 1.3], [0.8, 1.2]]
+    behaviour: kick_to
+    target: [-2.2, -1.0]
+    kick_speed_mps: 6.0
+    speed_mps: 0.8
+    wait_s: 1.5
+  - id: 1
+    position: [[-2.5, -1.9], [-1.4, -0.6]]
+    behaviour: path
+    path: [[-2.45, -1.0], [-1.95, -1.0]]
+    speed_mps: 0.4
+validations:
+  - always: ball_away_from_opponent
+    opponent: 1
+    distance_m: 0.25
+  - always: robot_in_field
+    robot: 0
+  - eventually: opponent_kicked
+  - eventually: ball_speed_below
+    speed_mps: 0.4
