@@ -13,3 +13,5 @@ aim_timeout_s: 1.0             # frustrated after holding the ball this long wit
 settle_speed_mps: 0.15         # kicks only once the robot moves slower than this (its speed adds to the ball's)
 receiver_moving_mps: 0.3       # a receiver faster than this is still going to its spot: aim at where it is heading
 short_margin_m: 0.3            # a pass that stops this far short of the receiver's mouth was too soft (frustrates, passes harder)
+near_wall_m: 0.8               # a receiver this close to a wall (centre to wall) gets a softer pass
+near_wall_arrive_speed_mps: 1.0  # the most such a pass arrives with; a ball bounced off the mouth there runs into the wall

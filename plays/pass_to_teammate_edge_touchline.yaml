@@ -1,11 +1,11 @@
-# Edge play (issue 13): pass_to_teammate with the ball near the touch-line wall (15-25 cm from
-# it, in the run-off) and the receiver inside the field: the passer lines up with its back near
-# the wall, and passes across, into the field.
-description: pass from a ball near the touch-line wall to a teammate in the field
+# Edge play (issue 13): pass_to_teammate with the ball on the touch line (0-12 cm inside it, the
+# wall 0.3-0.42 m away) and the receiver inside the field: the passer lines up with its back to
+# the wall, closer to the ball than it would in open field, and passes across, into the field.
+description: pass from a ball on the touch line, back to the wall, to a teammate in the field
 skill: pass_to_teammate
 timeout_s: 9
 ball:
-  position: [[-1.0, 0.0], [3.05, 3.15]]
+  position: [[-1.0, 0.0], [2.88, 3.0]]
 ours:
   - id: 0
     position: [[-2.0, -1.0], [1.0, 2.0]]

@@ -86,12 +86,28 @@ class MoveToBall(Skill):
         f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
         return abs(x) <= f.wall_x_m - keep_m and abs(y) <= f.wall_y_m - keep_m
 
-    def is_valid(self) -> bool:
-        """The robot fits behind the ball, mouth on it, facing the target (not against a wall)."""
-        ball, (tx, ty) = self.frame.ball, self.aim()
+    def room_behind(self, bx: float, by: float, ux: float, uy: float) -> float:
+        """How far behind (bx, by), against the unit direction (ux, uy), a robot still keeps
+        wall_margin_m from the walls (inf: nothing behind the ball within the field's run-off)."""
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        room = math.inf
+        for b, u, wall in ((bx, ux, f.wall_x_m - keep_m), (by, uy, f.wall_y_m - keep_m)):
+            if u < 0.0:  # behind the ball is toward +: room up to the wall there
+                room = min(room, (wall - b) / -u)
+            elif u > 0.0:
+                room = min(room, (wall + b) / u)
+        return max(room, 0.0)
+
+    def fits_behind_ball(self, tx: float, ty: float) -> bool:
+        """The robot fits behind the ball, mouth on it, facing (tx, ty): no wall in the way.
+        Composites that take the ball with this skill ask it for their own aim."""
+        ball = self.frame.ball
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
-        x, y = point_at(ball.x, ball.y, angle_to(ball.x, ball.y, tx, ty), -contact)
-        return self.inside_walls(x, y)
+        return self.inside_walls(*point_at(ball.x, ball.y, angle_to(ball.x, ball.y, tx, ty), -contact))
+
+    def is_valid(self) -> bool:
+        """The robot fits behind the ball facing the target (the ball is not against a wall)."""
+        return self.fits_behind_ball(*self.aim())
 
     def initialize(self) -> None:
         self.state = State.GO_BEHIND
@@ -135,7 +151,8 @@ class MoveToBall(Skill):
             self.state = State.ARRIVED if self.is_finished() else State.APPROACH
 
         if self.state is State.GO_BEHIND:
-            behind = p.behind_distance_m + self.extra_clearance_m
+            # Line up closer to the ball where a wall leaves no room behind it.
+            behind = min(p.behind_distance_m + self.extra_clearance_m, self.room_behind(bx, by, ux, uy))
             gx, gy = bx - ux * behind, by - uy * behind
             touch_m = rob.radius_m + self.system.ball.radius_m  # robot and ball centres when they touch
             miss_m, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
@@ -148,6 +165,8 @@ class MoveToBall(Skill):
                 # The orbit point, turned from the ball's frame (x toward the target) to the field's.
                 ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
                 gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
+                f, keep_m = self.system.field, rob.radius_m + p.wall_margin_m
+                gx, gy = clamp_point(gx, gy, f.wall_x_m - keep_m, f.wall_y_m - keep_m)
                 self.debug.point(gx, gy, "orange")
             cmd.set_pose(gx, gy, facing)
             cmd.max_speed_mps = 0.0

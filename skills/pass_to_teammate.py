@@ -5,7 +5,12 @@ and kicks once it is still, with the speed that makes the ball reach the receive
 ``arrive_speed_mps``: the ball first slides (decelerating hard until it is down to 5/7 of its
 speed) and then rolls, both from the system's ball constants. The receiver is looked up
 through ``strategy``: where its Destination says it is going while it still moves to its
-spot, else where vision sees it; and whether its receive_pass is running.
+spot, else where vision sees it; and whether its receive_pass is running. A ball lying so
+close to a wall that the robot cannot get behind it facing the receiver is not this skill's:
+``is_valid`` is false and the robot waits beside the ball (move_to_ball's wait) until it is free.
+
+A receiver near a wall gets a softer pass (``near_wall_arrive_speed_mps``): a ball that bounces
+off its mouth there runs into the wall or out of play.
 
 Frustrated when a pass stops short of the receiver or gets past it, or when aiming takes
 too long; ``update`` then passes harder after a short one, softer after a long one, and
@@ -46,6 +51,12 @@ class PassToTeammateParams:
     )
     short_margin_m: float = param(
         doc="a pass stopping this far short of the receiver's mouth was too soft", min=0.05, max=2.0, step=0.05
+    )
+    near_wall_m: float = param(
+        doc="a receiver this close to a wall (centre to wall) gets a softer pass", min=0.0, max=2.0, step=0.05
+    )
+    near_wall_arrive_speed_mps: float = param(
+        doc="the most a pass to a receiver near a wall arrives with", min=0.2, max=4.0, step=0.05
     )
 
 
@@ -141,7 +152,13 @@ class PassToTeammate(Skill):
         return rob.front_distance_m - 0.01 <= ahead <= reach and abs(left) <= rob.mouth_half_width_m
 
     def is_valid(self) -> bool:
-        return self.receiver() is not None and self.receiver_id != self.robot_id
+        """A receiver to pass to, and a ball the robot can take facing it: not one lying so close
+        to a wall that the robot cannot get behind it (that is pull_ball_off_wall's)."""
+        if self.receiver() is None or self.receiver_id == self.robot_id:
+            return False
+        if self.state is not State.GET_BALL or self.has_ball(0.03):
+            return True
+        return self.skill_set.get_skill("move_to_ball").fits_behind_ball(*self.aim_point())
 
     def initialize(self) -> None:
         self.state = State.GET_BALL
@@ -189,7 +206,12 @@ class PassToTeammate(Skill):
         b, rob = self.system.ball, self.system.robot
         # Size the kick for the distance to the receiver's mouth (it faces the ball).
         d = max(distance(self.aim_x, self.aim_y, ball.x, ball.y) - rob.front_distance_m - b.radius_m, 0.1)
-        v0 = kick_speed_for(self.arrive_speed(), d, b.sliding_deceleration_mps2, b.rolling_deceleration_mps2)
+        arrive = self.arrive_speed()
+        f = self.system.field
+        if min(f.wall_x_m - abs(self.aim_x), f.wall_y_m - abs(self.aim_y)) < p.near_wall_m:
+            # A ball that bounces off the receiver's mouth there runs into the wall: pass softer.
+            arrive = min(arrive, p.near_wall_arrive_speed_mps)
+        v0 = kick_speed_for(arrive, d, b.sliding_deceleration_mps2, b.rolling_deceleration_mps2)
         self.kick_speed_mps = max(p.min_kick_speed_mps, min(v0, rob.max_kick_speed_mps))
         self.pass_distance_m = d
         cmd.kick(self.kick_speed_mps)
