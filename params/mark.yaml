@@ -9,3 +9,4 @@ patience_s: 1.0            # frustrated after being separated this long; lower i
 pass_speed_mps: 0.8        # a ball this fast toward the opponent is a pass; lower it to react to soft passes
 pass_lane_m: 0.6           # a ball path this close to the opponent counts as a pass to it; raise it for wide passes
 block_margin_m: 0.1        # blocks at least this far in front of the opponent, beyond both radii
+max_lead_s: 1.0            # the lane for a running opponent widens by its speed times the ball's time to it, up to this long; 0 turns that off

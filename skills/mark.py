@@ -2,8 +2,9 @@
 
 After the 2002 system's PassBlockSkill: it runs ``simple_screen`` between the marked opponent
 and the ball, here at a marking distance of its own (close to the opponent, on the pass
-line). When a pass is on its way toward the opponent, it leaves the screen and steps onto the
-ball's path, between the ball and the opponent, facing the ball with the dribbler on.
+line). When a pass is on its way toward the opponent (or where a running opponent can get to
+by the time the ball does), it leaves the screen and steps onto the ball's path, between the
+ball and the opponent, facing the ball with the dribbler on.
 
 ``evaluate`` is frustrated when the opponent keeps more separation from the marker than the
 marking distance allows, for too long (it is getting free for a pass); ``update`` then
@@ -41,6 +42,9 @@ class MarkParams:
     block_margin_m: float = param(
         doc="blocks at least this far in front of the opponent (beyond both radii)", min=0.0, max=1.0, step=0.01
     )
+    max_lead_s: float = param(
+        doc="a running opponent reaches a pass this long ahead at most (widens the lane)", min=0.0, max=3.0, step=0.05
+    )
 
 
 class State(enum.Enum):
@@ -76,7 +80,11 @@ class Mark(Skill):
         self.separated_since_s: float | None = None
 
     def pass_path(self) -> tuple[float, float, float] | None:
-        """(unit velocity x, y, distance along it to the opponent) if a pass heads to it."""
+        """(unit velocity x, y, distance along it to the opponent) if a pass heads to it.
+
+        A pass leads a running opponent: the ball's path counts as a pass to it when it comes
+        within the pass lane of where the opponent can run by the time the ball is level with it.
+        """
         ball, p = self.frame.ball, self.params
         opp = self.frame.theirs[self.opponent_id]
         speed = ball.speed
@@ -84,7 +92,12 @@ class Mark(Skill):
             return None
         ux, uy = ball.vx / speed, ball.vy / speed
         along, left = in_frame(opp.x, opp.y, ball.x, ball.y, ux, uy)
-        if along <= 0.0 or abs(left) > p.pass_lane_m:
+        reach_m = math.hypot(opp.vx, opp.vy) * min(max(along, 0.0) / speed, p.max_lead_s)
+        if along <= 0.0:
+            return None
+        # A pass once read stays one while it is fast and short of the opponent (a runner that
+        # turns at the end of its run does not call the block off).
+        if self.state is not State.BLOCK and abs(left) > p.pass_lane_m + reach_m:
             return None
         return ux, uy, along
 
