@@ -18,3 +18,4 @@ fake_distance_m: 0.6           # starts the fake this far before the defender
 spin_radius_m: 0.4             # orbits the defender's centre at this radius, body between it and the ball
 arrive_distance_m: 0.12        # the ball this close to the target is there
 lost_ball_s: 0.2               # the ball out of the mouth this long counts as lost
+cross_gap_m: 0.45              # never cuts back across the defender's front closer than this; goes on past the side the ball is on

@@ -66,6 +66,12 @@ class JukeAroundOpponentParams:
     fake_offset_m: float = param(doc="the fake goes this far to the wrong side", min=0.0, max=1.5, step=0.05)
     fake_distance_m: float = param(doc="the fake starts this far before the defender", min=0.2, max=2.0, step=0.05)
     spin_radius_m: float = param(doc="orbits the defender's centre at this radius", min=0.2, max=1.0, step=0.01)
+    cross_gap_m: float = param(
+        doc="never cuts across the defender's front closer than this (goes on past the near side)",
+        min=0.0,
+        max=1.5,
+        step=0.05,
+    )
     arrive_distance_m: float = param(doc="the ball this close to the target is there", min=0.02, max=0.5, step=0.01)
     lost_ball_s: float = param(doc="the ball out of the mouth this long is lost", min=0.02, max=1.0, step=0.01)
 
@@ -304,6 +310,8 @@ class JukeAroundOpponent(Skill):
 
     def _juke(self, d: RobotObservation) -> None:
         p, ball = self.params, self.frame.ball
+        # The juke's own steps take it round the defender, close by: navigation must not.
+        self.command.avoid(robots=False)
         if not self.has_ball() and self.state is State.SPIN and not self.spin_turned:
             # The dribbler holds only a ball it touches: settle it in before turning with it.
             me, cmd = self.me, self.command
@@ -314,7 +322,7 @@ class JukeAroundOpponent(Skill):
         ux, uy, nx, ny, _ = self.line()
         s = self.side
         # The ball's place relative to the defender, along the line to the target.
-        rel_along, _ = in_frame(ball.x, ball.y, d.x, d.y, ux, uy)
+        rel_along, rel_lateral = in_frame(ball.x, ball.y, d.x, d.y, ux, uy)
         speed = self.speed()
         if self.state is State.FAKE:
             fx, fy = self.fake_point
@@ -325,6 +333,10 @@ class JukeAroundOpponent(Skill):
             return
         if self.state is State.CUT:
             c = p.arc_clearance_m
+            if rel_along > -p.cross_gap_m and abs(rel_lateral) > 0.1 and rel_lateral * s < 0:
+                # Too close to cut back across the defender's front (the ball would run into
+                # it): go on past the side the ball is on.
+                self.side = s = math.copysign(1.0, rel_lateral)
             if rel_along < -0.2:
                 # Beside the defender first, a little short of it...
                 px, py = d.x + nx * s * c - ux * 0.1, d.y + ny * s * c - uy * 0.1
