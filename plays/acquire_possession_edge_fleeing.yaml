@@ -16,5 +16,6 @@ validations:
   - eventually: robot_has_ball
     robot: 0
     hold_s: 0.3
-  - always: robot_in_field
+  - always: robot_in_field   # a ball that reaches the wall is pulled off it: the run-off is allowed
     robot: 0
+    margin_m: 0.3

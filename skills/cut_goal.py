@@ -3,8 +3,10 @@
 After the 2002 system's CutGoalSkill: it takes the bisector of the angle our posts make, seen
 from the ball, and stands on it at the distance from the ball where its body covers that whole
 angle (robot radius over the sine of the half angle), scaled by ``coverage_frac`` for margin;
-the point slides along the bisector to stay outside our defense area and clear of the ball.
-When a shot comes it steps onto the ball's path.
+the point slides along the bisector to stay outside our defense area and clear of the ball,
+and navigation keeps its path out of the area. When a shot comes it steps onto the ball's
+path. A ball inside our defense area is the goalie's: ``is_valid`` is false and the robot stops
+where it is, outside the area, facing the ball.
 
 ``evaluate`` is frustrated when a shot got past it, or when it stays out of position too long;
 ``update`` then covers more tightly (stands closer to the ball, so its body hides more of the
@@ -64,6 +66,7 @@ class State(enum.Enum):
     COVER = "cover"  # on the bisector, covering the goal from the ball
     BLOCK = "block"  # a shot: on its path
     BEATEN = "beaten"  # the shot is past: nothing more to do until the ball is back in front
+    WAIT = "wait"  # the ball is in our defense area: the goalie's; wait outside it
 
 
 class CutGoal(Skill):
@@ -163,7 +166,14 @@ class CutGoal(Skill):
     def execute(self) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
         cmd.dribble, cmd.max_speed_mps = False, 0.0
+        cmd.avoid(defense_areas=True)  # never through our defense area, whatever the target
         face_ball = angle_to(me.x, me.y, ball.x, ball.y)
+        if not self.is_valid():
+            # Not this skill's ball: stop where we are (just outside the area if we are in it).
+            self.state, self.off_target_m = State.WAIT, 0.0
+            x, y = (me.x, me.y) if self._outside_area(me.x, me.y) else self._push_out(me.x, me.y)
+            cmd.set_pose(x, y, face_ball)
+            return
         shot = self._shot()
         r = self.system.robot.radius_m
         if shot is not None:
