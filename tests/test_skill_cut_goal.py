@@ -81,3 +81,18 @@ def test_kept_out_of_position_it_gets_frustrated_and_looks_further_ahead(workspa
     assert False in evaluations[patience_frames - 5 :]
     assert skill.current_lead_time_s() > skill.params.lead_time_s
     assert skill.current_coverage_frac() == skill.params.coverage_frac
+
+
+def test_a_ball_in_our_defense_area_is_not_its_job_it_stops_outside(workspace_factory) -> None:
+    session = _session(workspace_factory)
+    skill = session.assigned_skill(0)
+    _steps(session, 60)
+    assert skill.is_valid()
+    session.move_ball(-4.2, 0.3)  # in our defense area: the goalie's
+    _steps(session, 60)
+    assert not skill.is_valid() and skill.state.value == "wait"
+    r, f = session.sim.robot((Team.OURS, 0)), session.system.field
+    assert math.hypot(r.vx, r.vy) < 0.05 and not f.in_defense_area(r.x, r.y, ours=True)
+    session.move_ball(-1.0, 0.5)  # back in front: it covers again
+    _steps(session, 120)
+    assert skill.is_valid() and skill.state.value == "cover" and skill.is_finished(0.02)

@@ -3,8 +3,11 @@
 
 from __future__ import annotations
 
-from helpers import repo_skill_files, step_until
+import math
 
+from helpers import REPO, repo_skill_files, step_until
+
+from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Outcome, Session
 
@@ -79,3 +82,21 @@ def test_losing_the_ball_frustrates_it_and_it_carries_slower(workspace_factory) 
     assert skill.losses == 1 and skill.speed() < speed
     assert skill.state.value == "get ball"
     assert s.run_to_end().outcome is Outcome.SUCCESS
+
+
+
+def test_against_a_close_defender_the_cut_never_crosses_its_front(workspace_factory) -> None:
+    """The edge play's seed 3 (defender 0.5 m beyond the ball): the fake went to one side and the
+    cut came back across the defender's front, into it; now it goes on past the side it is on."""
+    files = repo_skill_files(*SKILLS)
+    files["plays/close.yaml"] = (REPO / "plays" / "juke_around_opponent_edge_close.yaml").read_text()
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("close")), seed=3)
+    skill = s.assigned_skill(0)
+    closest = math.inf
+    while s.outcome is None and s.frame_number < 12 * 60:
+        s.step()
+        d, b = s.sim.robot((Team.THEIRS, 0)), s.sim.ball()
+        closest = min(closest, math.hypot(d.x - b.x, d.y - b.y))
+    assert s.outcome is Outcome.SUCCESS and skill.losses == 0
+    assert closest > skill.params.cross_gap_m / 2  # the ball kept well clear of the defender

@@ -74,3 +74,46 @@ def test_an_opponent_that_gets_away_frustrates_it_and_it_marks_tighter(workspace
     assert tighter < skill.params.mark_distance_m
     session.step()
     assert screen.screen_distance_m() == tighter  # simple_screen now runs at the tighter distance
+
+
+RUNNER_PLAY = """\
+skill: mark
+timeout_s: 30
+ball:
+  position: [-0.3, 0.0]
+  speed_mps: 3.0
+  direction_deg: 180
+ours:
+  - id: 0
+    position: [-1.6, 0.9]
+    heading_deg: 0
+    skill: mark
+    args: {opponent_id: 1}
+theirs:
+  - id: 1
+    position: [-2.2, 0.9]
+    behaviour: path
+    path: [[-2.2, -1.5], [-2.2, 1.5]]
+    speed_mps: 1.5
+validations:
+  - eventually: ball_in_goal
+    goal: theirs
+"""
+
+
+def test_a_pass_to_where_a_running_opponent_will_be_is_blocked(workspace_factory) -> None:
+    # The ball rolls along y = 0 toward x = -2.2; the opponent runs down its lane toward that point,
+    # 0.9 m off the ball's path now: a pass to where it is going, not to where it is.
+    files = {"plays/runner.yaml": RUNNER_PLAY}
+    for name in ("mark", "simple_screen"):
+        files[f"skills/{name}.py"] = (REPO / "skills" / f"{name}.py").read_text()
+        files[f"params/{name}.yaml"] = (REPO / "params" / f"{name}.yaml").read_text()
+    ws = workspace_factory(files)
+    session = Session(ws, load_play(ws.play_file("runner")), seed=6)
+    skill = session.assigned_skill(0)
+    states = []
+    for _ in range(20):
+        session.step()
+        states.append(skill.state.value)
+    assert "block" in states[5:]
+    assert skill.params.pass_lane_m < 0.9  # outside the lane of the opponent's present position

@@ -105,3 +105,36 @@ def test_a_pass_that_stops_short_or_runs_long_frustrates_it_and_it_adapts_the_sp
         assert skill.short_passes == 1 and skill.arrive_speed() == pytest.approx(arrive + step)
     else:
         assert skill.long_passes == 1 and skill.arrive_speed() == pytest.approx(arrive - step)
+
+
+def test_a_ball_against_the_wall_is_not_its_job_it_waits_and_passes_once_the_ball_is_free(workspace_factory) -> None:
+    s = session(workspace_factory)
+    skill = s.assigned_skill(0)
+    s.move_ball(-1.0, s.system.field.wall_y_m - 0.05)  # against the touch-line wall, receiver in the field
+    for _ in range(120):
+        s.step()
+    assert not skill.is_valid()
+    assert skill.passes == 0 and skill.state.value == "get ball"
+    assert s.skill_sets[0].get_skill("move_to_ball").state.value == "wait"
+    s.move_ball(-1.0, 0.0)  # free again
+    step_until(s, lambda: skill.passes == 1, seconds=6.0)
+    assert skill.is_valid()
+
+
+def test_a_receiver_near_a_wall_gets_a_softer_pass(workspace_factory) -> None:
+    def first_kick(x: float, y: float) -> tuple[float, float]:
+        s = session(workspace_factory)
+        s.move_robot((Team.OURS, 1), x, y, 3.14)
+        skill = s.assigned_skill(0)
+        step_until(s, lambda: skill.passes == 1, seconds=6.0)
+        return skill.kick_speed_mps, skill.pass_distance_m
+
+    kicks = {"open": first_kick(2.0, 0.5), "corner": first_kick(4.2, 2.6)}
+    s = session(workspace_factory)
+    skill = s.assigned_skill(0)
+    mod = skill_module()
+    b = s.system.ball
+    arrive = {n: mod.ball_speed_after(v, d, b.sliding_deceleration_mps2, b.rolling_deceleration_mps2)
+              for n, (v, d) in kicks.items()}
+    assert abs(arrive["open"] - skill.params.arrive_speed_mps) < 0.05
+    assert abs(arrive["corner"] - skill.params.near_wall_arrive_speed_mps) < 0.05
