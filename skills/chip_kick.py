@@ -8,6 +8,9 @@ opponent in the way (above robot height plus a margin over the whole of that rob
 blocker too close to the ball to clear is backed away from first: the robot pulls the ball
 back with the dribbler.
 
+A ball lying against a wall, where the robot cannot get behind it facing the target, is not
+this skill's: ``is_valid`` is false and the robot waits beside it (move_to_ball's wait).
+
 Finished when the ball came down beyond the blocker within ``landing_tolerance_m`` of the
 target. Frustrated when a chip hits the blocker or comes down short of it, or when aiming
 takes too long; ``update`` then chips higher (a larger height margin) or pulls back further.
@@ -129,6 +132,13 @@ class ChipKick(Skill):
         return math.sqrt(landing_m * GRAVITY_MPS2 / math.sin(2 * a))
 
     # ----- hooks -----------------------------------------------------------------------------
+
+    def is_valid(self) -> bool:
+        """Not while the ball lies against a wall, where the robot cannot get behind it facing
+        the target (move_to_ball waits beside it); always once the ball is in the mouth."""
+        if self.state is not State.GET_BALL or self.has_ball(0.03):
+            return True
+        return self.skill_set.get_skill("move_to_ball").fits_behind_ball(*self.target)
 
     def initialize(self) -> None:
         self.state = State.GET_BALL

@@ -1,4 +1,9 @@
-"""Dribble point: take the ball and carry it with the dribbler to a point."""
+"""Dribble point: take the ball and carry it with the dribbler to a point.
+
+A ball lying so close to a wall that the robot cannot get behind it facing the point is not
+this skill's (pull_ball_off_wall's first): ``is_valid`` is false and the robot waits beside it
+(move_to_ball's wait) until it is free. Navigation takes the carry round robots in the way.
+"""
 
 from __future__ import annotations
 
@@ -48,6 +53,13 @@ class DribblePoint(Skill):
 
     def speed_mps(self) -> float:
         return self.params.carry_speed_mps if self.carry_speed_mps is None else self.carry_speed_mps
+
+    def is_valid(self) -> bool:
+        """Not while the ball lies against a wall, where the robot cannot get behind it facing
+        the target (move_to_ball waits beside it); always once the ball is in the mouth."""
+        if self.state is not State.GET_BALL or self.has_ball(0.03):
+            return True
+        return self.skill_set.get_skill("move_to_ball").fits_behind_ball(*self.target)
 
     def initialize(self) -> None:
         self.state = State.GET_BALL
