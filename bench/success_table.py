@@ -24,6 +24,7 @@ import fnmatch
 import platform
 import sys
 import time
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from workbench.plays.play import load_play
@@ -50,14 +51,28 @@ def choose_plays(ws: Workspace, patterns: list[str], skills: list[str]) -> list[
 
 
 def run(ws: Workspace, names: list[str], trials: int, seed: int, workers: int) -> dict[str, dict[str, dict]]:
-    """vision -> play -> summary (``summarize``'s numbers), every trial of both visions at once."""
-    batches = [Batch.of(n, trials=trials, seed=seed, vision=v) for v in VISIONS for n in names]
-    with TrialPool(ws, workers=min(workers, trials * len(batches))) as pool:
-        results = pool.run(batches)
+    """vision -> play -> summary (``summarize``'s numbers), both visions' trials in one pool.
+
+    A worker process that dies (it should not: see the note printed) breaks the pool; the
+    plays it held are then run again in a fresh pool, once. Trials are seeded, so a re-run
+    gives the same records as an unbroken run would have.
+    """
     out: dict[str, dict[str, dict]] = {v.value: {} for v in VISIONS}
-    for batch, records in zip(batches, results, strict=True):
-        summary = BatchSummary.of(batch.play, seed, batch.vision, records)
-        out[batch.vision.value][batch.play] = {**summarize(summary.records), "records": summary.records}
+    pending = list(names)
+    for attempt in range(2):
+        batches = [Batch.of(n, trials=trials, seed=seed, vision=v) for v in VISIONS for n in pending]
+        try:
+            with TrialPool(ws, workers=min(workers, trials * len(batches))) as pool:
+                results = pool.run(batches)
+        except BrokenProcessPool as exc:
+            if attempt == 1:
+                raise
+            print(f"note: a worker process died ({exc}); running {len(pending)} plays again", file=sys.stderr)
+            continue
+        for batch, records in zip(batches, results, strict=True):
+            summary = BatchSummary.of(batch.play, seed, batch.vision, records)
+            out[batch.vision.value][batch.play] = {**summarize(summary.records), "records": summary.records}
+        break
     return out
 
 
