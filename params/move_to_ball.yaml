@@ -9,4 +9,4 @@ lateral_tolerance_m: 0.03   # off-line error allowed in the final approach; rais
 ball_lookahead_s: 0.15      # aims where a rolling ball will be; raise it for faster balls
 patience_s: 1.5             # frustrated after this long without progress; raise it for long approaches
 widen_step_m: 0.08          # extra berth taken after each frustration; 0 turns adaptation off
-wall_margin_m: 0.02         # the body keeps this far from the walls; a ball where it cannot sit behind it is not this skill's (it waits)
+wall_margin_m: 0.04         # the body keeps this far from the walls (centre 0.17 m past the line at most); a ball where it cannot sit behind it is not this skill's (it waits)

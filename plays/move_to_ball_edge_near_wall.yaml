@@ -1,11 +1,11 @@
 # Edge play (issue 13): move_to_ball with the ball in the run-off near the touch-line wall,
-# 12-20 cm from it (centre to wall): room enough for the robot's body between ball line and wall,
+# 14-22 cm from it (centre to wall): room enough for the robot's body between ball line and wall,
 # no more. The target lies along the wall, so the line-up point is beside the wall.
 description: reach a ball lying near the touch-line wall, facing along the wall
 skill: move_to_ball
 timeout_s: 9
 ball:
-  position: [[-1.5, 1.5], [3.10, 3.18]]
+  position: [[-1.5, 1.5], [3.08, 3.16]]
 ours:
   - id: 0
     position: [[-3.5, -2.5], [0.0, 2.5]]

@@ -59,7 +59,7 @@ def test_a_ball_against_the_wall_is_not_its_job_it_waits_clear_of_the_wall(works
 def test_a_ball_near_the_wall_is_lined_up_closer_than_in_open_field(workspace_factory) -> None:
     session = _session(workspace_factory)
     skill = session.assigned_skill(0)
-    session.move_ball(0.0, 3.12)  # 0.18 m from the wall: room for the body, not for the line-up
+    session.move_ball(0.0, 3.10)  # 0.2 m from the wall: room for the body, not for the line-up
     session.step()
     assert skill.is_valid()
     # Behind the ball, facing (4.5, 0) from there, points at the wall: less room than behind_distance_m.
