@@ -166,7 +166,7 @@ class CutGoal(Skill):
     def execute(self) -> None:
         p, me, ball, cmd = self.params, self.me, self.frame.ball, self.command
         cmd.dribble, cmd.max_speed_mps = False, 0.0
-        cmd.avoid(defense_areas=True)  # never through our defense area, whatever the target
+        cmd.avoid_defense_areas = True  # never through our defense area, whatever the target
         face_ball = angle_to(me.x, me.y, ball.x, ball.y)
         if not self.is_valid():
             # Not this skill's ball: stop where we are (just outside the area if we are in it).

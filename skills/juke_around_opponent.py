@@ -311,7 +311,7 @@ class JukeAroundOpponent(Skill):
     def _juke(self, d: RobotObservation) -> None:
         p, ball = self.params, self.frame.ball
         # The juke's own steps take it round the defender, close by: navigation must not.
-        self.command.avoid(robots=False)
+        self.command.avoid_robots = False
         if not self.has_ball() and self.state is State.SPIN and not self.spin_turned:
             # The dribbler holds only a ball it touches: settle it in before turning with it.
             me, cmd = self.me, self.command

@@ -170,7 +170,7 @@ class MoveToBall(Skill):
                 self.debug.point(gx, gy, "orange")
             cmd.set_pose(gx, gy, facing)
             cmd.max_speed_mps = 0.0
-            cmd.avoid(ball=True)  # round the ball, and whatever navigation goes round with it
+            cmd.avoid_ball = True  # round the ball, and whatever navigation goes round with it
         else:
             cmd.set_pose(final_x, final_y, facing)
             cmd.max_speed_mps = p.approach_speed_mps
@@ -185,7 +185,7 @@ class MoveToBall(Skill):
         x, y = clamp_point(x, y, f.wall_x_m - keep_m, f.wall_y_m - keep_m)
         cmd.set_pose(x, y, angle_to(x, y, ball.x, ball.y))
         cmd.max_speed_mps = 0.0
-        cmd.avoid(ball=True)
+        cmd.avoid_ball = True
         self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()  # waiting is not being stuck
 
     def evaluate(self) -> bool:
