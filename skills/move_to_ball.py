@@ -1,4 +1,10 @@
-"""Move to ball: arrive at the ball with the mouth on it, facing a target."""
+"""Move to ball: arrive at the ball with the mouth on it, facing a target.
+
+Its job ends at the walls: a ball so close to a wall that the robot's body cannot sit behind it
+on the line to the target (the run-off is 0.3 m, the robot 0.18 m across) is pull_ball_off_wall's.
+There ``is_valid`` is false and the robot waits beside the ball, clear of the wall, instead of
+pushing into it; it goes on as soon as the ball is free again.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +12,17 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_diff, angle_to, distance, in_frame, param, point_segment_distance
+from workbench.api import (
+    Skill,
+    angle_diff,
+    angle_to,
+    clamp_point,
+    distance,
+    in_frame,
+    param,
+    point_at,
+    point_segment_distance,
+)
 
 ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
 ORBIT_STEP_RAD = math.radians(60)
@@ -30,12 +46,19 @@ class MoveToBallParams:
     widen_step_m: float = param(
         doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01
     )
+    wall_margin_m: float = param(
+        doc="the robot's body keeps this far from the walls (closer: the ball is not this skill's)",
+        min=0.0,
+        max=0.2,
+        step=0.005,
+    )
 
 
 class State(enum.Enum):
     GO_BEHIND = "go behind"
     APPROACH = "approach"
     ARRIVED = "arrived"
+    WAIT = "wait"  # the ball is against a wall: not this skill's job, wait beside it
 
 
 class MoveToBall(Skill):
@@ -58,6 +81,34 @@ class MoveToBall(Skill):
     def aim(self) -> tuple[float, float]:
         return self.target if self.target is not None else self.system.field.their_goal
 
+    def inside_walls(self, x: float, y: float) -> bool:
+        """A robot centred on (x, y) keeps wall_margin_m from every wall."""
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        return abs(x) <= f.wall_x_m - keep_m and abs(y) <= f.wall_y_m - keep_m
+
+    def room_behind(self, bx: float, by: float, ux: float, uy: float) -> float:
+        """How far behind (bx, by), against the unit direction (ux, uy), a robot still keeps
+        wall_margin_m from the walls (inf: nothing behind the ball within the field's run-off)."""
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        room = math.inf
+        for b, u, wall in ((bx, ux, f.wall_x_m - keep_m), (by, uy, f.wall_y_m - keep_m)):
+            if u < 0.0:  # behind the ball is toward +: room up to the wall there
+                room = min(room, (wall - b) / -u)
+            elif u > 0.0:
+                room = min(room, (wall + b) / u)
+        return max(room, 0.0)
+
+    def fits_behind_ball(self, tx: float, ty: float) -> bool:
+        """The robot fits behind the ball, mouth on it, facing (tx, ty): no wall in the way.
+        Composites that take the ball with this skill ask it for their own aim."""
+        ball = self.frame.ball
+        contact = self.system.robot.front_distance_m + self.system.ball.radius_m
+        return self.inside_walls(*point_at(ball.x, ball.y, angle_to(ball.x, ball.y, tx, ty), -contact))
+
+    def is_valid(self) -> bool:
+        """The robot fits behind the ball facing the target (the ball is not against a wall)."""
+        return self.fits_behind_ball(*self.aim())
+
     def initialize(self) -> None:
         self.state = State.GO_BEHIND
         self.extra_clearance_m = 0.0
@@ -79,6 +130,13 @@ class MoveToBall(Skill):
         self.distance_m = distance(me.x, me.y, final_x, final_y)
         self.along_m, self.lateral_m = along, lateral
 
+        cmd = self.command
+        cmd.dribble = False
+        if not self.is_valid():
+            self._wait_beside_ball()
+            return
+        if self.state is State.WAIT:
+            self.state = State.GO_BEHIND
         if self.state is State.GO_BEHIND:
             lined_up = (
                 along < -contact + 0.02
@@ -92,10 +150,9 @@ class MoveToBall(Skill):
         if self.state is not State.GO_BEHIND:
             self.state = State.ARRIVED if self.is_finished() else State.APPROACH
 
-        cmd = self.command
-        cmd.dribble = False
         if self.state is State.GO_BEHIND:
-            behind = p.behind_distance_m + self.extra_clearance_m
+            # Line up closer to the ball where a wall leaves no room behind it.
+            behind = min(p.behind_distance_m + self.extra_clearance_m, self.room_behind(bx, by, ux, uy))
             gx, gy = bx - ux * behind, by - uy * behind
             touch_m = rob.radius_m + self.system.ball.radius_m  # robot and ball centres when they touch
             miss_m, _ = point_segment_distance(bx, by, me.x, me.y, gx, gy)
@@ -108,16 +165,31 @@ class MoveToBall(Skill):
                 # The orbit point, turned from the ball's frame (x toward the target) to the field's.
                 ca, sa = math.cos(nxt) * keep_off, math.sin(nxt) * keep_off
                 gx, gy = bx + ux * ca - uy * sa, by + uy * ca + ux * sa
+                f, keep_m = self.system.field, rob.radius_m + p.wall_margin_m
+                gx, gy = clamp_point(gx, gy, f.wall_x_m - keep_m, f.wall_y_m - keep_m)
                 self.debug.point(gx, gy, "orange")
             cmd.set_pose(gx, gy, facing)
             cmd.max_speed_mps = 0.0
+            cmd.avoid_ball = True  # round the ball, and whatever navigation goes round with it
         else:
             cmd.set_pose(final_x, final_y, facing)
             cmd.max_speed_mps = p.approach_speed_mps
         self.debug.line(bx, by, tx, ty, "yellow")
 
+    def _wait_beside_ball(self) -> None:
+        """Stand off the ball on the robot's side of it, clear of the wall, facing it."""
+        self.state = State.WAIT
+        me, ball, cmd = self.me, self.frame.ball, self.command
+        f, keep_m = self.system.field, self.system.robot.radius_m + self.params.wall_margin_m
+        x, y = point_at(ball.x, ball.y, angle_to(ball.x, ball.y, me.x, me.y), self.params.behind_distance_m)
+        x, y = clamp_point(x, y, f.wall_x_m - keep_m, f.wall_y_m - keep_m)
+        cmd.set_pose(x, y, angle_to(x, y, ball.x, ball.y))
+        cmd.max_speed_mps = 0.0
+        cmd.avoid_ball = True
+        self.best_m, self.best_at_s = math.inf, self.timer.elapsed_s()  # waiting is not being stuck
+
     def evaluate(self) -> bool:
-        if self.is_finished():
+        if self.is_finished() or self.state is State.WAIT:
             return True
         t = self.timer.elapsed_s()
         if self.distance_m < self.best_m - 0.02:
