@@ -190,8 +190,9 @@ def test_a_target_at_a_ball_by_the_wall_may_use_the_run_off(workspace_factory) -
     text = goto_play((2.3, 3.2), start=(2.3, 2.0), timeout_s=3.0).replace("[0.0, 2.5]", "[2.0, 3.25]")
     s = session_of(workspace_factory, text)
     f = s.system.field
-    run_off = run_off_m(s.system)
+    run_off_x, run_off = run_off_m(s.system)
     assert PLAY_MARGIN_M < run_off < f.boundary_width_m - s.system.robot.radius_m
+    assert run_off_x - run_off == pytest.approx(f.goal_boundary_width_m - f.boundary_width_m)  # each axis its own
     while s.outcome is None:
         s.step()
     end = s.navigation.path((Team.OURS, 0))[-1]

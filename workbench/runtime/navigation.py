@@ -62,12 +62,14 @@ BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (th
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 
 
-def run_off_m(system: SystemParams) -> float:
-    """How far beyond the field lines a robot's centre may go when its target is at the ball:
-    to a robot radius (and half a centimetre) short of the nearer wall, which lets it reach a
-    ball lying against the wall or in a corner. Any other target stays within ``PLAY_MARGIN_M``."""
+def run_off_m(system: SystemParams) -> tuple[float, float]:
+    """How far beyond the goal lines (x) and the touch lines (y) a robot's centre may go when its
+    target is at the ball: to a robot radius (and half a centimetre) short of that wall, which
+    lets it reach a ball lying against the wall or in a corner (each axis its own run-off:
+    Division A has 0.6 m behind the goal lines, 0.3 m along the touch lines). Any other target
+    stays within ``PLAY_MARGIN_M``."""
     f, r = system.field, system.robot.radius_m
-    return min(f.boundary_width_m, f.goal_boundary_width_m) - r - WALL_GAP_M
+    return f.goal_boundary_width_m - r - WALL_GAP_M, f.boundary_width_m - r - WALL_GAP_M
 
 
 def flags_of(dest: Destination) -> int:
@@ -97,7 +99,7 @@ class NavigationBatch:
         f, rc = system.field, system.robot
         reach = 2 * rc.radius_m
         grown = rc.radius_m + DEFENSE_CLEARANCE_M
-        run_off = run_off_m(system)
+        run_off_x, run_off_y = run_off_m(system)
         self._limits = ffi.new(
             "NavLimits *",
             {
@@ -106,8 +108,8 @@ class NavigationBatch:
                 "v_max": rc.max_speed_mps,
                 "a_max": rc.max_acceleration_mps2,
                 "horizon": HORIZON_S,
-                "box_x": f.half_length_m + run_off,
-                "box_y": f.half_width_m + run_off,
+                "box_x": f.half_length_m + run_off_x,
+                "box_y": f.half_width_m + run_off_y,
                 "play_x": f.half_length_m + PLAY_MARGIN_M,
                 "play_y": f.half_width_m + PLAY_MARGIN_M,
                 "ball_zone": BALL_ZONE_M,
