@@ -259,9 +259,11 @@ def _robots_in_field(s: Session, a: dict[str, Any]) -> bool:
     f, margin, zone, b = s.system.field, a["margin_m"], a["ball_zone_m"], s.ball
     # Near the ball a robot may use the run-off, to the wall (where it must, for a ball there;
     # a robot pressed against the wall sinks into it by a fraction of a millimetre).
-    run_off = min(f.boundary_width_m, f.goal_boundary_width_m) - s.system.robot.radius_m + 0.002
+    rr = s.system.robot.radius_m - 0.002
+    wall_x, wall_y = f.half_length_m + f.goal_boundary_width_m - rr, f.half_width_m + f.boundary_width_m - rr
     return all(
-        f.in_field(r.x, r.y, margin) or (math.hypot(r.x - b.x, r.y - b.y) <= zone and f.in_field(r.x, r.y, run_off))
+        f.in_field(r.x, r.y, margin)
+        or (math.hypot(r.x - b.x, r.y - b.y) <= zone and abs(r.x) <= wall_x and abs(r.y) <= wall_y)
         for r in s.robot_list
         if r.team is Team.OURS
     )
@@ -279,29 +281,6 @@ KINDS["robots_in_field"] = ValidationKind(
     {"margin_m": 0.1, "ball_zone_m": 0.5},
 )
 KINDS["no_skill_error"] = ValidationKind("no skill of any robot has raised", _no_skill_error, {})
-
-
-# ----- outside a skill's domain (it says so and stops) --------------------------------------------
-
-
-def _skill_not_valid(s: Session, a: dict[str, Any]) -> bool:
-    skill = s.assigned_skill(a["robot"])
-    return skill is not None and not skill.is_valid()
-
-
-def _robot_speed_below(s: Session, a: dict[str, Any]) -> bool:
-    r = _robot(s, a)
-    return math.hypot(r.vx, r.vy) < a["speed_mps"]
-
-
-KINDS["skill_not_valid"] = ValidationKind(
-    "the robot's assigned skill says the situation is not its job (is_valid() is False)",
-    _skill_not_valid,
-    {"robot": "robot"},
-)
-KINDS["robot_speed_below"] = ValidationKind(
-    "our robot slower than speed_mps (it has stopped)", _robot_speed_below, {"robot": "robot", "speed_mps": "float"}
-)
 
 
 @dataclass(frozen=True, slots=True)
