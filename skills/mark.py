@@ -7,8 +7,9 @@ by the time the ball does), it leaves the screen and steps onto the ball's path,
 ball and the opponent, facing the ball with the dribbler on.
 
 ``evaluate`` is frustrated when the opponent keeps more separation from the marker than the
-marking distance allows, for too long (it is getting free for a pass); ``update`` then
-tightens the marking distance, so the marker stays closer to it.
+marking distance allows, for too long, while the marker is not closing in on it (it is getting
+free for a pass; coming from afar is not that); ``update`` then tightens the marking distance,
+so the marker stays closer to it.
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ import math
 from dataclasses import dataclass
 
 from workbench.api import Skill, angle_to, clamp, distance, in_frame, param
+
+CLOSING_M = 0.002  # the separation shrank by more than this since the clock started: we are closing in
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,7 @@ class Mark(Skill):
         self.state = State.MARK
         self.tightenings = 0
         self.separation = 0.0
+        self.closest: float | None = None  # the separation when the patience clock last (re)started
 
     def configure(self, *, opponent_id: int = 0) -> None:
         """``opponent_id``: their robot to mark."""
@@ -78,6 +82,7 @@ class Mark(Skill):
     def initialize(self) -> None:
         self.state = State.MARK
         self.separated_since_s: float | None = None
+        self.closest = None
 
     def pass_path(self) -> tuple[float, float, float] | None:
         """(unit velocity x, y, distance along it to the opponent) if a pass heads to it.
@@ -132,12 +137,13 @@ class Mark(Skill):
         self.debug.line(ball.x, ball.y, tx, ty, "red")
 
     def evaluate(self) -> bool:
-        """Frustrated when the opponent has kept too much separation for too long."""
+        """Frustrated when the opponent has kept too much separation for too long (not while we close in)."""
         if self.state is State.BLOCK or self.separation <= self.params.separation_m:
             self.separated_since_s = None
             return True
-        if self.separated_since_s is None:
-            self.separated_since_s = self.frame.time_s
+        if self.separated_since_s is None or self.separation < self.closest - CLOSING_M:
+            # Separated, or still closing in on it: the patience clock starts again.
+            self.separated_since_s, self.closest = self.frame.time_s, self.separation
         return self.frame.time_s - self.separated_since_s < self.params.patience_s
 
     def update(self) -> None:
@@ -146,7 +152,7 @@ class Mark(Skill):
             p = self.params
             self.tightenings += 1
             self.mark_distance_m = max(self.current_mark_distance_m() * p.tighten_frac, p.min_mark_distance_m)
-            self.separated_since_s = self.frame.time_s
+            self.separated_since_s, self.closest = self.frame.time_s, self.separation
 
     def is_finished(self, tolerance: float = 0.0) -> bool:
         """Marking: screening the opponent from the ball, within the separation allowed."""
