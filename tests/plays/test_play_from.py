@@ -179,12 +179,16 @@ def test_jittered_setups_stay_within_the_ranges(ws: Workspace, pass_history) -> 
 
 
 def test_a_failing_recorded_trial_fails_the_same_way(ws: Workspace, tmp_path: Path, capsys) -> None:
-    # A softer kick (a --set override): on seed 5 the robot chases its own ball out of the field.
+    # A softer kick (a --set override) fails some seeds that the params files' kick scores: the
+    # first such seed (found by running both), recorded as --record-failures would.
     overrides = {"simple_kick": {"kick_speed_mps": 2.0}}
-    [(record, written)] = record_trials(ws, play_of(ws, "simple_kick"), trials=1, seed=5, overrides=overrides,
+    original = play_of(ws, "simple_kick")
+    seed = next(seed for seed in range(1, 60)
+                if Session(ws, original, seed=seed, overrides=overrides).run_to_end().outcome is not Outcome.SUCCESS
+                and Session(ws, original, seed=seed).run_to_end().outcome is Outcome.SUCCESS)
+    [(record, written)] = record_trials(ws, original, trials=1, seed=seed, overrides=overrides,
                                         directory=tmp_path / "failures", only_failures=True)
-    assert written is not None and record.result.outcome is Outcome.FAILURE
-    assert "always robot_in_field" in record.result.reason
+    assert written is not None and record.result.outcome is not Outcome.SUCCESS
     argv = ["play-from", str(written), "--frame", "1", "--name", "soft_kick", "--opponents", "recorded",
             "--workspace", str(ws.root)]
     assert main(argv) == 0

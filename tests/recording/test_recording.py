@@ -822,18 +822,24 @@ def test_a_realistic_vision_frame_holds_plain_python_values(repo_workspace) -> N
     assert all(type(v.holds) is bool for v in session.validation_status)
 
 
-def test_run_record_with_realistic_vision_writes_every_trial(repo_workspace, tmp_path: Path, capsys) -> None:
-    """The command of issue 19: it crashed with a numpy bool in the validations."""
+def test_run_record_with_realistic_vision_writes_every_trial(workspace_factory, tmp_path: Path, capsys) -> None:
+    """The command of issue 19 (it crashed with a numpy bool in the validations), on the repo's
+    simple_screen with a timeout near its median time, so that some trials fail."""
+    from helpers import REPO, repo_skill_files
+
+    play = (REPO / "plays" / "simple_screen.yaml").read_text().replace("timeout_s: 8", "timeout_s: 3.2")
+    assert "timeout_s: 3.2" in play
+    ws = workspace_factory({**repo_skill_files("simple_screen"), "plays/simple_screen.yaml": play})
     out = tmp_path / "rec"
-    assert cli("run", "simple_screen", "--trials", "3", "--seed", "5", "--vision", "realistic",
-               "--record", str(out), "--workspace", str(repo_workspace.root)) in (0, 1)
+    assert cli("run", "simple_screen", "--trials", "6", "--seed", "5", "--vision", "realistic",
+               "--record", str(out), "--workspace", str(ws.root)) in (0, 1)
     files = sorted(out.glob("simple_screen-seed*.mcap"))
-    assert len(files) == 3
+    assert len(files) == 6
     assert all(len(load_recording(f)) > 0 for f in files)
     capsys.readouterr()
     only = tmp_path / "failures"
-    assert cli("run", "simple_screen", "--trials", "3", "--seed", "5", "--vision", "realistic",
-               "--record-failures", str(only), "--workspace", str(repo_workspace.root)) in (0, 1)
+    assert cli("run", "simple_screen", "--trials", "6", "--seed", "5", "--vision", "realistic",
+               "--record-failures", str(only), "--workspace", str(ws.root)) in (0, 1)
     failed = [f.name for f in files if "-failure" in f.name or "-timeout" in f.name]
     assert failed and sorted(f.name for f in only.glob("*.mcap")) == failed
 

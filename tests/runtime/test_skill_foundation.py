@@ -14,7 +14,9 @@ REPO = Path(__file__).resolve().parents[2]
 
 def play_session(workspace_factory, skill: str, text: str, **overrides: float) -> Session:
     files = {"plays/t.yaml": text}
-    for name in ("move_to_ball", "intercept_ball", "simple_kick", "dribble_point"):
+    # simple_kick hands wall balls to pull_ball_off_wall, which hands corner balls to pull_ball_off_corner.
+    for name in ("move_to_ball", "intercept_ball", "simple_kick", "dribble_point", "pull_ball_off_wall",
+                 "pull_ball_off_corner"):
         files[f"skills/{name}.py"] = (REPO / "skills" / f"{name}.py").read_text()
         files[f"params/{name}.yaml"] = (REPO / "params" / f"{name}.yaml").read_text()
     ws = workspace_factory(files)
