@@ -3,5 +3,7 @@
 # Extra arguments go to `workbench`, e.g. `bash scripts/start.sh --play intercept_ball`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+echo "start: installing or updating .venv first (progress below; the first time about 30 s)" >&2
 bash scripts/install.sh
+echo "start: serving the workbench (the URL follows)" >&2
 exec .venv/bin/workbench "$@"

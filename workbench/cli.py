@@ -18,6 +18,7 @@ from typing import Any, NoReturn
 
 import yaml
 
+from workbench.cli_text import aligned, did_you_mean, failed_seeds, unknown_name
 from workbench.config.params import ParamsError, param_specs
 from workbench.plays.play import Play, load_play
 from workbench.runtime.runner import Outcome, Session
@@ -60,7 +61,7 @@ def open_workspace(path: str | None) -> Workspace:
 def load_named_play(ws: Workspace, name: str) -> Play:
     names = ws.play_names()
     if name not in names:
-        raise UsageError(f"unknown play {name!r}; plays: {', '.join(names) or '(none)'}")
+        raise UsageError(unknown_name("play", name, names))
     catalog = ws.skills()
     try:
         return load_play(ws.play_file(name), skill_names=set(catalog.classes))
@@ -80,10 +81,12 @@ def parse_sets(ws: Workspace, items: list[str]) -> dict[str, dict[str, Any]]:
         skill, key, raw = match.groups()
         cls = catalog.classes.get(skill)
         if cls is None:
-            raise UsageError(f"bad --set {item!r}: no skill {skill!r} (skills: {', '.join(catalog.classes)})")
+            raise UsageError(f"bad --set {item!r}: no skill {skill!r}"
+                             + did_you_mean("skill", skill, list(catalog.classes)))
         specs = {s.name: s for s in param_specs(cls.Params)} if cls.Params else {}
         if key not in specs:
-            raise UsageError(f"bad --set {item!r}: {skill} has no param {key!r} (params: {', '.join(specs)})")
+            raise UsageError(f"bad --set {item!r}: {skill} has no param {key!r}"
+                             + did_you_mean("param", key, list(specs), listing=f"params/{skill}.yaml"))
         try:
             value = specs[key].coerce(yaml.safe_load(raw))
         except (ValueError, yaml.YAMLError) as exc:
@@ -405,9 +408,7 @@ def format_summary(s: BatchSummary) -> str:
         f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%){ci}, "
         f"median time {median}, {s.vision} vision, seed {s.seed} ({outcomes})"
     ]
-    for r in s.results:
-        if r.outcome.value != "success" and len(s.results) <= 10:
-            lines.append(f"  seed {r.seed}: {r.outcome.value} at {r.time_s:.2f} s: {r.reason}")
+    lines += failed_seeds(s.results)
     return "\n".join(lines)
 
 
@@ -463,12 +464,11 @@ def cmd_list(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"skills": skills, "plays": plays}, indent=2))
         return 0
-    print("skills:")
-    for s in skills:
-        print(f"  {s['name']:24s} {s['doc']}")
-    print("plays:")
-    for p in plays:
-        print(f"  {p['name']:24s} {p['skill'] or '':20s} {p['description']}")
+    print(f"skills ({len(skills)}):")
+    print("\n".join(aligned([[s["name"], s["doc"]] for s in skills])))
+    print(f"plays ({len(plays)}):")
+    print("\n".join(aligned([["name", "skill", "description"]]
+                            + [[p["name"], p["skill"] or "-", p["description"]] for p in plays])))
     return 0
 
 
@@ -497,7 +497,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         raise UsageError(f"{ws.plays_dir} has no plays")
     play = args.play or names[0]
     if play not in names:
-        raise UsageError(f"unknown play {play!r}; plays: {', '.join(names)}")
+        raise UsageError(unknown_name("play", play, names))
     check_host(args.host)
     return serve(ws, host=args.host, port=args.port, token=server_token(args), play=play, seed=args.seed,
                  vision=VisionPreset(args.vision))
