@@ -222,11 +222,12 @@ def frame_number(page) -> int:
 def param_row(page, skill: str, label: str):
     """The slider (role) and its number box of a generated param widget of ``skill``."""
     page.get_by_role("button", name="Reload params").wait_for()  # the Params tab is on screen
-    labels = page.locator("label:visible", has_text=label)
-    if labels.count() == 0:  # the play's own skill folder is open; others open on their title
+    # Each param's name is on a full-width line of its own above its widget (whose label is its unit).
+    captions = page.locator("strong:visible", has_text=re.compile(f"^{re.escape(label)}$"))
+    if captions.count() == 0:  # the play's own skill folder is open; others open on their title
         page.get_by_text(skill, exact=True).filter(visible=True).first.click()
-        labels.first.wait_for()
-    for_id = labels.first.get_attribute("for")
+        captions.first.wait_for()
+    for_id = captions.first.locator("xpath=following::label[1]").get_attribute("for")
     root = page.locator(f'[id="{for_id}"]')
     return root.get_by_role("slider"), root.locator("xpath=following-sibling::div//input")
 

@@ -222,6 +222,22 @@ class ParamsEditor:
         """The step :meth:`take_undo` would return, or None."""
         return self._undo[-1] if self._undo else None
 
+    def recent_steps(self, n: int = 3) -> list[UndoStep]:
+        """The last ``n`` undo steps, newest first (what the panel lists as the edit history)."""
+        return self._undo[::-1][:n]
+
+    def follow_file(self, skill: str, values: Mapping[str, Any]) -> list[UndoStep]:
+        """The file of ``skill`` now holds ``values`` (loaded from disk): forget the steps whose new
+        value is no longer there (a disk edit changed it again, or back), so undo never reverts a
+        change made outside the browser and the history says what the file holds. Returns the steps dropped."""
+        def plain(v: Any) -> Any:
+            return v.value if isinstance(v, enum.Enum) else v
+
+        stale = [u for u in self._undo if u.skill == skill and u.key in values and plain(values[u.key]) != plain(u.new)]
+        gone = {id(u) for u in stale}
+        self._undo = [u for u in self._undo if id(u) not in gone]
+        return stale
+
     def take_undo(self) -> UndoStep | None:
         """Remove and return the latest undo step (None: nothing to undo): its owner puts ``old`` back."""
         return self._undo.pop() if self._undo else None

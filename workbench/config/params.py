@@ -16,6 +16,7 @@ import functools
 import glob
 import math
 import os
+import re
 import stat
 import tempfile
 import time
@@ -244,6 +245,44 @@ def read_text_file(path: Path, *, limit_bytes: int = MAX_FILE_BYTES) -> str:
     return text.removeprefix("\ufeff")  # a UTF-8 byte-order mark is not content
 
 
+def yaml_error_words(exc: Any) -> tuple[int | None, str]:
+    """A YAML parser's error (PyYAML's or ruamel's ``MarkedYAMLError``) as (the line to fix, why in plain words).
+
+    The parser marks where it noticed the problem, often the line *after* the break (a key
+    without its ':' is noticed at the next key); when it names the token it was reading
+    ("while scanning a simple key", "... a quoted scalar", "while parsing a flow sequence"),
+    that token's line is the one to fix.
+    """
+    problem = str(getattr(exc, "problem", None) or exc).strip()
+    context = str(getattr(exc, "context", None) or "")
+    pm, cm = getattr(exc, "problem_mark", None), getattr(exc, "context_mark", None)
+    line = pm.line + 1 if pm is not None else None
+    if cm is not None and (context.startswith("while scanning a") or context.startswith("while parsing a flow")):
+        line = cm.line + 1
+    if "could not find expected ':'" in problem:
+        why = "this line has no ':' after its key (expected `key: value`)"
+    elif "quoted scalar" in context:
+        why = "a quote opened on this line is never closed"
+    elif "flow sequence" in context or "flow mapping" in context:
+        what, close = ("a list", "]") if "sequence" in context else ("a mapping", "}")
+        why = f"{what} opened on this line is not closed with '{close}' (or a ',' is missing)"
+    elif "'\\t'" in problem or "\t" in problem:
+        why = "a tab character: YAML indents with spaces only"
+    elif "mapping values are not allowed here" in problem:
+        why = "a second ':' in this line's value (put the value in quotes, or start a new line for the next key)"
+    elif "<block mapping start>" in problem or "<block sequence start>" in problem:
+        why = "this line is indented more than the keys above it (every key starts at the beginning of its line)"
+    elif "but found '-'" in problem:
+        why = "a list item ('- ') where a `key: value` line was expected"
+    elif "end of stream" in problem:
+        why = "the file ends in the middle of a value"
+    else:
+        found = re.search(r"but (?:found|got) '([^']*)'", problem)
+        what = {"": "the end of the file"}.get(found.group(1), f"'{found.group(1)}'") if found else None
+        why = problem.split(", but")[0] + (f" (found {what} instead)" if what else "")
+    return line, why
+
+
 def read_yaml_node(path: Path, *, text: str | None = None) -> yaml.Node | None:
     """The composed root node of a YAML file (None if empty), with line marks.
 
@@ -258,9 +297,8 @@ def read_yaml_node(path: Path, *, text: str | None = None) -> yaml.Node | None:
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark
-        line = mark.line + 1 if mark else None
-        raise ParamsError([Problem(name, f"YAML syntax error: {exc.problem}", line=line)]) from None
+        line, why = yaml_error_words(exc)
+        raise ParamsError([Problem(name, f"YAML syntax error: {why}", line=line)]) from None
     except yaml.reader.ReaderError as exc:  # a control character, a lone surrogate...
         line = text[: exc.position].count("\n") + 1
         why = f"character {exc.character!r} is not allowed in YAML text"

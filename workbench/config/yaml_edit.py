@@ -17,6 +17,8 @@ from ruamel.yaml import YAML
 from ruamel.yaml.comments import CommentedMap
 from ruamel.yaml.error import YAMLError
 
+from workbench.config.params import yaml_error_words
+
 __all__ = ["YamlEditError", "apply_values"]
 
 
@@ -47,7 +49,9 @@ def apply_values(text: str, values: Mapping[str, Any], *, file: str = "<text>") 
     try:
         data = y.load(text)
     except YAMLError as exc:
-        raise YamlEditError(f"{file}: cannot edit, the file does not parse: {exc}") from None
+        line, why = yaml_error_words(exc)
+        where = f" (line {line})" if line else ""
+        raise YamlEditError(f"{file}: cannot edit, the file does not parse{where}: {why}") from None
     if data is None:
         data = CommentedMap()
     if not isinstance(data, CommentedMap):

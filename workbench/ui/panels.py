@@ -615,8 +615,39 @@ def _plain(value: Any) -> Any:
     return value.value if isinstance(value, enum.Enum) else value
 
 
-def _label(spec: ParamSpec) -> str:
-    return f"{spec.name} ({spec.unit})" if spec.unit else spec.name
+def widget_label(spec: ParamSpec) -> str:
+    """A param widget's own label: short (its unit, or what it holds), so it never breaks; the
+    name, doc and bounds are on the full-width line above it (:func:`param_caption`)."""
+    if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+        return "choice"
+    if spec.type is bool:
+        return "on"
+    if spec.type is str:
+        return "text"
+    return spec.unit or ("count" if spec.type is int else "value")
+
+
+def _bound(v: float) -> str:
+    return f"{v:g}"
+
+
+def param_caption(spec: ParamSpec) -> str:
+    """The line above a param's widget: its name (whole, on a line of its own), its doc, unit and bounds."""
+    facts = []
+    if spec.unit:
+        facts.append(spec.unit)
+    if spec.min is not None and spec.max is not None:
+        facts.append(f"{_bound(spec.min)} to {_bound(spec.max)}")
+    elif spec.min is not None:
+        facts.append(f"at least {_bound(spec.min)}")
+    elif spec.max is not None:
+        facts.append(f"at most {_bound(spec.max)}")
+    if spec.step is not None:
+        facts.append(f"step {_bound(spec.step)}")
+    if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+        facts.append("one of " + ", ".join(str(m.value) for m in spec.type))
+    tail = f" <small>({', '.join(facts)})</small>" if facts else ""
+    return f"**{spec.name}**{tail}<br/><small>{_fmt(spec.doc)}</small>"
 
 
 def _nice_step(span: float) -> float:
@@ -668,6 +699,8 @@ class ParamsPanel:
         self.reload_button = gui.add_button("Reload params", hint="load_skill_params on every robot's SkillSet")
         self.undo_button = gui.add_button("Undo last edit", disabled=True)
         self.status = gui.add_markdown("")
+        self._box = gui.add_folder(None)  # the skills' folders (no header): rebuilt inside it, in place
+        self.open_skill: str | None = None  # the skill whose folder is built open (the play's)
         for name, cls in sorted(catalog.classes.items()):
             if cls.Params is None:
                 continue
@@ -675,16 +708,8 @@ class ParamsPanel:
             st = _SkillParams(name, cls, self.editor.path(name), specs)
             st.in_use = self._file_values(st)
             st.baseline = dict(st.in_use)
-            st.folder = gui.add_folder(name, expand_by_default=False)
-            with st.folder:
-                st.error_md = gui.add_markdown("", visible=False)
-                st.note_md = gui.add_markdown("", visible=False)
-                for spec in specs.values():
-                    st.widgets[spec.name] = self._add_widget(st, spec)
-                reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
-                                       "disk, before your browser edits")
-                reset.on_click(lambda e, n=name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
             self.skills[name] = st
+            self._build_folder(st, expanded=False)
 
         @self.reload_button.on_click
         def _(_event: viser.GuiEvent) -> None:
@@ -719,11 +744,41 @@ class ParamsPanel:
             return ""
         return spec.type(spec.min if spec.min is not None else 0)
 
+    def _build_folder(self, st: _SkillParams, *, expanded: bool) -> None:
+        """(Re)build ``st``'s folder, open or closed: a browser keeps a folder's open state from when
+        it first drew it, so opening the play's skill's folder means building it anew."""
+        gui = self.server.gui
+        if st.folder is not None:
+            st.folder.remove()
+        st.widgets = {}
+        order = 0.0 if expanded else 1.0 + list(self.skills).index(st.name)
+        with self._box:
+            st.folder = gui.add_folder(st.name, expand_by_default=expanded, order=order)
+            with st.folder:
+                st.error_md = gui.add_markdown("", visible=False)
+                st.note_md = gui.add_markdown("", visible=False)
+                for spec in st.specs.values():
+                    gui.add_markdown(param_caption(spec))
+                    st.widgets[spec.name] = self._add_widget(st, spec)
+                reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
+                                       "disk, before your browser edits")
+                reset.on_click(lambda e, n=st.name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
+        self._show(st)
+
+    def _open_first(self, play_skill: str | None) -> None:
+        """The play's skill's folder open and first, the one open before closed in its place."""
+        if play_skill == self.open_skill:
+            return
+        before, self.open_skill = self.open_skill, play_skill
+        for name in (before, play_skill):
+            if name in self.skills:
+                self._build_folder(self.skills[name], expanded=name == play_skill)
+
     def _add_widget(self, st: _SkillParams, spec: ParamSpec) -> Any:
         gui = self.server.gui
         value = st.in_use.get(spec.name)
-        hint = f"{spec.doc} (expects {spec.expected()})"
-        label = _label(spec)
+        hint = f"{spec.name}: {spec.doc} (expects {spec.expected()})"
+        label = widget_label(spec)
         kind = spec.type
         if isinstance(kind, type) and issubclass(kind, enum.Enum):
             options = [str(m.value) for m in kind]
@@ -768,9 +823,7 @@ class ParamsPanel:
                 st.in_use = dict(in_use.get(name) or self._file_values(st))
                 st.baseline = {k: v for k, v in st.in_use.items() if k not in st.overridden}
                 self._show(st)
-                base = float(self.status.order)
-                st.folder.order = base + 0.5 if name == play_skill else base + 1.0 + list(self.skills).index(name)
-                st.folder.expand_by_default = name == play_skill
+            self._open_first(play_skill)
             self._show_status(play_skill)
 
     def mark_errors(self, problems: list[Problem]) -> None:
@@ -852,6 +905,7 @@ class ParamsPanel:
                 st.in_use = dict(values)
                 if external:
                     st.baseline = {k: v for k, v in values.items() if k not in st.overridden}
+                    self.editor.follow_file(st.name, values)  # the history says what the file holds
         self._show(st)
         return diff
 
@@ -895,11 +949,12 @@ class ParamsPanel:
             lines.append("⚠ Files in error: " + ", ".join(f"**{self._rel(st.path)}**" for st in bad))
         else:
             lines.append("All params files load.")
-        u = self.editor.last_step
-        if u is not None:
-            lines.append(f"Last edit: `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}")
+        steps = self.editor.recent_steps(3)
+        if steps:
+            lines.append("Edits, newest first (Undo takes back the top one):\n"
+                         + "\n".join(f"- `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}" for u in steps))
         self.status.content = "\n\n".join(lines)
-        self.undo_button.disabled = u is None
+        self.undo_button.disabled = not steps
 
     def _rel(self, path: Path) -> str:
         return f"params/{path.name}"
