@@ -1,9 +1,11 @@
-"""Validations: what must hold *eventually* or *always* in a skill play.
+"""Validations: what must hold *eventually* or *always* in a skill play, and their standing in words.
 
 Each kind is a predicate on the true world (and the skills' own flags), with declared
 arguments so that a play file is checked before it runs. A play succeeds in the first frame
 in which every ``eventually`` validation holds (each for its ``hold_s``); it fails in the
-first frame an ``always`` validation does not hold.
+first frame an ``always`` validation does not hold. :func:`standing` says where one stands in a
+frame (an ``eventually`` that has not held yet is *pending*, not failing), :func:`failure_words`
+which one failed a run and where on the field.
 """
 
 from __future__ import annotations
@@ -19,7 +21,10 @@ from workbench.model.world import Team
 if TYPE_CHECKING:
     from workbench.runtime.runner import Session
 
-__all__ = ["KINDS", "Mode", "Validation", "ValidationKind"]
+__all__ = [
+    "KINDS", "Mode", "Standing", "Validation", "ValidationKind", "failed_validation", "failure_words", "standing",
+    "subject",
+]
 
 
 class Mode(enum.Enum):
@@ -248,3 +253,60 @@ class Validation:
     def holds(self, session: Session) -> bool:
         """Does it hold in ``session``'s current frame? Always a plain ``bool`` (what the frame declares)."""
         return bool(KINDS[self.kind].check(session, self.args))
+
+
+# ----- what a validation's status says, in words (the panel and the field use these) --------
+
+
+class Standing(enum.Enum):
+    """Where a validation stands in a frame, as the panel words it."""
+
+    UNJUDGED = "not judged yet"  # before the first frame
+    PENDING = "pending"  # eventually: has not held yet (not a failure while the run goes on)
+    HOLDING = "holding"  # eventually: holds, for less than its hold_s so far
+    DONE = "done"  # eventually: held for its hold_s
+    NOT_REACHED = "not reached"  # eventually: the run ended before it was done
+    HOLDS = "holds"  # always: holds so far
+    FAILS = "fails"  # always: does not hold (the run fails in that frame)
+
+
+def standing(v: Validation, status: Any, *, frame_number: int, ended: bool) -> Standing:
+    """``v``'s standing from its status (``holds``, ``satisfied``) in a frame; ``ended``: the run is over."""
+    if frame_number == 0:
+        return Standing.UNJUDGED
+    if v.mode is Mode.ALWAYS:
+        return Standing.HOLDS if status.holds else Standing.FAILS
+    if status.satisfied:
+        return Standing.DONE
+    if ended:
+        return Standing.NOT_REACHED
+    return Standing.HOLDING if status.holds else Standing.PENDING
+
+
+def subject(v: Validation, world: Any) -> tuple[str, float, float] | None:
+    """What ``v`` is about and where it is in ``world`` (anything with ``robots`` and ``ball``, a
+    Session or a recorded frame): ("robot 0", x, y) for a kind about our robot, else the ball."""
+    if "robot" in v.args:
+        r = world.robots.get((Team.OURS, v.args["robot"]))
+        return None if r is None else (f"robot {v.args['robot']}", float(r.x), float(r.y))
+    b = world.ball
+    return ("ball", float(b.x), float(b.y))
+
+
+def failed_validation(validations: Any, statuses: Any) -> int | None:
+    """The index of the ``always`` validation that failed the run (the first that does not hold), or None."""
+    for i, (v, status) in enumerate(zip(validations, statuses, strict=False)):
+        if v.mode is Mode.ALWAYS and not status.holds:
+            return i
+    return None
+
+
+def failure_words(validations: Any, statuses: Any, world: Any) -> str | None:
+    """Which validation failed the run and where on the field, in one line; None if none did."""
+    i = failed_validation(validations, statuses)
+    if i is None:
+        return None
+    v = validations[i]
+    where = subject(v, world)
+    place = f": {where[0]} at ({where[1]:.2f}, {where[2]:.2f}) m" if where is not None else ""
+    return f"`{v.kind}` ({KINDS[v.kind].doc}) stopped holding at t = {world.time_s:.2f} s{place}"

@@ -32,6 +32,7 @@ from workbench.config.editor import EditConflict, ParamsEditor
 from workbench.config.params import ParamsError, ParamSpec, Problem, load_params_file, params_to_dict
 from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import Team
+from workbench.plays.validation import Standing, failure_words, standing
 from workbench.recording import MarkerKind
 from workbench.runtime.skill import Event, Skill
 from workbench.runtime.vision import VisionPreset
@@ -204,8 +205,10 @@ class ControlsPanel:
             self.outcome.content = ""
             return
         icon = {"success": "✓", "failure": "✗", "timeout": "⌛"}.get(session.outcome.value, "")
+        failed = failure_words(session.play.validations, session.validation_status, session)
+        where = f"\n\n**Failed:** {failed} (the red ✕ on the field)" if failed else ""
         self.outcome.content = (
-            f"### {icon} {session.outcome.value.upper()} at {session.time_s:.2f} s\n{_fmt(session.reason)}"
+            f"### {icon} {session.outcome.value.upper()} at {session.time_s:.2f} s\n{_fmt(session.reason)}{where}"
         )
 
     def record(self, session: Session) -> None:
@@ -227,14 +230,26 @@ class ControlsPanel:
         if session is None:
             self.validations.content = ""
             return
-        rows = ["| | validation |", "|---|---|"]
-        for v, s in zip(session.play.validations, session.validation_status, strict=False):
-            if session.frame_number == 0:
-                mark = "–"  # not judged before the first frame
-            else:
-                mark = "**done**" if s.satisfied else ("holds" if s.holds else "**fails**")
-            rows.append(f"| {mark} | {_fmt(v.label)} |")
-        set_markdown(self.validations, "\n".join(rows))
+        set_markdown(self.validations, validations_markdown(session))
+
+
+_STANDING_SHOWN = {  # how each standing reads in the validations table (bold: the run's fate is decided)
+    Standing.UNJUDGED: "–", Standing.PENDING: "pending", Standing.HOLDING: "holding", Standing.DONE: "**done**",
+    Standing.NOT_REACHED: "**not reached**", Standing.HOLDS: "holds", Standing.FAILS: "**fails**",
+}
+
+
+def validations_markdown(session: Any) -> str:
+    """The play's validations with their standing in the shown frame (a Session or a recorded frame's view)."""
+    ended = session.outcome is not None
+    rows = ["| now | validation |", "|---|---|"]
+    for v, st in zip(session.play.validations, session.validation_status, strict=False):
+        word = standing(v, st, frame_number=session.frame_number, ended=ended)
+        shown = _STANDING_SHOWN[word]
+        if word is Standing.HOLDING and st.since_s is not None and v.hold_s:
+            shown += f" ({max(session.time_s - st.since_s, 0.0):.1f} of {v.hold_s:g} s)"
+        rows.append(f"| {shown} | {_fmt(v.label)} |")
+    return "\n".join(rows)
 
 
 # ----- live skill state ------------------------------------------------------------------

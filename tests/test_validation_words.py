@@ -1,0 +1,50 @@
+"""Validation words: an ``eventually`` is pending until it holds (never "fails" while the run goes
+on), not reached when the run ends without it; a failed run names the validation and where it failed."""
+
+from __future__ import annotations
+
+from tests.test_play import BASE, STILL
+from workbench.plays.play import load_play
+from workbench.plays.validation import Standing, failure_words, standing
+from workbench.runtime.runner import Outcome, Session
+from workbench.ui.panels import validations_markdown
+
+
+def session_of(workspace_factory, validations: str, timeout: float = 1.0) -> Session:
+    text = BASE.split("validations:")[0].replace("timeout_s: 1.0", f"timeout_s: {timeout}")
+    ws = workspace_factory({"skills/still.py": STILL, "plays/p.yaml": text + "validations:\n" + validations})
+    return Session(ws, load_play(ws.play_file("p"), skill_names={"still"}), seed=1)
+
+
+def standings(s: Session) -> list[Standing]:
+    return [standing(v, st, frame_number=s.frame_number, ended=s.outcome is not None)
+            for v, st in zip(s.play.validations, s.validation_status, strict=True)]
+
+
+def test_an_eventually_is_pending_while_the_run_goes_on_then_not_reached(workspace_factory) -> None:
+    s = session_of(workspace_factory, "  - {eventually: ball_in_goal, goal: theirs}\n"
+                                      "  - {eventually: robot_near_point, robot: 0, point: [0, 0], distance_m: 0.05,"
+                                      " hold_s: 0.5}\n", timeout=0.3)
+    assert standings(s) == [Standing.UNJUDGED, Standing.UNJUDGED]
+    s.step()
+    assert standings(s) == [Standing.PENDING, Standing.HOLDING]
+    table = validations_markdown(s)
+    assert "| pending | eventually ball_in_goal" in table and "fails" not in table
+    assert "holding (0.0 of 0.5 s)" in table
+    s.run_to_end()
+    assert s.outcome is Outcome.TIMEOUT
+    assert standings(s) == [Standing.NOT_REACHED, Standing.NOT_REACHED]
+    assert "**not reached**" in validations_markdown(s)
+    assert failure_words(s.play.validations, s.validation_status, s) is None  # a timeout is not a failure
+
+
+def test_a_failed_run_says_which_validation_and_where(workspace_factory) -> None:
+    s = session_of(workspace_factory, "  - {eventually: ball_in_goal, goal: theirs}\n"
+                                      "  - {always: robot_near_point, robot: 0, point: [3, 0], distance_m: 0.1}\n")
+    s.run_to_end()
+    assert s.outcome is Outcome.FAILURE
+    assert standings(s) == [Standing.NOT_REACHED, Standing.FAILS]
+    words = failure_words(s.play.validations, s.validation_status, s)
+    me = s.robots[next(k for k in s.robots if k[1] == 0 and k[0].value == "ours")]
+    assert words is not None and words.startswith("`robot_near_point`")
+    assert f"robot 0 at ({me.x:.2f}, {me.y:.2f}) m" in words and f"t = {s.time_s:.2f} s" in words
