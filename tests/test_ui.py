@@ -390,12 +390,15 @@ def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
     wait_for(lambda: app.timeline.history is None and len(app.recorder) == 2, "recorded")
     h = app.recorder.take()
     marks = h.markers(MarkerKind.PARAM_CHANGE)
-    assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5"]
-    # The strip under the timeline's slider places it along the recording.
-    strip = marker_strip(h, marks).split("`")[1]
-    assert strip.count("P") == 1 and len(strip) == 48
+    # Made while paused at frame 1: stamped there (where it was made), not at the next frame.
+    assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5 (while paused)"]
+    assert [h.frame_number(m.index) for m in marks] == [1]
+    assert [c.frame_number for c in h.param_changes()] == [2]  # in force from the next frame
+    # The strip under the timeline's slider places it along the recording, in its kind's colour.
+    strip = marker_strip(h, marks)
+    assert strip.count('data-kind="param_change"') == 1 and "left:0.00%" in strip and "param change" in strip
     app.timeline._go(lambda h, i: 0)
-    wait_for(lambda: "P" in app.timeline.strip.content, "the strip under the slider")
+    wait_for(lambda: 'data-kind="param_change"' in app.timeline.strip.content, "the strip under the slider")
 
 
 def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, ws: Workspace) -> None:

@@ -274,7 +274,7 @@ def standing(v: Validation, status: Any, *, frame_number: int, ended: bool) -> S
     """``v``'s standing from its status (``holds``, ``satisfied``) in a frame; ``ended``: the run is over."""
     if frame_number == 0:
         return Standing.UNJUDGED
-    if v.mode is Mode.ALWAYS:
+    if Mode(v.mode) is Mode.ALWAYS:  # a recording's validations carry the mode as its value
         return Standing.HOLDS if status.holds else Standing.FAILS
     if status.satisfied:
         return Standing.DONE
@@ -296,7 +296,7 @@ def subject(v: Validation, world: Any) -> tuple[str, float, float] | None:
 def failed_validation(validations: Any, statuses: Any) -> int | None:
     """The index of the ``always`` validation that failed the run (the first that does not hold), or None."""
     for i, (v, status) in enumerate(zip(validations, statuses, strict=False)):
-        if v.mode is Mode.ALWAYS and not status.holds:
+        if Mode(v.mode) is Mode.ALWAYS and not status.holds:
             return i
     return None
 
@@ -309,4 +309,5 @@ def failure_words(validations: Any, statuses: Any, world: Any) -> str | None:
     v = validations[i]
     where = subject(v, world)
     place = f": {where[0]} at ({where[1]:.2f}, {where[2]:.2f}) m" if where is not None else ""
-    return f"`{v.kind}` ({KINDS[v.kind].doc}) stopped holding at t = {world.time_s:.2f} s{place}"
+    meaning = f" ({KINDS[v.kind].doc})" if v.kind in KINDS else ""
+    return f"`{v.kind}`{meaning} stopped holding at t = {world.time_s:.2f} s{place}"

@@ -403,7 +403,7 @@ class Recorder(History):
         self._markers: deque[Marker] = deque()
         self._first_seq = 0
         self._pending_events: deque[Event] = deque()
-        self._pending_changes: deque[tuple[str, str, Any, Any]] = deque()
+        self._pending_changes: deque[tuple[str, str, Any, Any, bool]] = deque()  # (..., marked already)
         self._noted: dict[tuple[str, str], Any] = {}
         self._known_params: dict[str, dict[str, Any]] = {}
         self._last_frame_number = -2
@@ -434,11 +434,24 @@ class Recorder(History):
         self._last_frame_number = -2  # the next frame starts a new run
         return self
 
-    def note_param_change(self, file: str | os.PathLike[str], key: str, old: Any, new: Any) -> None:
+    def note_param_change(self, file: str | os.PathLike[str], key: str, old: Any, new: Any, *,
+                          paused: bool = False) -> None:
         """A parameter changed (``file``: its params file; ``key``: its name): recorded with
-        the next frame, from which it is in force, and marked. Thread-safe."""
+        the next frame, from which it is in force, and marked there. Thread-safe.
+
+        ``paused``: the run is paused, the change made at the frame on screen: it is marked at the
+        newest frame kept (where it was made), not at the next frame, which may be another run's."""
         self._noted[(Path(file).stem, key)] = new  # so the reload that follows does not mark it again
-        self._pending_changes.append((str(file), key, old, new))
+        if paused:
+            with self._lock:
+                if self._frames and self.meta is not None:
+                    i = len(self._frames) - 1
+                    change = ParamChange(self.frame_number(i), self.time_s(i), str(file), key, old, new)
+                    self._mark(self._first_seq + i, MarkerKind.PARAM_CHANGE, change.frame_number, change.time_s,
+                               _change_label(change) + " (while paused)", None, Path(file).stem)
+                    self._pending_changes.append((str(file), key, old, new, True))
+                    return
+        self._pending_changes.append((str(file), key, old, new, False))
 
     def take(self) -> Recording:
         """A snapshot of what is kept now, which later frames do not change (cheap: frames are
@@ -504,6 +517,8 @@ class Recorder(History):
             self._sources.append((rid, skill_set, assigned, shown, {e.name for e in shown}))
         self._outcome_seen = session.outcome is not None
         self._last_kick = session.sim.last_kick
+        # Changes made before this run began belong to the run before (its meta holds their values).
+        self._pending_changes.clear()
 
     def _on_frame(self, session: Session) -> None:
         if session is not self._session:
@@ -572,10 +587,11 @@ class Recorder(History):
         if self._pending_changes:
             got_changes = []
             while self._pending_changes:
-                file, key, old, new = self._pending_changes.popleft()
+                file, key, old, new, marked = self._pending_changes.popleft()
                 change = ParamChange(fn, t, file, key, old, new)
                 got_changes.append(change)
-                self._mark(seq, MarkerKind.PARAM_CHANGE, fn, t, _change_label(change), None, Path(file).stem)
+                if not marked:  # one made while paused is marked where it was made already
+                    self._mark(seq, MarkerKind.PARAM_CHANGE, fn, t, _change_label(change), None, Path(file).stem)
             changes = tuple(got_changes)
         kick = session.sim.last_kick
         if kick is not self._last_kick:
@@ -628,7 +644,7 @@ class Recorder(History):
                 for key, new in values.items():
                     old = before.get(key)
                     if old != new and self._noted.get((skill, key), _MISSING) != new:
-                        self._pending_changes.append((str(session.params.path(skill)), key, old, new))
+                        self._pending_changes.append((str(session.params.path(skill)), key, old, new, False))
             self._known_params = now
             self._noted = {}
 

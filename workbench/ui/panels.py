@@ -343,6 +343,7 @@ class StatePanel:
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
+        self._recorded: tuple[Any, list[Event]] | None = None  # scrubbing: (the history, its events)
         self._last = ""
         self._session: Session | None = None  # whose robots _blocks holds
         self._blocks: dict[int, str] = {}  # robot id -> its block, as last built
@@ -372,9 +373,31 @@ class StatePanel:
             set_markdown(self.table, text)
 
     def add_event(self, event: Event) -> None:
-        line = f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
-        self._events.appendleft(line)
-        self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events)
+        self._events.appendleft(_event_line(event))
+        if self._recorded is None:  # scrubbing shows the recorded frame's events instead
+            self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events)
+
+    def show_recorded_events(self, history: Any, index: int) -> None:
+        """Scrubbing: the events of the scrubbed run up to the frame under the cursor, never the live
+        run's (call from the owner's loop; nothing is sent unless the list changed)."""
+        if self._recorded is None or self._recorded[0] is not history:
+            self._recorded = (history, list(history.events()))  # one pass over the history, once a snapshot
+        t = history.time_s(index)
+        lines = [_event_line(e) for e in self._recorded[1] if e.time_s <= t + 1e-9][-self._events.maxlen:][::-1]
+        text = (f"**Events up to frame {history.frame_number(index)}** (recorded)\n\n"
+                + ("\n".join(lines) or "_none_"))
+        if self.events_md.content != text:
+            self.events_md.content = text
+
+    def show_live_events(self) -> None:
+        """Back to live: the live run's recent events again (cheap when already shown)."""
+        if self._recorded is not None:
+            self._recorded = None
+            self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events) if self._events else ""
+
+
+def _event_line(event: Event) -> str:
+    return f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
 
 
 # ----- the plot --------------------------------------------------------------------------

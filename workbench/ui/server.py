@@ -181,7 +181,7 @@ class Workbench:
         with tabs.add_tab("Params", viser.Icon.ADJUSTMENTS):
             self.params = ParamsPanel(self.server, self, self.catalog, ws.params_dir,
                                       on_param_change=self.plot.mark_param_change,
-                                      on_edit=self.recorder.note_param_change)
+                                      on_edit=self._note_edit)
         with tabs.add_tab("Tune", viser.Icon.ADJUSTMENTS_ALT):
             self.tune = TunePanel(self.server, ws, play=lambda: self.play_name, vision=lambda: self.vision,
                                   notify=self._notify_any)
@@ -358,6 +358,10 @@ class Workbench:
         self.notify("Recording opened", f"{meta.play} · {len(recording)} frames: Start, Step or Reset goes back "
                     "to the live run", client=client)
 
+    def _note_edit(self, file: str, key: str, old: Any, new: Any) -> None:
+        """A browser edit, for the recording: while paused it is stamped at the frame shown (where it was made)."""
+        self.recorder.note_param_change(file, key, old, new, paused=not self.running)
+
     def _run_from_here(self, history: History, index: int) -> None:
         self.command(RunFromHere(history, index))
 
@@ -477,6 +481,7 @@ class Workbench:
     def _show_timeline(self, s: Session) -> bool:
         """Scrubbing: draw the frame under the cursor instead of the live world (True)."""
         if not self.timeline.scrubbing:
+            self.state.show_live_events()
             return False
         self.running = False  # scrubbing pauses the run
         s.apply_pending()
@@ -494,6 +499,10 @@ class Workbench:
             with self.server.atomic():
                 self.scene.update(view)  # type: ignore[arg-type]
             self.state.show_text(frame_skill_markdown(frame))
+            if h is not None and i is not None:  # every panel shows the scrubbed frame, nothing later
+                self.state.show_recorded_events(h, i)
+            self.controls.update_validations(view)  # type: ignore[arg-type]
+            self.controls.show_outcome(view)  # type: ignore[arg-type]
             self.controls.update_status(
                 f"**timeline** · recorded t = {frame.time_s:.2f} s · frame {frame.frame_number} · live run paused at "
                 f"t = {s.time_s:.2f} s (Start, Step or Reset goes back to it)")
@@ -659,7 +668,7 @@ class Workbench:
         )
         self.controls.update_validations(s)
         if self.recorder.session is s:
-            self.timeline.follow(len(self.recorder), s.time_s)
+            self.timeline.follow(len(self.recorder), s.time_s, s.frame_number)
 
     # ----- events and files ----------------------------------------------------------------
 

@@ -9,6 +9,7 @@ and the skill panel draw). Widget writes happen at most at the panel period (~10
 from __future__ import annotations
 
 import contextlib
+import html
 import os
 import tempfile
 import threading
@@ -27,26 +28,49 @@ __all__ = ["FrameView", "TimelinePanel", "frame_skill_markdown", "REPLAY_SPEEDS"
 REPLAY_SPEEDS = ("0.1x", "0.25x", "0.5x", "1x", "2x", "3x")
 _WIDGET_PERIOD_S = 0.1
 _STRIP_PERIOD_S = 0.5
-_STRIP_WIDTH = 48
-_STRIP_SYMBOLS = {MarkerKind.OUTCOME: "◆", MarkerKind.PARAM_CHANGE: "P", MarkerKind.FRUSTRATED: "F",
-                  MarkerKind.SKILL_ERROR: "E"}
+# The markers' colours on the strip under the slider, and their legend's words.
+MARKER_COLORS = {
+    MarkerKind.OUTCOME: ("#2e7d32", "outcome"),
+    MarkerKind.PARAM_CHANGE: ("#ef6c00", "param change"),
+    MarkerKind.FRUSTRATED: ("#8e24aa", "frustrated"),
+    MarkerKind.SKILL_ERROR: ("#d32f2f", "skill error"),
+    MarkerKind.KICK: ("#1565c0", "kick"),
+}
+# The slider's track in viser's panel: after its label column (7.25em), before its number box
+# (3rem and a gap); the strip is laid out the same way so that a mark sits under its frame.
+_TRACK_LEFT = "calc(7.25em + 0.625rem)"
+_TRACK_RIGHT = "calc(3rem + 1.25rem)"
 
 
-def marker_strip(h: History, marks: list[Any], width: int = _STRIP_WIDTH) -> str:
-    """A line of ``width`` cells along the slider, a marker's symbol in the cell of its frame."""
+def marker_strip(h: History, marks: list[Any], cursor: int | None = None) -> str:
+    """An HTML strip under the slider's track: a coloured tick at each marker's frame (its label as
+    the tooltip), a black line at the cursor, and the legend of the kinds present."""
     n = len(h)
-    if not marks or n < 2:
+    if n < 2:
         return ""
-    cells = ["·"] * width
+    ticks = []
+    kinds = []
     for m in marks:
-        sym = _STRIP_SYMBOLS.get(m.kind)
-        if sym is None:
+        color = MARKER_COLORS.get(m.kind)
+        if color is None:
             continue
-        c = max(0, min(width - 1, round(m.index / (n - 1) * (width - 1))))
-        if cells[c] == "·" or sym == "◆":
-            cells[c] = sym
-    legend = "◆ outcome · P param change · F frustrated · E skill error"
-    return f"`{''.join(cells)}`\n\n<small>{legend}</small>"
+        if m.kind not in kinds:
+            kinds.append(m.kind)
+        x = 100.0 * max(0, min(n - 1, m.index)) / (n - 1)
+        title = html.escape(f"frame {h.frame_number(max(0, min(n - 1, m.index)))}: {m.label}")
+        ticks.append(f'<div title="{title}" data-kind="{m.kind.value}" style="position:absolute;left:{x:.2f}%;'
+                     f'top:0;width:3px;margin-left:-1px;height:12px;background:{color[0]}"></div>')
+    if cursor is not None:
+        x = 100.0 * max(0, min(n - 1, cursor)) / (n - 1)
+        ticks.append(f'<div style="position:absolute;left:{x:.2f}%;top:-2px;width:1px;height:16px;'
+                     'background:#000"></div>')
+    legend = " ".join(
+        f'<span style="white-space:nowrap"><span style="display:inline-block;width:9px;height:9px;'
+        f'background:{MARKER_COLORS[k][0]}"></span> {MARKER_COLORS[k][1]}</span>' for k in kinds)
+    return (f'<div class="workbench-marker-strip" style="padding:0 {_TRACK_RIGHT} 0 {_TRACK_LEFT};'
+            'font-size:0.75em;margin:-0.3em 0 0.5em 0">'
+            '<div style="position:relative;height:12px;background:#eceff1;border-radius:2px">'
+            f'{"".join(ticks)}</div><div style="margin-top:3px;color:#555">{legend or "no markers yet"}</div></div>')
 
 
 class FrameView:
@@ -151,9 +175,12 @@ class TimelinePanel:
         self._dirty = False
         self._next_widgets = 0.0
         self.status = gui.add_markdown("_pause the run, then move the slider to look back_")
-        self.slider = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0)
-        self.strip = gui.add_markdown("")  # the markers at their places along the slider
+        # The slider reads the frame number the status lines say (not an index into the history).
+        self.slider = gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0,
+                                     hint="the frame shown: the same number as the status line's")
+        self.strip = gui.add_html("")  # the markers at their places along the slider's track
         self._next_strip = 0.0
+        self._strip_cursor: int | None = None
         self.steps = gui.add_button_group("Step", options=["◀ frame", "frame ▶"])
         self.outcome_btn = gui.add_button("Jump to outcome")
         self.param_btns = gui.add_button_group("Param change", options=["Prev param change", "Next param change"])
@@ -170,7 +197,7 @@ class TimelinePanel:
         def _(event: viser.GuiEvent) -> None:
             if event.client is None:
                 return  # our own write
-            self._go(lambda h, i: int(self.slider.value))
+            self._go(lambda h, i: self._index_of(h, int(self.slider.value)))
 
         @self.steps.on_click
         def _(event: viser.GuiEvent) -> None:
@@ -237,6 +264,27 @@ class TimelinePanel:
         on_open(rec, client)
         return rec
 
+    @staticmethod
+    def _index_of(h: History, frame_number: int) -> int:
+        """The index of the frame numbered ``frame_number`` in ``h`` (clamped to what it keeps)."""
+        if not len(h):
+            return 0
+        first = h.frame_number(0)
+        i = h.index_of_frame_number(frame_number)
+        return i if i is not None else (0 if frame_number < first else len(h) - 1)
+
+    def _set_range(self, first: int, last: int, value: int) -> None:
+        """The slider over frame numbers ``first``..``last`` (at least two apart), at ``value``."""
+        last = max(last, first + 1)
+        if first > self.slider.max:  # never min > max on the way
+            self.slider.max = last
+        if self.slider.min != first:
+            self.slider.min = first
+        if self.slider.max != last:
+            self.slider.max = last
+        if self.slider.value != value:
+            self.slider.value = value
+
     # ----- state changes (viser threads) ----------------------------------------------------
 
     def _fresh(self) -> None:
@@ -302,17 +350,17 @@ class TimelinePanel:
 
     # ----- the owner's loop -----------------------------------------------------------------
 
-    def follow(self, n: int, time_s: float) -> None:
-        """Not scrubbing: the slider sits at the live end of ``n`` recorded frames (call at ~10 Hz)."""
+    def follow(self, n: int, time_s: float, frame_number: int | None = None) -> None:
+        """Not scrubbing: the slider sits at the live end of ``n`` recorded frames, the newest numbered
+        ``frame_number`` (the session's; default ``n``), as the status line says (call at ~10 Hz)."""
         if self.index is not None or n <= 0:
             return
         if self.strip.content:
             self.strip.content = ""  # the markers strip is for a scrubbed history
-        top = max(n - 1, 1)
-        if self.slider.max != top:
-            self.slider.max = top
-        self.slider.value = n - 1
-        text = f"**live** · t = {time_s:.2f} s · {n} frames kept: pause, then move the slider to look back"
+        last = n if frame_number is None else frame_number
+        self._set_range(last - n + 1, last, last)
+        text = (f"**live** · frame {last} · t = {time_s:.2f} s · {n} frames kept: pause, then move the slider "
+                "to look back")
         if self.status.content != text:
             self.status.content = text
 
@@ -354,23 +402,22 @@ class TimelinePanel:
             return
         self._next_widgets = now + _WIDGET_PERIOD_S
         n = len(h)
-        if self.slider.max != max(n - 1, 1):
-            self.slider.max = max(n - 1, 1)
-        self.slider.value = i
+        self._set_range(h.frame_number(0), h.frame_number(n - 1), h.frame_number(i))
         t = h.time_s(i)
         state = "playing" if self.playing else "scrubbing"
         self.status.content = (f"**{state}** · frame {h.frame_number(i)} · t = {t:.2f} s "
                                f"of {h.start_time_s:.2f}–{h.end_time_s:.2f} s · {n} frames kept")
         self.play_btn.label = "Stop replay" if self.playing else "Play replay"
-        marks = h.markers([MarkerKind.OUTCOME, MarkerKind.PARAM_CHANGE, MarkerKind.FRUSTRATED,
-                           MarkerKind.SKILL_ERROR])
-        if now >= self._next_strip:
+        marks = h.markers(list(MARKER_COLORS))
+        if now >= self._next_strip or self._strip_cursor != i:
             self._next_strip = now + _STRIP_PERIOD_S
-            strip = marker_strip(h, marks)
+            self._strip_cursor = i
+            strip = marker_strip(h, marks, cursor=i)
             if self.strip.content != strip:
                 self.strip.content = strip
         if marks:
-            lines = [f"- `{m.time_s:6.2f} s` {m.kind.value}: {_fmt(m.label)}" for m in marks[-8:]]
+            lines = [f"- frame {h.frame_number(max(0, min(n - 1, m.index)))} · `{m.time_s:6.2f} s` "
+                     f"{m.kind.value}: {_fmt(m.label)}" for m in marks[-8:]]
             text = "**Markers**\n\n" + "\n".join(lines)
         else:
             text = ""
