@@ -410,12 +410,9 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
 
 def test_tune_tab_reports_bad_params(page) -> None:
     tab(page, "Tune")
-    label = page.locator("label:visible", has_text="Params to tune").first
-    label.wait_for()
-    # viser's text input does not carry the id its label points at: the input in the label's row.
-    box = label.locator("xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
-    box.fill("zz_probe.nope")
-    box.press("Enter")
-    page.get_by_role("button", name="Start tune").click()
+    page.get_by_text("Params to tune").first.wait_for()
+    page.get_by_text("speed_mps", exact=True).first.wait_for()  # the play's skill's params are offered
+    page.get_by_role("button", name="Start tune").click()  # none ticked
     notification(page, "Cannot tune")
+    page.get_by_text("tick at least one param").first.wait_for()
     tab(page, "Run")

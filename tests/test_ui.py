@@ -403,15 +403,16 @@ def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
 
 def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, ws: Workspace) -> None:
     tune = app.tune
-    tune.params.value = "go.nope"
+    # The play's skills' bounded params are offered, none ticked: starting says to tick one.
+    assert list(tune.picks) == ["go.speed_mps", "go.laps_count"]
     assert tune.start()
-    wait_for(lambda: not tune.running, "the bad input is refused", bound_s=30)
-    assert app.notes[-1][0] == "Cannot tune" and "nope" in app.notes[-1][1]
+    wait_for(lambda: not tune.running, "the empty pick is refused", bound_s=30)
+    assert app.notes[-1][0] == "Cannot tune" and "tick at least one param" in app.notes[-1][1]
     assert tune.apply_best() == [] and app.notes[-1][0] == "Nothing to apply"
 
     app.command(SelectPlay("go"))
     wait_for(lambda: app.session.play.name == "go", "the tuned play")
-    tune.params.value = "go.speed_mps"
+    tune.picks["go.speed_mps"].value = True
     tune.budget.value = 3
     tune.trials.value = 1
     assert tune.start()
@@ -421,6 +422,11 @@ def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, w
     assert result is not None and len(result.candidates) == 3
     assert len(tune.scores) == 3 and tune.progress.value == 100.0
     assert "3/3" in tune.status.content
+    # The score explained with its numbers, the plot's axis fitted to the scores seen.
+    assert re.search(r"best\*\*: \d+/1 succeeded .*→ score", tune.status.content), tune.status.content
+    lo, hi = tune.plot.scales["y"]["range"]
+    span = max(tune.scores) - min(tune.scores)
+    assert lo <= min(tune.scores) and max(tune.scores) <= hi <= max(tune.scores) + max(0.1 * span, 0.02) + 1e-9
     path = ws.params_dir / "go.yaml"
     before = path.read_text()
     written = tune.apply_best()

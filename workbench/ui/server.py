@@ -327,6 +327,7 @@ class Workbench:
         self.scene.attach(session)
         self.params.attach(session)
         self.plot.attach(session)
+        self.tune.show_play(session.play.name)
         self.controls.show_outcome(session)
         self.controls.show_tally(session.play.name)
         self.controls.update_validations(session)
