@@ -6,6 +6,7 @@ from __future__ import annotations
 from tests.test_play import BASE, STILL
 from workbench.plays.play import load_play
 from workbench.plays.validation import Standing, failure_words, standing
+from workbench.recording import live_frame
 from workbench.runtime.runner import Outcome, Session
 from workbench.ui.panels import validations_markdown
 
@@ -28,13 +29,13 @@ def test_an_eventually_is_pending_while_the_run_goes_on_then_not_reached(workspa
     assert standings(s) == [Standing.UNJUDGED, Standing.UNJUDGED]
     s.step()
     assert standings(s) == [Standing.PENDING, Standing.HOLDING]
-    table = validations_markdown(s)
+    table = validations_markdown(s.play.validations, live_frame(s))
     assert "| pending | eventually ball_in_goal" in table and "fails" not in table
     assert "holding (0.0 of 0.5 s)" in table
     s.run_to_end()
     assert s.outcome is Outcome.TIMEOUT
     assert standings(s) == [Standing.NOT_REACHED, Standing.NOT_REACHED]
-    assert "**not reached**" in validations_markdown(s)
+    assert "**not reached**" in validations_markdown(s.play.validations, live_frame(s))
     assert failure_words(s.play.validations, s.validation_status, s) is None  # a timeout is not a failure
 
 
@@ -45,6 +46,7 @@ def test_a_failed_run_says_which_validation_and_where(workspace_factory) -> None
     assert s.outcome is Outcome.FAILURE
     assert standings(s) == [Standing.NOT_REACHED, Standing.FAILS]
     words = failure_words(s.play.validations, s.validation_status, s)
+    assert words == failure_words(s.play.validations, s.validation_status, live_frame(s))  # a frame says the same
     me = s.robots[next(k for k in s.robots if k[1] == 0 and k[0].value == "ours")]
     assert words is not None and words.startswith("`robot_near_point`")
     assert f"robot 0 at ({me.x:.2f}, {me.y:.2f}) m" in words and f"t = {s.time_s:.2f} s" in words
