@@ -74,6 +74,9 @@ def main() -> int:
             page.set_default_timeout(60_000)  # a loaded 2-core machine is slow
             page.goto(url)
             page.get_by_role("button", name="Start").wait_for(timeout=60_000)
+            warning = page.get_by_text("Software WebGL rendering detected")  # headless Chromium's own note
+            if warning.count():
+                warning.locator("xpath=ancestor::div[contains(@class,'Notification-root')][1]//button").first.click()
             page.get_by_role("button", name="Start").click()
             frames = int(args.run_s * 60)
             deadline = time.monotonic() + 120
@@ -84,12 +87,12 @@ def main() -> int:
             page.wait_for_timeout(1500)  # the last frame drawn by software WebGL
             for name in TABS:
                 page.get_by_role("tab", name=name).click()
-                if name == "Timeline":
-                    slider = page.get_by_role("slider").filter(visible=True).first
-                    slider.focus()
-                    for _ in range(20):
-                        slider.press("ArrowLeft")
-                    slider.blur()
+                if name == "Timeline":  # scrub back 20 frames (typed: arrow keys would turn the camera too)
+                    label = page.locator("label:visible", has_text=re.compile(r"^Frame$")).first
+                    box = page.locator(f'[id="{label.get_attribute("for")}"]').locator(
+                        "xpath=following-sibling::div//input")
+                    box.fill(str(max(int(box.input_value()) - 20, 1)))
+                    box.press("Enter")
                     page.get_by_text(re.compile(r"scrubbing · frame \d+")).first.wait_for()
                 page.wait_for_timeout(1200)
                 path = out / f"tab-{name.lower()}.png"

@@ -24,7 +24,7 @@ from workbench.runtime.runner import Session
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.panels import skill_state_markdown
-from workbench.ui.scene import FieldScene, digit_segments
+from workbench.ui.scene import ID_HEIGHT_FRAC, FieldScene, digit_segments
 from workbench.ui.server import Workbench, port_is_free, serve
 from workbench.workspace import Workspace
 
@@ -484,7 +484,7 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
             np.testing.assert_allclose(arrows[:, :2], true[:, :2], atol=1e-4)
             np.testing.assert_allclose(arrows[:, 2], height + 0.002, atol=1e-6)
             # Each robot's id ("3", "10", "0") in seven-segment digits on its top, upright.
-            size = session.system.robot.radius_m * 0.6
+            size = session.system.robot.radius_m * ID_HEIGHT_FRAC
             want = np.concatenate([digit_segments(str(i), size) + true[n, :2] for n, (_, i) in enumerate(order)])
             np.testing.assert_allclose(scene.ids.points[..., :2], want, atol=1e-4)
             np.testing.assert_allclose(scene.ids.points[..., 2], height + 0.004, atol=1e-6)

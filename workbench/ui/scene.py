@@ -9,6 +9,13 @@ node (``workbench.ui.viser_writes``: without viser's per-write casts and compari
 Interaction: drag the ball to move it, shift-drag it to shoot (direction and length of the
 drag give the velocity); drag a robot to move it, shift-drag it to turn it. Every change
 goes through the :class:`Interaction` the server hands in (which submits it to the Session).
+
+Legibility: each tab opens on the whole field seen from (nearly) above, fitted to the part of
+the window the panel leaves free (:mod:`workbench.ui.camera`); the View buttons switch to the
+other presets (behind our goal, follow the ball) and back. Robots carry their id in their
+team's ink, the ball a ring of constant screen size, and every overlay kind has its own
+colour, listed in :data:`LEGEND` (shown under the buttons). Lighting is flat (ambient and a
+hemisphere light, no environment map, no shadows): no light wedges on the carpet.
 """
 
 from __future__ import annotations
@@ -23,13 +30,15 @@ import viser
 
 from workbench.model.system import SystemParams
 from workbench.model.world import Team
+from workbench.plays.validation import Standing, failed_validation, standing, subject
+from workbench.ui import camera
 from workbench.ui.viser_writes import set_position, set_scene_props
 
 if TYPE_CHECKING:
     from workbench.model.world import RobotState
     from workbench.recording.frame import FrameRecord
 
-__all__ = ["DrawOptions", "FieldScene", "Interaction", "parse_color"]
+__all__ = ["ID_HEIGHT_FRAC", "LEGEND", "DrawOptions", "FieldScene", "Interaction", "legend_html", "parse_color"]
 
 OURS_RGB = (40, 110, 235)
 THEIRS_RGB = (245, 205, 30)
@@ -42,6 +51,41 @@ PASS_RGB = (30, 220, 80)
 FAIL_RGB = (235, 40, 40)
 DONE_RGB = (120, 255, 160)
 UNJUDGED_RGB = (200, 200, 200)
+PENDING_RGB = UNJUDGED_RGB  # an eventually that has not held yet: not a failure
+DEST_RGB = (255, 255, 255)
+DEST_DRIBBLE_RGB = (0, 230, 255)
+DEST_KICK_RGB = (255, 60, 60)
+PLANNED_PATH_RGB = (190, 120, 255)  # the planned path's colour (drawn by the navigation, when it plans one)
+TRAJECTORY_RGB = (255, 170, 60)
+BALL_MARKER_RGB = (255, 120, 0)
+DEBUG_RGB = (255, 0, 255)  # a skill's debug drawing without a colour of its own
+BALL_MARKER_PX = 26  # the ball's ring, across, at any zoom
+ID_HEIGHT_FRAC = 1.1  # a robot's id digits, this many robot radii tall (12 px at the fitted Division B view)
+TRAJECTORY_MAX_S = 4.0  # the ball's predicted path is drawn this far ahead at most
+
+# What each colour on the field means (the legend under the View buttons): (name, rgb, meaning).
+LEGEND: tuple[tuple[str, tuple[int, int, int], str], ...] = (
+    ("our robots", OURS_RGB, "id in white, the arrow is the heading"),
+    ("their robots", THEIRS_RGB, "id in black"),
+    ("ball", BALL_MARKER_RGB, "the ring keeps its size on screen; a dark disk below it when airborne"),
+    ("destination", DEST_RGB, "where a robot is sent (line from the robot; cyan: dribbling, red: kicking)"),
+    ("planned path", PLANNED_PATH_RGB, "the route the navigation plans to the destination"),
+    ("ball trajectory", TRAJECTORY_RGB, "where the ball rolls if nothing touches it"),
+    ("debug drawing", DEBUG_RGB, "the skills' own points, lines, circles, text (their colours)"),
+    ("validation holds", PASS_RGB, "light green once an eventually is done"),
+    ("validation pending", PENDING_RGB, "an eventually that has not held yet"),
+    ("validation fails", FAIL_RGB, "an always that broke; a red cross where the run failed"),
+)
+
+
+def legend_html() -> str:
+    """The legend: a colour swatch and a few words for each kind of drawing."""
+    rows = "".join(
+        f'<div style="display:flex;gap:0.45em;align-items:baseline;margin:0.1em 0">'
+        f'<span style="flex:none;display:inline-block;width:0.9em;height:0.9em;border:1px solid #888;'
+        f'background:rgb{rgb}"></span><span><b>{name}</b> <span style="color:#666">{what}</span></span></div>'
+        for name, rgb, what in LEGEND)
+    return f'<div class="workbench-legend" style="font-size:0.8em;padding:0 0.75rem 0.5em">{rows}</div>'
 
 _NAMED = {
     "magenta": (255, 0, 255),
@@ -69,6 +113,12 @@ _SHOOT_GAIN_PER_S = 2.0  # a 1 m shift-drag shoots at 2 m/s
 _UNSET = object()
 _FOLLOWS_BALL = {"robot_near_ball", "ball_speed_below"}
 _FOLLOWS_ROBOT = {"robot_faces_point", "robot_has_ball", "skill_finished", "not_frustrated_longer_than"}
+
+
+_STANDING_RGB = {
+    Standing.UNJUDGED: UNJUDGED_RGB, Standing.PENDING: PENDING_RGB, Standing.HOLDING: PASS_RGB,
+    Standing.DONE: DONE_RGB, Standing.NOT_REACHED: FAIL_RGB, Standing.HOLDS: PASS_RGB, Standing.FAILS: FAIL_RGB,
+}
 
 
 def parse_color(color: Any) -> tuple[int, int, int]:
@@ -111,6 +161,7 @@ class DrawOptions:
     destinations: bool = True
     validations: bool = True
     labels: bool = True
+    trajectory: bool = True
 
 
 # ----- geometry helpers ------------------------------------------------------------------
@@ -199,12 +250,12 @@ def robot_mesh(radius_m: float, front_m: float, height_m: float, n: int = 28) ->
 
 
 def arrow_mesh(radius_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """A flat triangle near the front edge of a robot's top, pointing along +x (its heading).
+    """A flat triangle at the front edge of a robot's top, pointing along +x (its heading).
 
     It leaves the middle of the top free for the robot's id.
     """
     verts = np.array(
-        [[radius_m * 0.92, 0, 0], [radius_m * 0.45, radius_m * 0.32, 0], [radius_m * 0.45, -radius_m * 0.32, 0]],
+        [[radius_m * 0.98, 0, 0], [radius_m * 0.66, radius_m * 0.36, 0], [radius_m * 0.66, -radius_m * 0.36, 0]],
         dtype=np.float32,
     )
     return verts, np.array([[0, 1, 2]], dtype=np.uint32)
@@ -268,9 +319,21 @@ class FieldScene:
         self.ids: Any = None
         self._n_arrows = 0
         self.dest_ghosts: Any = None
+        self._marker_px_per_m = 0.0  # the scale the ball's ring was built for
+        self._camera_px_per_m = 0.0  # the latest client camera's (the ring follows it)
+        self._fitted: set[int] = set()  # clients whose camera was fitted to the field
+        self._following: set[int] = set()  # clients whose camera follows the ball
         self.scene.set_up_direction("+z")
+        # Flat light: the HDRI environment map and the default lights' shadows drew a lighter wedge
+        # across the carpet; an ambient and a hemisphere light (sky above) light every top alike.
+        self.scene.configure_environment_map(None)
+        self.scene.configure_default_lights(enabled=False, cast_shadow=False)
+        self.scene.add_light_ambient("/lights/ambient", intensity=1.1)
+        self.scene.add_light_hemisphere("/lights/sky", sky_color=(255, 255, 255), ground_color=(90, 90, 90),
+                                        intensity=1.6)
         self._build_static(system)
         self._build_dynamic(system)
+        server.on_client_connect(self._on_connect)
 
     # ----- building ------------------------------------------------------------------------
 
@@ -324,8 +387,14 @@ class FieldScene:
                            position=(sign * (wx + t / 2), 0, wh / 2)))
             add(sc.add_box(f"/field/wall_y{sign}", color=WALL_RGB, dimensions=(2 * wx, t, wh),
                            position=(0, sign * (wy + t / 2), wh / 2)))
-        self.server.initial_camera.position = (0.0, -1.05 * wy - 2.2, 0.95 * wx + 2.5)
-        self.server.initial_camera.look_at = (0.0, -0.35, 0.0)
+        # Before a tab reports its canvas size, the view for a 1600 x 1000 window; each tab's own
+        # view is fitted when its camera first reports (see _on_camera).
+        view = camera.fit_field(wx + 0.02, wy + 0.02, 1600, 1000)
+        self.server.initial_camera.fov = view.fov_rad
+        self.server.initial_camera.position = view.position
+        self.server.initial_camera.look_at = view.look_at
+        self.server.initial_camera.up = view.up
+        self._camera_px_per_m = camera.px_per_m(view.position, view.look_at, view.fov_rad, 1000)
 
     def _build_dynamic(self, system: SystemParams) -> None:
         sc = self.scene
@@ -335,12 +404,17 @@ class FieldScene:
             "/ball_marker", radius=r * 1.1, height=0.001, color=(20, 20, 20), position=(0, 0, 0.0015), visible=False,
             cast_shadow=False,
         )
+        # The ball's ring: a unit circle, scaled to BALL_MARKER_PX on screen (see _ball_ring).
+        self.ball_ring = sc.add_line_segments("/ball_ring", _circle(0, 0, 1.0, 0.0, 32).astype(np.float32),
+                                              BALL_MARKER_RGB, thickness=0.012, position=(0, 0, 0.01))
+        self.trajectory = sc.add_line_segments("/ball_trajectory", np.zeros((1, 2, 3), np.float32), TRAJECTORY_RGB,
+                                               thickness=0.012, visible=False)
         self.shoot_preview = sc.add_line_segments(
             "/interaction/shoot", np.zeros((1, 2, 3)), (255, 60, 60), thickness=0.02, visible=False
         )
         empty = np.zeros((1, 2, 3), dtype=np.float32)
         self.validation_lines = sc.add_line_segments("/validations", empty, PASS_RGB, thickness=0.015, visible=False)
-        self.dest_lines = sc.add_line_segments("/destinations/paths", empty, (255, 255, 255), thickness=0.006,
+        self.dest_lines = sc.add_line_segments("/destinations/paths", empty, DEST_RGB, thickness=0.012,
                                                visible=False)
         self.debug_lines = sc.add_line_segments("/debug/lines", empty, (255, 0, 255), thickness=0.008, visible=False)
         self.debug_circles = sc.add_line_segments("/debug/circles", empty, (255, 0, 255), thickness=0.008,
@@ -383,19 +457,21 @@ class FieldScene:
             )
             self._session_nodes.append(t.body)
             self._bind_robots(team, t.body)
-            t.ids = {r.robot_id: digit_segments(str(r.robot_id), rob.radius_m * 0.6) for r in mine}
+            t.ids = {r.robot_id: digit_segments(str(r.robot_id), rob.radius_m * ID_HEIGHT_FRAC) for r in mine}
         n_all = len(robots)
         if n_all:
             av, af = arrow_mesh(rob.radius_m)
+            ink = np.array([(255, 255, 255) if team is Team.OURS else (20, 20, 20)
+                            for team, t in self._teams.items() for _ in t.keys], dtype=np.uint8)
             self.arrows = self.scene.add_batched_meshes_simple(
                 "/robots/heading", av, af, batched_wxyzs=np.tile([1, 0, 0, 0], (n_all, 1)).astype(np.float32),
-                batched_positions=np.zeros((n_all, 3), dtype=np.float32), batched_colors=(255, 255, 255),
+                batched_positions=np.zeros((n_all, 3), dtype=np.float32), batched_colors=ink,
                 lod="off", cast_shadow=False, side="double",
             )
             self._session_nodes.append(self.arrows)
             self._n_arrows = n_all
             self.ids = self.scene.add_line_segments(
-                "/robots/ids", np.zeros((1, 2, 3), np.float32), (255, 255, 255), thickness=0.009,
+                "/robots/ids", np.zeros((1, 2, 3), np.float32), (255, 255, 255), thickness=0.02,
                 visible=self.options.labels,
             )
             self._session_nodes.append(self.ids)
@@ -431,7 +507,7 @@ class FieldScene:
             placed[..., 2] = rob.height_m + 0.004  # on the robot's top, upright for the default camera
             segs.append(placed)
             owner.append(np.full(len(digits), i))
-            ink = (10, 25, 80) if team is Team.OURS else (30, 30, 30)
+            ink = (255, 255, 255) if team is Team.OURS else (20, 20, 20)
             colors.append(np.broadcast_to(np.array(ink, np.uint8), placed.shape))
         self._id_base = np.concatenate(segs).astype(np.float32) if segs else np.zeros((0, 2, 3), np.float32)
         self._id_owner = np.concatenate(owner) if owner else np.zeros(0, dtype=np.intp)
@@ -512,6 +588,8 @@ class FieldScene:
         put(self.ball_marker, "visible", airborne, airborne)
         if airborne:
             put(self.ball_marker, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.0015))
+        self._ball_ring(ball)
+        self._update_trajectory(ball)
         robots = frame.robots
         # Every robot's pose in one array (the teams' instance order, ours first), keys as bytes:
         # one comparison per node instead of a tuple of rounded floats.
@@ -567,7 +645,7 @@ class FieldScene:
                 colors.append((255, 255, 255))
                 continue
             rows.append((d.x, d.y, 0.001, d.rotation))
-            colors.append((255, 60, 60) if d.kick_speed_mps > 0 else (0, 230, 255) if d.dribble else (255, 255, 255))
+            colors.append(DEST_KICK_RGB if d.kick_speed_mps > 0 else DEST_DRIBBLE_RGB if d.dribble else DEST_RGB)
             segs.append((me.x, me.y, d.x, d.y))
         arr = np.array(rows, dtype=np.float64)
         rounded = arr.round(4)
@@ -640,7 +718,7 @@ class FieldScene:
         ball = frame.ball
         unjudged = frame.frame_number == 0
         # Only the validations that follow the ball or a robot move; the others change colour only.
-        key_parts: list[Any] = []
+        key_parts: list[Any] = [frame.outcome]
         for v, status in zip(validations, frame.validation_status, strict=False):
             key_parts.append((status.holds, status.satisfied, unjudged))
             if v.kind in _FOLLOWS_BALL:
@@ -658,13 +736,128 @@ class FieldScene:
             geo = _validation_geometry(v.kind, v.args, rr, robots, ball, f)
             if geo is None:
                 continue
-            rgb = UNJUDGED_RGB if unjudged else DONE_RGB if status.satisfied else PASS_RGB if status.holds else FAIL_RGB
+            rgb = _STANDING_RGB[standing(v, status, frame_number=frame.frame_number, ended=frame.outcome is not None)]
             segs.append(geo)
             colors.append(np.broadcast_to(np.array(rgb, np.uint8), geo.shape))
+        failed = failed_validation(validations, frame.validation_status) if frame.outcome is not None else None
+        where = subject(validations[failed], frame) if failed is not None else None
+        if where is not None:  # a red cross where the run failed
+            _, x, y = where
+            d = 0.16
+            cross = np.array([[[x - d, y - d, _DEBUG_Z], [x + d, y + d, _DEBUG_Z]],
+                              [[x - d, y + d, _DEBUG_Z], [x + d, y - d, _DEBUG_Z]]])
+            segs += [cross, _circle(x, y, d * 1.5, _DEBUG_Z, 32)]
+            colors += [np.broadcast_to(np.array(FAIL_RGB, np.uint8), g.shape) for g in segs[-2:]]
         put(self.validation_lines, "visible", bool(segs), bool(segs))
         if segs:
             set_scene_props(self.validation_lines, {"points": np.concatenate(segs).astype(np.float32),
                                                     "colors": np.concatenate(colors).astype(np.uint8)})
+
+    def _ball_ring(self, ball: Any) -> None:
+        """The ball's ring: BALL_MARKER_PX across on screen whatever the zoom (rebuilt when the zoom changes)."""
+        scale = self._camera_px_per_m
+        if scale > 0 and abs(scale - self._marker_px_per_m) > 0.08 * self._marker_px_per_m:
+            self._marker_px_per_m = scale
+            radius = max(BALL_MARKER_PX / 2 / scale, self.system.ball.radius_m * 1.6)
+            set_scene_props(self.ball_ring, {"points": _circle(0, 0, radius, 0.0, 32).astype(np.float32),
+                                             "thickness": 2.5 / scale})
+        self._put(self.ball_ring, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.01))
+
+    def _update_trajectory(self, ball: Any) -> None:
+        """Where the ball rolls on its own: straight on, slowing at the rolling deceleration, to where it stops."""
+        speed = math.hypot(ball.vx, ball.vy)
+        decel = self.system.ball.rolling_deceleration_mps2
+        show = self.options.trajectory and speed > 0.05
+        self._put(self.trajectory, "visible", show, show)
+        if not show:
+            return
+        t_stop = min(speed / decel if decel > 0 else TRAJECTORY_MAX_S, TRAJECTORY_MAX_S)
+        length = speed * t_stop - 0.5 * decel * t_stop**2 if decel > 0 else speed * t_stop
+        ux, uy = ball.vx / speed, ball.vy / speed
+        f = self.system.field
+        # dashes of 0.1 m with gaps, up to the wall
+        n = max(1, min(int(length / 0.2), 200))
+        starts = np.linspace(0.0, length, n, endpoint=False)
+        xs0, ys0 = ball.x + ux * starts, ball.y + uy * starts
+        xs1, ys1 = xs0 + ux * min(0.1, length), ys0 + uy * min(0.1, length)
+        inside = (np.abs(xs1) <= f.wall_x_m) & (np.abs(ys1) <= f.wall_y_m)
+        pts = np.zeros((int(inside.sum()) or 1, 2, 3), np.float32)
+        if inside.any():
+            pts[:, 0, 0], pts[:, 0, 1] = xs0[inside], ys0[inside]
+            pts[:, 1, 0], pts[:, 1, 1] = xs1[inside], ys1[inside]
+        pts[..., 2] = _DEBUG_Z
+        self._put(self.trajectory, "points", (round(ball.x, 3), round(ball.y, 3), round(ball.vx, 2), round(ball.vy, 2)),
+                  pts)
+
+    # ----- the camera (viser threads) -----------------------------------------------------
+
+    def _on_connect(self, client: Any) -> None:
+        client.camera.on_update(self._on_camera)
+
+    def _on_camera(self, cam: Any) -> None:
+        """A tab's camera moved (or reported its canvas for the first time: then the field is fitted to it)."""
+        cid = cam.client.client_id
+        if cid not in self._fitted and cam.image_width > 0:
+            self._fitted.add(cid)
+            self.apply_view(cam.client, self.fit_view(cam.image_width, cam.image_height))
+            return
+        self._camera_px_per_m = camera.px_per_m(tuple(cam.position), tuple(cam.look_at), cam.fov, cam.image_height)
+
+    def fit_view(self, image_w: int, image_h: int) -> camera.View:
+        """The whole field, walls included, beside the panel of an ``image_w`` x ``image_h`` canvas."""
+        f = self.system.field
+        return camera.fit_field(f.wall_x_m + 0.02, f.wall_y_m + 0.02, image_w, image_h)  # the walls' outer faces
+
+    def apply_view(self, client: Any, view: camera.View) -> None:
+        """Move ``client``'s camera to ``view``."""
+        cam = client.camera
+        with client.atomic():
+            cam.fov = view.fov_rad
+            cam.up_direction = view.up
+            cam.position = view.position
+            cam.look_at = view.look_at
+        self._camera_px_per_m = camera.px_per_m(view.position, view.look_at, view.fov_rad,
+                                                cam.image_height if cam.image_height else 1000)
+
+    def preset(self, client: Any, name: str) -> None:
+        """A View button: 'Top-down' (the fitted field), 'Behind our goal', 'Follow ball' (until another)."""
+        cid = client.client_id
+        self._following.discard(cid)
+        if name == "Follow ball":
+            self._following.add(cid)
+            self.apply_view(client, camera.follow_ball(*self._ball_xy))
+        elif name == "Behind our goal":
+            self.apply_view(client, camera.behind_goal(self.system.field.half_length_m))
+        else:
+            cam = client.camera
+            self.apply_view(client, self.fit_view(cam.image_width or 1600, cam.image_height or 1000))
+
+    def follow(self) -> None:
+        """Keep the following tabs' cameras over the ball (the live loop, after a draw)."""
+        if not self._following:
+            return
+        clients = self.server.get_clients()
+        for cid in list(self._following):
+            client = clients.get(cid)
+            if client is None:
+                self._following.discard(cid)
+                continue
+            at = client.camera.look_at
+            x, y = self._ball_xy
+            if math.hypot(at[0] - x, at[1] - y) > 0.03:
+                self.apply_view(client, camera.follow_ball(x, y))
+
+    def add_view_controls(self, gui: Any) -> None:
+        """The View buttons and the legend (in the current GUI container)."""
+        views = gui.add_button_group("View", ["Top-down", "Behind our goal", "Follow ball"],
+                                     hint="Top-down fits the whole field beside this panel")
+
+        @views.on_click
+        def _(event: viser.GuiEvent) -> None:
+            if event.client is not None:
+                self.preset(event.client, str(event.target.value))
+
+        gui.add_html(legend_html())
 
     # ----- interaction -------------------------------------------------------------------
 

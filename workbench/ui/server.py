@@ -174,6 +174,7 @@ class Workbench:
         tabs = gui.add_tab_group()
         with tabs.add_tab("Run", viser.Icon.PLAYER_PLAY):
             self.controls = ControlsPanel(self.server, self, ws.play_names(), play, seed, vision.value)
+            self.scene.add_view_controls(gui)  # the camera presets and the legend
             with gui.add_folder("Field", expand_by_default=False):
                 self._add_field_controls()
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
@@ -288,6 +289,7 @@ class Workbench:
             ("circles", "Debug circles"),
             ("texts", "Debug text"),
             ("destinations", "Destinations and paths"),
+            ("trajectory", "Ball trajectory"),
             ("validations", "Validations"),
             ("labels", "Robot ids"),
         ):
@@ -460,6 +462,7 @@ class Workbench:
             self._attach_scene(s, frame)
             with self.server.atomic():
                 self.scene.update(frame)
+            self.scene.follow()  # the tabs whose camera follows the ball
             self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
             st.next_scene = now + _SCENE_PERIOD_S
             st.shown += 1

@@ -67,9 +67,10 @@ def marker_strip(h: History, marks: list[Any], cursor: int | None = None) -> str
         f'<span style="white-space:nowrap"><span style="display:inline-block;width:9px;height:9px;'
         f'background:{MARKER_COLORS[k][0]}"></span> {MARKER_COLORS[k][1]}</span>' for k in kinds)
     return (f'<div class="workbench-marker-strip" style="padding:0 {_TRACK_RIGHT} 0 {_TRACK_LEFT};'
-            'font-size:0.75em;margin:-0.3em 0 0.5em 0">'
+            'margin:-0.3em 0 0.5em 0">'
             '<div style="position:relative;height:12px;background:#eceff1;border-radius:2px">'
-            f'{"".join(ticks)}</div><div style="margin-top:3px;color:#555">{legend or "no markers yet"}</div></div>')
+            f'{"".join(ticks)}</div><div style="margin-top:3px;color:#555;font-size:0.75em">'
+            f'{legend or "no markers yet"}</div></div>')
 
 
 def load_upload(name: str, content: bytes) -> Recording:
