@@ -408,6 +408,8 @@ def format_summary(s: BatchSummary) -> str:
         f"{s.play}: {d['successes']}/{d['trials']} succeeded ({100 * d['success_rate']:.0f}%){ci}, "
         f"median time {median}, {s.vision} vision, seed {s.seed} ({outcomes})"
     ]
+    in_all = f" ({d['errors']} in all)" if d["errors"] else ""
+    lines[0] += f", skill errors in {d['trials_with_errors']} trials{in_all}"
     lines += failed_seeds(s.results)
     return "\n".join(lines)
 

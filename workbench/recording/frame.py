@@ -38,6 +38,7 @@ __all__ = [
     "Marker",
     "MarkerKind",
     "ParamChange",
+    "PathPoint",
     "RecordingMeta",
     "SkillRecord",
     "ValidationInfo",
@@ -153,6 +154,13 @@ class DebugCircle(NamedTuple):
     color: Color
 
 
+class PathPoint(NamedTuple):
+    """A point of a planned path (m)."""
+
+    x: float
+    y: float
+
+
 class DebugText(NamedTuple):
     """A text drawn at (x, y) (m)."""
 
@@ -175,11 +183,11 @@ class DebugRecord:
 class FrameRecord:
     """One recorded frame, read back as objects (built anew on every ``History.frame`` call).
 
-    Named like the Session's own attributes, so code that draws a Session can draw a frame:
-    ``ball``, ``robot_list``/``robots`` (the true world after the frame's physics, at
-    ``time_s``), ``vision`` (the frame the skills saw, at ``vision.time_s``), ``destinations``,
-    ``validation_status``, ``outcome``/``reason``. ``skills`` holds, per robot, the skills the
-    live panel shows (the assigned one first); ``debug`` the robots that drew something;
+    Named like the Session's own attributes: ``ball``, ``robot_list``/``robots`` (the true world
+    after the frame's physics, at ``time_s``), ``vision`` (the frame the skills saw, at
+    ``vision.time_s``), ``destinations`` and ``paths`` (navigation's plan to each), ``validation_status``,
+    ``outcome``/``reason``. ``skills`` holds, per robot, the skills the live panel shows (the
+    assigned one first); ``debug`` the robots that drew something;
     ``events`` and ``param_changes`` what happened in (or just before) this frame.
 
     Each field's ``topic`` is the MCAP topic it is written on (frames where every field of a
@@ -197,6 +205,9 @@ class FrameRecord:
     destinations: dict[int, Destination] = field(
         metadata=_meta("each of our robots' Destination at the end of the frame (kicks already cleared)",
                        topic="/destinations"))
+    paths: dict[int, tuple[PathPoint, ...]] = field(
+        metadata=_meta("each of our robots' planned path (navigation): where it was seen, the intermediate point "
+                       "if the straight way was blocked, its target kept in the field", topic="/destinations"))
     skills: dict[int, tuple[SkillRecord, ...]] = field(
         metadata=_meta("per robot, the skills the live panel shows (assigned first)", topic="/skills"))
     stopped: frozenset[int] = field(metadata=_meta("our robots stopped by a skill error", topic="/skills"))

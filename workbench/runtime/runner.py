@@ -27,6 +27,7 @@ from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup, placement_problems
 from workbench.plays.validation import Mode
 from workbench.runtime.motion import MotionBatch
+from workbench.runtime.navigation import NavigationBatch, flags_of
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
@@ -66,6 +67,17 @@ class SkillError:
         return {"skill": self.skill, "robot_id": self.robot_id, "hook": self.hook, "frame": self.frame,
                 "time_s": self.time_s, "exception": self.exception, "traceback": self.traceback}
 
+    @property
+    def where(self) -> str:
+        """The traceback's innermost ``File "...", line N, in f`` line: where it raised."""
+        places = [line.strip() for line in self.traceback.splitlines() if line.lstrip().startswith('File "')]
+        return places[-1] if places else "?"
+
+    def brief_json(self) -> dict[str, Any]:
+        """One entry of a trial's ``errors`` list: robot, skill, hook, exception, where, frame."""
+        return {"robot_id": self.robot_id, "skill": self.skill, "hook": self.hook, "exception": self.exception,
+                "where": self.where, "frame": self.frame, "time_s": self.time_s}
+
 
 @dataclass(frozen=True, slots=True)
 class TrialResult:
@@ -75,11 +87,13 @@ class TrialResult:
     frames: int
     reason: str
     error: SkillError | None = None  # the first skill error of the run, if any
+    errors: tuple[SkillError, ...] = ()  # every skill error of the run, in order
 
     def to_json(self) -> dict[str, Any]:
         """The trial as ``run --json`` prints it."""
         return {"seed": self.seed, "outcome": self.outcome.value, "time_s": self.time_s, "frames": self.frames,
-                "reason": self.reason, "error": None if self.error is None else self.error.to_json()}
+                "reason": self.reason, "error": None if self.error is None else self.error.to_json(),
+                "errors": [e.brief_json() for e in self.errors]}
 
 
 @dataclass(slots=True)
@@ -155,6 +169,7 @@ class Session:
         self.params = ParamSource(workspace.params_dir, merged)
         self.events: deque[Event] = deque(maxlen=500)
         self.first_error: SkillError | None = None  # the first skill that raised in this run
+        self.errors: list[SkillError] = []  # every skill that raised in this run
         # Wall-clock seconds a frame's skills may take before the one running is stopped (a
         # frame takes well under a millisecond; a skill past this never returns).
         self.skill_budget = Budget(SKILL_BUDGET_S)
@@ -173,6 +188,7 @@ class Session:
         if seed is not None:
             self.seed = seed
         self.first_error = None
+        self.errors = []
         system = self.system
         setup = draw_setup(self.play, np.random.default_rng(self.seed))
         self.sim = Simulator(system)
@@ -237,6 +253,8 @@ class Session:
             dt=self._frame_dt_s,
             out=sim.drive_commands,
         )
+        # Navigation beneath every Destination: it rewrites the motion inputs' targets each frame.
+        self.navigation = NavigationBatch(self._robot_keys, system, motion_inputs=self.motion.inputs)
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
@@ -247,10 +265,11 @@ class Session:
         # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
         index, offsets = self.motion.index, self.motion.offsets
         ours = [(index[(Team.OURS, rid)], rid, dest) for rid, dest in self.destinations.items()]
-        self._our_inputs = [(offsets[i], i, rid, dest) for i, rid, dest in ours]
+        nav_offsets = self.navigation.offsets
+        self._our_inputs = [(offsets[i], nav_offsets[i], i, rid, dest) for i, rid, dest in ours]
         theirs = [(index[(Team.THEIRS, rid)], rid, opponent) for rid, opponent in self.opponents.items()]
         self._their_inputs = [
-            (offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
+            (offsets[i], nav_offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
             for i, rid, opponent in theirs
         ]
         # Every robot is one of ours or an opponent: each has a Destination to pack every frame.
@@ -328,33 +347,42 @@ class Session:
             listener(self)
 
     def _drive(self, frame: VisionFrame, time_s: float) -> None:
-        """Motion control and physics of the frame: every robot's seen pose and Destination
-        packed into one array, one call for all controllers (into the simulator's drive), the
-        dribblers and kicks handed to the simulator as its actions, one physics step."""
-        motion = self.motion
+        """Navigation, motion control and physics of the frame: every robot's seen pose and
+        Destination packed into one array (and its velocity and navigation flags beside it),
+        one call to plan every path (navigation.py), one for all controllers (into the
+        simulator's drive), the dribblers and kicks handed to the simulator as its actions, one
+        physics step. A Destination's kick and its navigation flags hold for one frame."""
+        motion, navigation = self.motion, self.navigation
         pack, inputs = motion.pack, motion.inputs
+        nav_pack, nav_inputs = navigation.pack, navigation.inputs
         actions: list[Action] = []
         seen = frame.ours
-        for offset, index, robot_id, dest in self._our_inputs:
+        for offset, nav_offset, index, robot_id, dest in self._our_inputs:
             o = seen[robot_id]
             pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+            nav_pack(nav_inputs, nav_offset, o.vx, o.vy, flags_of(dest))
+            dest.avoid_robots, dest.avoid_ball, dest.avoid_defense_areas = True, False, False
             if dest.dribble or dest.kick_speed_mps or dest.chip:  # the kick is a one-shot: consumed
                 actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
                 dest.kick_speed_mps = 0.0
                 dest.chip = False
         if self._their_inputs:
             sim, ball, robots, seen = self.sim, self.ball, self.robots, frame.theirs
-            for offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
+            for offset, nav_offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
                 holds_ball = needs_holds_ball and sim.ball_in_mouth(key)
                 dest = decide(robots[key], ball, holds_ball=holds_ball, time_s=time_s)
                 o = seen[robot_id]
                 pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
+                nav_pack(nav_inputs, nav_offset, o.vx, o.vy, 0)
                 if dest.dribble or dest.kick_speed_mps or dest.chip:
                     actions.append((index, dest.dribble, dest.kick_speed_mps, dest.chip))
                     dest.kick_speed_mps = 0.0
                     dest.chip = False
             if len(actions) > 1:
                 actions.sort()
+        b = frame.ball
+        navigation.set_ball(b.x, b.y, b.vx, b.vy)
+        navigation.run()
         motion.run()
         self.sim.step(actions)
 
@@ -366,7 +394,7 @@ class Session:
         if self.outcome is None:
             self.outcome, self.reason = Outcome.TIMEOUT, "stopped before the play ended"
         return TrialResult(self.seed, self.outcome, round(self.time_s, 6), self.frame_number, self.reason,
-                           self.first_error)
+                           self.first_error, tuple(self.errors))
 
     # ----- changes between frames ----------------------------------------------------------
 
@@ -476,11 +504,14 @@ class Session:
         return robot_list
 
     def _report(self, event: Event) -> None:
-        if event.kind is EventKind.SKILL_ERROR and self.first_error is None and event.robot_id is not None:
+        if event.kind is EventKind.SKILL_ERROR and event.robot_id is not None:
             trace = event.traceback or ""
             lines = [line for line in trace.strip().splitlines() if line.strip()]
-            self.first_error = SkillError(event.skill or "?", event.robot_id, event.hook or "?", self.frame_number,
-                                          round(event.time_s, 6), lines[-1] if lines else "?", trace)
+            error = SkillError(event.skill or "?", event.robot_id, event.hook or "?", self.frame_number,
+                               round(event.time_s, 6), lines[-1] if lines else "?", trace)
+            self.errors.append(error)
+            if self.first_error is None:
+                self.first_error = error
         self.events.append(event)
         for listener in self._listeners:
             listener(event)

@@ -159,7 +159,7 @@ void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls
  * not libm's hypot, which rounds differently in about 1 case in 7000: scaled by a power of
  * two, squared exactly (Veltkamp-Dekker split), summed with compensation, and the square root
  * corrected once. Skills measure distances with math.hypot: motion control rounds as they do
- * (tests/test_motion.py compares the two on 200,000 pairs). */
+ * (tests/runtime/test_motion.py compares the two on 200,000 pairs). */
 static inline void exact_square_part(double x, double y, double *hi, double *lo) {
     double t = x * 134217729.0; /* 2**27 + 1 */
     double xh = t - (t - x);
@@ -293,5 +293,312 @@ void motion_control(const MotionLimits *m, int count, const double *in, double *
         o[0] = c * vx + s * vy;
         o[1] = -s * vx + c * vy;
         o[2] = w;
+    }
+}
+
+/* ------------------------------------------------------------------------- navigation */
+
+/* Seconds to cover d metres from rest to rest under v_max and a_max (bang-bang). */
+static double rest_to_rest_s(double d, double v_max, double a_max) {
+    if (d * a_max > v_max * v_max) return d / v_max + v_max / a_max;
+    return 2.0 * sqrt(d / a_max);
+}
+
+static double clamp_to(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/* (x, y) moved inside the box a robot's centre keeps to, and out of the goal mouths. */
+static void keep_in_field(const NavLimits *n, double *x, double *y) {
+    *x = clamp_to(*x, -n->box_x, n->box_x);
+    *y = clamp_to(*y, -n->box_y, n->box_y);
+    if (fabs(*y) < n->goal_mouth_y) *x = clamp_to(*x, -n->goal_line_x, n->goal_line_x);
+}
+
+/* (x, y) moved out of the grown defense areas, to the nearest of their front and side edges
+ * (never towards the goal line). */
+static void keep_out_of_defense(const NavLimits *n, double *x, double *y) {
+    if (fabs(*x) <= n->defense_x || fabs(*y) >= n->defense_y) return;
+    double to_front = fabs(*x) - n->defense_x;
+    double to_side = n->defense_y - fabs(*y);
+    if (to_front <= to_side) {
+        *x = copysign(n->defense_x, *x);
+    } else {
+        *y = copysign(n->defense_y, *y);
+    }
+}
+
+/* Whether the segment a-b meets a grown defense area (Liang-Barsky on the two boxes
+ * defense_x <= |x| <= box_x + 1, |y| <= defense_y); a start inside one leaves it freely. */
+static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, double by) {
+    for (int side = -1; side <= 1; side += 2) {
+        double lo_x = side > 0 ? n->defense_x : -(n->box_x + 1.0);
+        double hi_x = side > 0 ? n->box_x + 1.0 : -n->defense_x;
+        if (ax >= lo_x && ax <= hi_x && fabs(ay) <= n->defense_y) continue; /* leaving it */
+        double dx = bx - ax, dy = by - ay, t0 = 0.0, t1 = 1.0;
+        double p[4] = {-dx, dx, -dy, dy};
+        double q[4] = {ax - lo_x, hi_x - ax, ay + n->defense_y, n->defense_y - ay};
+        int hit = 1;
+        for (int k = 0; k < 4 && hit; k++) {
+            if (p[k] == 0.0) {
+                if (q[k] < 0.0) hit = 0;
+            } else {
+                double r = q[k] / p[k];
+                if (p[k] < 0.0) {
+                    if (r > t1) hit = 0; else if (r > t0) t0 = r;
+                } else {
+                    if (r < t0) hit = 0; else if (r < t1) t1 = r;
+                }
+            }
+        }
+        if (hit) return side > 0 ? -2 : -3;
+    }
+    return -1;
+}
+
+/* The first obstacle robot i meets driving from a (at time t0) to b (at t1), or -1: every robot
+ * (NAV_ROBOTS) and the ball (NAV_BALL, index count) predicted along its velocity up to the
+ * horizon, tested in the obstacle's frame (the robot's motion relative to it is the segment
+ * between the two relative positions). *first_t is where along the segment it is met. An
+ * obstacle the robot starts inside of and moves away from is no obstacle; on the last leg
+ * (last = 1) neither is one the destination is inside of (the skill wants to be there). */
+/* Where along the relative segment s -> e (0..1) it first comes within sqrt(r2) of the origin,
+ * as the point of closest approach, or -1 when it never does. */
+static double closest_within(double sx, double sy, double ex, double ey, double r2) {
+    double dx = ex - sx, dy = ey - sy;
+    double len2 = dx * dx + dy * dy;
+    double t = len2 > 0.0 ? -(sx * dx + sy * dy) / len2 : 0.0;
+    t = clamp_to(t, 0.0, 1.0);
+    double cx = sx + t * dx, cy = sy + t * dy;
+    return cx * cx + cy * cy < r2 ? t : -1.0;
+}
+
+static int first_obstacle(const NavLimits *n, int i, int count, const double *motion, const double *nav,
+                          const double *ball, int flags, double ax, double ay, double bx, double by, double t0,
+                          double t1, int last, double *first_t) {
+    /* The leg is split where the prediction horizon ends: before it the obstacle moves, after
+     * it the obstacle stays where it was predicted (f: the split, 0..1 along the leg). */
+    double h0 = t0 < n->horizon ? t0 : n->horizon;
+    double h1 = t1 < n->horizon ? t1 : n->horizon;
+    double f = t1 > n->horizon && t1 > t0 ? (h1 - t0) / (t1 - t0) : 1.0;
+    if (f < 0.0) f = 0.0;
+    double mx = ax + (bx - ax) * f, my = ay + (by - ay) * f;
+    int found = -1;
+    double best = 2.0;
+    for (int j = 0; j <= count; j++) {
+        double px, py, vx, vy, reach;
+        if (j == count) {
+            if (!(flags & NAV_BALL)) break;
+            px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
+        } else {
+            if (j == i || !(flags & NAV_ROBOTS)) continue;
+            px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
+            reach = n->robot_reach;
+        }
+        /* Where it will be, along its velocity but never through the field's box (the wall). */
+        double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
+        double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
+        if (j < count) { /* a robot already beyond the box stays where it is */
+            if (fabs(px) > n->box_x) qx0 = qx1 = px;
+            if (fabs(py) > n->box_y) qy0 = qy1 = py;
+        }
+        double sx = ax - qx0, sy = ay - qy0; /* relative: at the start, at the split, at the end */
+        double kx = mx - qx1, ky = my - qy1;
+        double ex = bx - qx1, ey = by - qy1;
+        double r2 = reach * reach;
+        if (sx * sx + sy * sy < r2) { /* inside its reach: free to move away */
+            double dx = (f > 0.0 ? kx : ex) - sx, dy = (f > 0.0 ? ky : ey) - sy;
+            if (sx * dx + sy * dy >= 0.0) continue;
+        }
+        if (last && ex * ex + ey * ey < r2) continue; /* the skill goes there */
+        double t = f > 0.0 ? closest_within(sx, sy, kx, ky, r2) : -1.0;
+        if (t >= 0.0) {
+            t *= f;
+        } else if (f < 1.0) {
+            t = closest_within(kx, ky, ex, ey, r2);
+            if (t >= 0.0) t = f + (1.0 - f) * t;
+        }
+        if (t >= 0.0 && t < best) {
+            best = t;
+            found = j;
+        }
+    }
+    if (found < 0 && (flags & NAV_DEFENSE_AREAS)) {
+        found = crosses_defense(n, ax, ay, bx, by);
+        best = 0.5;
+    }
+    *first_t = best;
+    return found;
+}
+
+/* Candidate intermediate points a blocked robot tries, around what blocks it. */
+#define NAV_CANDIDATES 20
+
+/* A robot moving toward an edge of the box faster than it could stop before it braking at two
+ * thirds of its limit drives at where it is: motion control brakes it at its full limit (a
+ * target across the edge alone would share the acceleration with the motion along it).
+ * Braking along its velocity, it covers |v_n| |v| / 2a across the edge before it stops. */
+static void brake_at_box(const NavLimits *n, double *r, double vx, double vy) {
+    double two_a = 2.0 * n->a_max * 0.667;
+    double speed = sqrt(vx * vx + vy * vy);
+    double ax = fabs(vx) * speed, ay = fabs(vy) * speed;
+    if ((vx > 0.0 && ax > two_a * (n->box_x - r[0])) || (vx < 0.0 && ax > two_a * (r[0] + n->box_x)) ||
+        (vy > 0.0 && ay > two_a * (n->box_y - r[1])) || (vy < 0.0 && ay > two_a * (r[1] + n->box_y))) {
+        r[3] = r[0];
+        r[4] = r[1];
+    }
+}
+
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
+                     double *via);
+
+void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
+    for (int i = 0; i < count; i++) {
+        if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
+        plan_one(n, i, count, motion, nav, ball, via);
+        brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1]);
+    }
+}
+
+/* One robot's path: the target kept in the field (and out of the defense areas), the straight
+ * way tested, and, when it is blocked, the best intermediate point. */
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
+                     double *via) {
+    static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
+                                     -0.9599310885968813, 2.181661564992912, -2.181661564992912};
+    {
+        int flags = (int)nav[3 * i + 2];
+        double *r = motion + 7 * i;
+        double *v = via + 5 * i;
+        double gx = r[3], gy = r[4];
+        if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
+        keep_in_field(n, &gx, &gy);
+        if (flags & NAV_ROBOTS) {
+            /* A target on a team-mate moves out to its reach: ours do not shove each other
+             * (an opponent on the target is contact the skill asked for). */
+            for (int j = 0; j < count; j++) {
+                if (j == i || !((int)nav[3 * j + 2] & NAV_PLAN)) continue;
+                double px = motion[7 * j], py = motion[7 * j + 1];
+                double ox = gx - px, oy = gy - py, o = sqrt(ox * ox + oy * oy);
+                if (o >= n->robot_reach) continue;
+                if (o < 1e-9) {
+                    ox = r[0] - px, oy = r[1] - py, o = sqrt(ox * ox + oy * oy);
+                    if (o < 1e-9) continue;
+                }
+                gx = px + ox / o * n->robot_reach;
+                gy = py + oy / o * n->robot_reach;
+            }
+            keep_in_field(n, &gx, &gy);
+        }
+        r[3] = v[3] = gx;
+        r[4] = v[4] = gy;
+        int had_via = v[2] != 0.0;
+        v[2] = 0.0;
+        if (!(flags & (NAV_ROBOTS | NAV_BALL | NAV_DEFENSE_AREAS))) return;
+        double v_max = r[6] > 0.0 && r[6] < n->v_max ? r[6] : n->v_max;
+        double sx = r[0], sy = r[1];
+        double dx = gx - sx, dy = gy - sy;
+        double d = sqrt(dx * dx + dy * dy);
+        if (d < 1e-6) return;
+        double t_all = rest_to_rest_s(d, v_max, n->a_max);
+        double hit_t;
+        int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
+        if (blocker == -1) return; /* the straight way is free */
+        /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
+         * be when the robot gets there) at six angles from the way, two distances out; beside
+         * the way, half and one metre off; a defense area's four grown corners. */
+        double ux = dx / d, uy = dy / d;
+        double cand[NAV_CANDIDATES][2];
+        int k = 0;
+        if (had_via) {
+            cand[k][0] = v[0];
+            cand[k][1] = v[1];
+            k++;
+        }
+        if (blocker >= 0) {
+            double px, py, vx, vy, reach;
+            if (blocker == count) {
+                px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
+            } else {
+                px = motion[7 * blocker], py = motion[7 * blocker + 1];
+                vx = nav[3 * blocker], vy = nav[3 * blocker + 1], reach = n->robot_reach;
+            }
+            double when = hit_t * t_all < n->horizon ? hit_t * t_all : n->horizon;
+            px += vx * when;
+            py += vy * when;
+            for (int a = 0; a < 6; a++) {
+                double c = cos(angles[a]), s = sin(angles[a]);
+                double wx = ux * c - uy * s, wy = ux * s + uy * c;
+                for (int m = 0; m < 2; m++) {
+                    double out = m == 0 ? reach * 1.3 + 0.03 : reach * 2.0 + 0.15;
+                    cand[k][0] = px + wx * out;
+                    cand[k][1] = py + wy * out;
+                    k++;
+                }
+            }
+        } else {
+            double fx = copysign(n->defense_x + 0.05, blocker == -2 ? 1.0 : -1.0);
+            double bxx = copysign(n->box_x, fx);
+            for (int m = 0; m < 2; m++) {
+                double cx = m == 0 ? fx : bxx;
+                cand[k][0] = cx, cand[k][1] = n->defense_y + 0.05, k++;
+                cand[k][0] = cx, cand[k][1] = -n->defense_y - 0.05, k++;
+            }
+        }
+        double along = hit_t * d;
+        for (int m = 0; m < 4; m++) {
+            double off = m < 2 ? 0.5 : 1.0;
+            double side = m % 2 ? -1.0 : 1.0;
+            cand[k][0] = sx + ux * along - uy * off * side;
+            cand[k][1] = sy + uy * along + ux * off * side;
+            k++;
+        }
+        double best_cost = INFINITY, best_x = gx, best_y = gy;
+        int best_first_free = 0;
+        for (int c = 0; c < k; c++) {
+            /* Intermediate points keep a robot radius inside the box: they are driven through
+             * at speed, not stopped at. */
+            double cx = clamp_to(cand[c][0], -n->box_x + 0.1, n->box_x - 0.1);
+            double cy = clamp_to(cand[c][1], -n->box_y + 0.1, n->box_y - 0.1);
+            keep_in_field(n, &cx, &cy);
+            if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &cx, &cy);
+            double l1 = sqrt((cx - sx) * (cx - sx) + (cy - sy) * (cy - sy));
+            double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
+            if (l1 < 0.02) continue; /* no way through a point the robot is on */
+            double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
+            double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
+            double ignored;
+            double cost = l1 + l2;
+            if (had_via && c == 0) cost -= n->via_bonus;
+            if (cost >= best_cost) continue;
+            int first_free =
+                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &ignored) == -1;
+            if (!first_free) continue;
+            if (first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &ignored) != -1) {
+                cost += 5.0; /* a first leg that is free makes progress; a free second one is better */
+                if (cost >= best_cost) continue;
+            }
+            best_cost = cost;
+            best_x = cx;
+            best_y = cy;
+            best_first_free = 1;
+        }
+        if (!best_first_free) {
+            /* No way round: a team-mate in the way is waited for (ours do not shove each
+             * other), anything else is driven at (contact decides). */
+            if (blocker >= 0 && blocker < count && ((int)nav[3 * blocker + 2] & NAV_PLAN)) {
+                r[3] = sx;
+                r[4] = sy;
+            }
+            return;
+        }
+        v[0] = best_x;
+        v[1] = best_y;
+        v[2] = 1.0;
+        /* Drive at the intermediate point without braking for it: the point to drive at lies
+         * along the first leg, as far as the whole path is long. */
+        double lx = best_x - sx, ly = best_y - sy;
+        double l1 = sqrt(lx * lx + ly * ly);
+        double total = l1 + sqrt((gx - best_x) * (gx - best_x) + (gy - best_y) * (gy - best_y));
+        r[3] = sx + lx / l1 * total;
+        r[4] = sy + ly / l1 * total;
     }
 }

@@ -162,6 +162,7 @@ class DrawOptions:
     validations: bool = True
     labels: bool = True
     trajectory: bool = True
+    planned_paths: bool = True
 
 
 # ----- geometry helpers ------------------------------------------------------------------
@@ -416,6 +417,8 @@ class FieldScene:
         self.validation_lines = sc.add_line_segments("/validations", empty, PASS_RGB, thickness=0.015, visible=False)
         self.dest_lines = sc.add_line_segments("/destinations/paths", empty, DEST_RGB, thickness=0.012,
                                                visible=False)
+        self.planned_paths = sc.add_line_segments("/navigation/paths", empty, PLANNED_PATH_RGB, thickness=0.012,
+                                                  visible=False)
         self.debug_lines = sc.add_line_segments("/debug/lines", empty, (255, 0, 255), thickness=0.008, visible=False)
         self.debug_circles = sc.add_line_segments("/debug/circles", empty, (255, 0, 255), thickness=0.008,
                                                   visible=False)
@@ -623,6 +626,7 @@ class FieldScene:
         else:  # a robot without a state (a recording missing one): draw the teams that are whole
             self._update_robots_partly(robots)
         self._update_destinations(frame, robots)
+        self._update_planned_paths(frame)
         self._update_debug(frame)
         self._update_validations(frame, robots)
 
@@ -662,6 +666,28 @@ class FieldScene:
                 return out
 
             put(self.dest_lines, "points", path.round(4).tobytes(), paths)
+
+    def _update_planned_paths(self, frame: FrameRecord) -> None:
+        """Each of our robots' planned path (navigation): from where it was seen, through its
+        intermediate point if the straight way was blocked, to its target kept in the field."""
+        ours = self._teams[Team.OURS].keys
+        show = self.options.planned_paths and bool(ours)
+        self._put(self.planned_paths, "visible", show, show)
+        if not show:
+            return
+        segs = [(a.x, a.y, b.x, b.y) for rid in ours for path in [frame.paths.get(rid, ())]
+                for a, b in zip(path, path[1:], strict=False)]
+        if not segs:
+            return
+        arr = np.array(segs, dtype=np.float64)
+
+        def points() -> np.ndarray:
+            out = np.full((len(arr), 2, 3), 0.014, dtype=np.float32)
+            out[:, 0, :2] = arr[:, :2]
+            out[:, 1, :2] = arr[:, 2:]
+            return out
+
+        self._put(self.planned_paths, "points", arr.round(4).tobytes(), points)
 
     def _update_debug(self, frame: FrameRecord) -> None:
         opts = self.options
@@ -797,6 +823,8 @@ class FieldScene:
     def _on_camera(self, cam: Any) -> None:
         """A tab's camera moved (or reported its canvas for the first time: then the field is fitted to it)."""
         cid = cam.client.client_id
+        if cid not in self.server.get_clients():  # it has gone since
+            return
         if cid not in self._fitted and cam.image_width > 0:
             self._fitted.add(cid)
             self.apply_view(cam.client, self.fit_view(cam.image_width, cam.image_height))

@@ -292,6 +292,7 @@ class Workbench:
             ("trajectory", "Ball trajectory"),
             ("validations", "Validations"),
             ("labels", "Robot ids"),
+            ("planned_paths", "Planned paths"),
         ):
             box = gui.add_checkbox(label, initial_value=getattr(opts, attr))
 

@@ -3,7 +3,8 @@ on), not reached when the run ends without it; a failed run names the validation
 
 from __future__ import annotations
 
-from tests.test_play import BASE, STILL
+from test_play import BASE, STILL
+
 from workbench.plays.play import load_play
 from workbench.plays.validation import Standing, failure_words, standing
 from workbench.recording import live_frame

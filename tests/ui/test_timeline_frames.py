@@ -7,8 +7,8 @@ import re
 from collections.abc import Iterator
 
 import pytest
+from test_ui import PARAMS, PLAY, SKILL, started, wait_for
 
-from tests.test_ui import PARAMS, PLAY, SKILL, started, wait_for
 from workbench.recording import MarkerKind
 from workbench.ui.commands import Pause, Reset, SetSpeed, Start, Step
 from workbench.ui.server import Workbench

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from test_editor import TEXT, KickParams
 
-from tests.test_editor import TEXT, KickParams
 from workbench.config.editor import ParamsEditor
 from workbench.config.params import ParamsError, load_params_file, param, param_specs
 from workbench.config.yaml_edit import YamlEditError, apply_values

@@ -5,7 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from tests.test_cli import workbench
+from test_cli import workbench
+
 from workbench.cli_text import aligned, nearest, unknown_name
 
 

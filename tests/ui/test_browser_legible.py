@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_browser import CHROMIUM, CHROMIUM_ARGS, CLICK_S, LOAD_S, ensure_chromium, free_port, status, wait_until
+from test_browser import workspace as workspace  # noqa: F401 - the fixture: the repo's content + the probe
 
-from tests.test_browser import CHROMIUM, CHROMIUM_ARGS, CLICK_S, LOAD_S, ensure_chromium, free_port, status, wait_until
-from tests.test_browser import workspace as workspace  # noqa: F401 - the fixture: the repo's content + the probe
 from workbench.ui import camera
 
 pytestmark = pytest.mark.browser
