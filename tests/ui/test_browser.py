@@ -383,8 +383,9 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     labels.first.wait_for()
     slider = page.locator(f'[id="{labels.first.get_attribute("for")}"]').get_by_role("slider")
     slider.focus()
-    slider.press("Home")  # the first recorded frame (its number depends on when recording began)
-    wait_until(lambda: slider.get_attribute("aria-valuenow") == "0", CLICK_S, "the slider at the first frame")
+    slider.press("Home")  # the first recorded frame (the slider reads frame numbers: its minimum)
+    wait_until(lambda: slider.get_attribute("aria-valuenow") == slider.get_attribute("aria-valuemin"), CLICK_S,
+               "the slider at the first frame")
     # Leave the slider before clicking: its blur sends the slider's value once more, and if that
     # came after the click it would move the cursor back to the first frame.
     slider.blur()
@@ -411,7 +412,7 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
 def test_tune_tab_reports_bad_params(page) -> None:
     tab(page, "Tune")
     page.get_by_text("Params to tune").first.wait_for()
-    page.get_by_text("speed_mps", exact=True).first.wait_for()  # the play's skill's params are offered
+    page.get_by_text("speed_mps", exact=True).filter(visible=True).first.wait_for()  # the play's skill's, offered
     page.get_by_role("button", name="Start tune").click()  # none ticked
     notification(page, "Cannot tune")
     page.get_by_text("tick at least one param").first.wait_for()
