@@ -23,6 +23,8 @@ from workbench.config.params import ParamsError, param_specs
 from workbench.plays.play import Play, load_play
 from workbench.runtime.runner import Outcome, Session
 from workbench.runtime.vision import VisionPreset
+from workbench.ssl.options import add_arguments as add_ssl_arguments
+from workbench.ssl.options import wanted as ssl_wanted
 from workbench.trials.batch import (
     Batch,
     BatchError,
@@ -142,10 +144,22 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.all == bool(args.play):
         raise UsageError("give a PLAY or --all (not both)")
     check_pool_args(args)
+    if args.watch:
+        from workbench.trials.watch import watch_run
+
+        return watch_run(args)
     names = ws.play_names() if args.all else [args.play]
     plays = [load_named_play(ws, n) for n in names]
     overrides = parse_sets(ws, args.set or [])
     vision = VisionPreset(args.vision)
+    if ssl_wanted(args):  # live on SSL networks (workbench/ssl/cli.py)
+        from workbench.ssl.cli import LinkError
+        from workbench.ssl.cli import cmd_run as cmd_run_ssl
+
+        try:
+            return cmd_run_ssl(args, ws, plays, overrides)
+        except LinkError as exc:
+            raise UsageError(str(exc)) from None
     for play in plays:
         try:
             check_batch(ws, play, vision=vision, overrides=overrides)
@@ -490,6 +504,19 @@ def cmd_new_skill(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_play_from(args: argparse.Namespace) -> int:
+    """``play-from FILE --frame N --name NAME``: a recorded frame as plays/NAME.yaml (workbench/plays/from_frame.py)."""
+    from workbench.plays.from_frame import PlayFromFrameError, play_from_command
+
+    ws = open_workspace(args.workspace)
+    try:
+        print(play_from_command(ws, args.file, frame_number=args.frame, name=args.name, jitter_m=args.jitter_m,
+                                jitter_deg=args.jitter_deg, opponents=args.opponents, overwrite=args.overwrite))
+    except PlayFromFrameError as exc:
+        raise UsageError(str(exc)) from None
+    return 0
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     from workbench.ui.server import serve
 
@@ -501,8 +528,16 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if play not in names:
         raise UsageError(unknown_name("play", play, names))
     check_host(args.host)
+    external = None
+    if ssl_wanted(args):  # the world from SSL-Vision, or out to it (workbench/ssl/cli.py)
+        from workbench.ssl.cli import LinkError, open_link
+
+        try:
+            external = open_link(args, ws.system(load_named_play(ws, play).division))
+        except LinkError as exc:
+            raise UsageError(str(exc)) from None
     return serve(ws, host=args.host, port=args.port, token=server_token(args), play=play, seed=args.seed,
-                 vision=VisionPreset(args.vision))
+                 vision=VisionPreset(args.vision), external=external)
 
 
 def server_token(args: argparse.Namespace) -> str | None:
@@ -548,6 +583,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--play", help="play preselected (default: the first)")
     p.add_argument("--seed", type=SEED, default=0)
     p.add_argument("--vision", choices=[v.value for v in VisionPreset], default="perfect")
+    add_ssl_arguments(p)
     p.set_defaults(func=cmd_serve)
 
     p = sub.add_parser("run", help="run a play headless")
@@ -561,7 +597,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object (a list with --all)")
     p.add_argument("--record", metavar="DIR", help="record every trial to DIR/PLAY-seedS-OUTCOME.mcap (runs here)")
     p.add_argument("--record-failures", metavar="DIR", help="record only the trials that did not succeed")
+    p.add_argument("--watch", action="store_true",
+                   help="run again on every save of a skill, params or play file; print the new rate beside the last")
     pool_options(p)
+    add_ssl_arguments(p)
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("replay", help="check a recording (.mcap) and show it in the browser (--summary: print it)")
@@ -613,6 +652,20 @@ def build_parser() -> argparse.ArgumentParser:
     common(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_list)
+
+    p = sub.add_parser("play-from", help="write a recorded frame's world as a skill play (plays/NAME.yaml)")
+    common(p)
+    p.add_argument("file", help="a recording (.mcap), e.g. one written by run --record-failures")
+    p.add_argument("--frame", type=bounded_int(0, 2**31), required=True, metavar="N",
+                   help="the frame number (as the timeline and replay --summary show it; the first recorded is 1)")
+    p.add_argument("--name", required=True, help="the play's name: plays/NAME.yaml")
+    p.add_argument("--jitter-m", type=float, default=0.0, metavar="M", help="positions drawn within ±M m (default 0)")
+    p.add_argument("--jitter-deg", type=float, default=0.0, metavar="DEG",
+                   help="headings and the ball's direction drawn within ±DEG degrees (default 0)")
+    p.add_argument("--opponents", choices=["static", "recorded"], default="static",
+                   help="opponents stand still (default) or keep their recorded behaviour")
+    p.add_argument("--overwrite", action="store_true", help="replace plays/NAME.yaml if it exists")
+    p.set_defaults(func=cmd_play_from)
 
     p = sub.add_parser("new-skill", help="write a new skill, its params file and its play from a template")
     common(p)

@@ -70,11 +70,12 @@ class MarkerKind(enum.Enum):
     FRUSTRATED = "frustrated"  # a skill's evaluate() turned False (frustration onset)
     SKILL_ERROR = "skill_error"  # a skill hook raised
     KICK = "kick"  # a robot's kicker fired
+    CODE_RELOAD = "code_reload"  # skill code was reloaded from its file (or a reload failed)
 
 
 @dataclass(frozen=True, slots=True)
 class Marker:
-    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick.
+    """A moment on the timeline: outcome, param_change, reload, frustrated, skill_error, kick, code_reload.
 
     ``index`` is the frame's position in the history it came from (not written: a file's
     markers are placed by frame number)."""
@@ -121,6 +122,8 @@ class SkillRecord:
     state_value: Any = field(metadata=_meta("the state Enum member's value"))
     exposed: dict[str, Any] | str = field(metadata=_meta("exposed_values(), or 'raised Name'"))
     last_error: str | None = field(metadata=_meta("the traceback of the last hook that raised"))
+    code: str | None = field(default=None, metadata=_meta(
+        "the version of its file the skill object runs ('hash · load time'), null if not loaded from a file"))
 
 
 # A debug colour: a name, '#rrggbb', RGB 0-255 or RGB 0-1 (what the scene's parse_color reads).
@@ -270,6 +273,15 @@ class RecordingMeta:
     workbench_version: str = "0.1.0"
     format_version: int = FORMAT_VERSION
     created_utc: str = ""
+    # The play as it ran, beyond its validations: what a play written from one of its frames
+    # keeps (workbench/plays/from_frame.py). Empty in files written before they were recorded.
+    skill: str = ""  # the skill under test
+    description: str = ""
+    timeout_s: float = 0.0
+    field_division: str = ""  # the division of the field it ran on (``division`` may be None: the default)
+    skill_args: dict[int, dict[str, Any]] = field(default_factory=dict)  # our robots' skills' args
+    opponents: dict[int, dict[str, Any]] = field(default_factory=dict)  # their behaviours, as play keys
+    overrides: dict[str, dict[str, Any]] = field(default_factory=dict)  # params overrides (play's, --set)
 
     @property
     def reproduce(self) -> str:

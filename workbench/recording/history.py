@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench.model.world import Team
+from workbench.plays.play import behaviour_keys
 from workbench.recording.codec import declared_fields, field_codec
 from workbench.recording.errors import RecordingError, workbench_version
 from workbench.recording.frame import (
@@ -39,6 +40,7 @@ from workbench.recording.frame import (
 )
 from workbench.runtime.runner import Session
 from workbench.runtime.skill import Event, EventKind, Skill
+from workbench.workspace import code_version
 
 __all__ = [
     "DEFAULT_MAX_DURATION_S", "History", "Recorder", "Recording", "frame_values", "live_frame", "pack_frame",
@@ -328,6 +330,8 @@ class _Shown:
     def __init__(self, skill: Skill) -> None:
         self.skill = skill
         self.name = skill.get_name()
+        version = code_version(type(skill))  # a skill object runs one version of its file
+        self.code = version.label() if version is not None else None
 
     def read(self, has_been_run: bool, vision_time_s: float) -> _Shown:
         """This frame's row: the same queries the live panel makes (one that raises is shown so).
@@ -503,6 +507,13 @@ class Recorder(History):
             play_file=str(play.file),
             workbench_version=workbench_version(),
             created_utc=datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+            skill=play.skill,
+            description=play.description,
+            timeout_s=play.timeout_s,
+            field_division=session.system.division,
+            skill_args={r.robot_id: dict(r.args) for r in play.ours if r.skill is not None},
+            opponents={rid: behaviour_keys(o.setup, o.target) for rid, o in session.opponents.items()},
+            overrides={k: dict(v) for k, v in session.params.overrides.items()},
         )
         capacity = max(1, math.ceil(self.max_duration_s / session.frame_dt_s - 1e-9))
         self._frames = deque(maxlen=capacity)
@@ -511,6 +522,12 @@ class Recorder(History):
         self._seed = session.seed
         self._known_params = self.meta.params
         self._noted = {}
+        self._outcome_seen = session.outcome is not None
+        self._last_kick = session.sim.last_kick
+        self._follow_skills(session)
+
+    def _follow_skills(self, session: Session) -> None:
+        """Read the robots' skill objects as they are now (at a run's start; after a code reload)."""
         self._catalog_order = {name: i for i, name in enumerate(session.catalog.classes)}
         # Per robot: the skills that can be shown (assigned, or ever run), in panel order.
         self._sources: list[tuple[int, Any, Skill | None, list[_Shown], set[str]]] = []
@@ -615,6 +632,8 @@ class Recorder(History):
         if session is not self._session:
             return
         self._pending_events.append(event)
+        if event.kind is EventKind.CODE_RELOADED and self.meta is not None:
+            self._follow_skills(session)  # the robots run new skill objects from this frame on
         if event.kind is EventKind.PARAMS_LOADED and self.meta is not None:
             # A reload (the watcher, the browser, a test): record every value that changed and
             # was not noted already by whoever changed it.
@@ -685,6 +704,8 @@ _EVENT_MARKERS = {
     EventKind.PARAMS_LOADED: MarkerKind.RELOAD,
     EventKind.PARAMS_ERROR: MarkerKind.RELOAD,
     EventKind.SKILL_ERROR: MarkerKind.SKILL_ERROR,
+    EventKind.CODE_RELOADED: MarkerKind.CODE_RELOAD,
+    EventKind.CODE_ERROR: MarkerKind.CODE_RELOAD,
 }
 
 

@@ -16,7 +16,7 @@ import traceback
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -35,7 +35,7 @@ from workbench.runtime.watchdog import Budget
 from workbench.sim.physics import Action, Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["Outcome", "Session", "SkillError", "TrialResult"]
+__all__ = ["External", "Outcome", "Session", "SkillError", "TrialResult"]
 
 SKILL_BUDGET_S = 2.0
 
@@ -120,6 +120,8 @@ class _Setup:
     ours: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
     theirs: list[tuple[RobotSetup, float, float, float]] = field(default_factory=list)
     targets: dict[int, tuple[float, float]] = field(default_factory=dict)  # their kick_to targets
+    ball_height: tuple[float, float] = (0.0, 0.0)  # z (m) and vz (m/s): a ball in flight
+    motions: dict[RobotKey, tuple[float, float, float]] = field(default_factory=dict)  # vx, vy, omega to start with
 
 
 def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
@@ -132,15 +134,34 @@ def draw_setup(play: Play, rng: np.random.Generator) -> _Setup:
         direction = math.atan2(ty - by, tx - bx)
     else:
         direction = math.radians(b.direction_deg.draw(rng)) if b.direction_deg is not None else 0.0
-    setup = _Setup((bx, by, speed * math.cos(direction), speed * math.sin(direction)))
-    for team, out in ((play.ours, setup.ours), (play.theirs, setup.theirs)):
+    setup = _Setup((bx, by, speed * math.cos(direction), speed * math.sin(direction)),
+                   ball_height=(b.height_m.draw(rng), b.vertical_speed_mps.draw(rng)))
+    for team, out, side in ((play.ours, setup.ours, Team.OURS), (play.theirs, setup.theirs, Team.THEIRS)):
         for r in team:
             x, y = r.x.draw(rng), r.y.draw(rng)
             h = math.radians(r.heading_deg.draw(rng)) if r.heading_deg is not None else math.atan2(by - y, bx - x)
             out.append((r, x, y, h))
+            if r.velocity_mps is not None or r.turn_rate_dps is not None:  # a robot that starts moving
+                vx, vy = (v.draw(rng) for v in r.velocity_mps) if r.velocity_mps is not None else (0.0, 0.0)
+                w = math.radians(r.turn_rate_dps.draw(rng)) if r.turn_rate_dps is not None else 0.0
+                setup.motions[(side, r.robot_id)] = (vx, vy, w)
             if r.target is not None:
                 setup.targets[r.robot_id] = (r.target[0].draw(rng), r.target[1].draw(rng))
     return setup
+
+
+class External(Protocol):
+    """A world and robots outside the simulator (SSL networks: :class:`workbench.ssl.link.SslLink`).
+
+    ``pull`` runs at the start of every frame: it may publish the simulated world, or put a
+    world seen outside into the session (``restore_world``). ``push`` runs after motion
+    control, before physics: it may send the robots' commands out (``sim.drive_commands`` and
+    the frame's ``actions``), or replace some of them with commands received.
+    """
+
+    def pull(self, session: Session) -> None: ...
+
+    def push(self, session: Session, actions: list[Action]) -> None: ...
 
 
 class Session:
@@ -156,8 +177,10 @@ class Session:
         overrides: Mapping[str, Mapping[str, Any]] | None = None,
         catalog: SkillCatalog | None = None,
         on_event: Callable[[Event], None] | None = None,
+        external: External | None = None,
     ) -> None:
         self.workspace = workspace
+        self.external = external  # an outside world and its robots (see External), or None
         self.play = play
         self.catalog = catalog or workspace.skills()
         self.vision_preset = vision
@@ -196,8 +219,10 @@ class Session:
             self.sim.add_robot(Team.OURS, r.robot_id, x, y, h)
         for r, x, y, h in setup.theirs:
             self.sim.add_robot(Team.THEIRS, r.robot_id, x, y, h)
+        for key, (vx, vy, w) in setup.motions.items():
+            self.sim.set_robot_velocity(key, vx, vy, w)
         bx, by, bvx, bvy = setup.ball
-        self.sim.set_ball(bx, by, 0.0, bvx, bvy)
+        self.sim.set_ball(bx, by, setup.ball_height[0], bvx, bvy, setup.ball_height[1])
         # The vision noise has its own stream, so a play's setup does not depend on the preset.
         self.vision = VisionModule(
             self.vision_preset,
@@ -255,6 +280,8 @@ class Session:
         )
         # Navigation beneath every Destination: it rewrites the motion inputs' targets each frame.
         self.navigation = NavigationBatch(self._robot_keys, system, motion_inputs=self.motion.inputs)
+        for key, (vx, vy, w) in setup.motions.items():  # motion control goes on from that velocity
+            self.motion.set_velocity(key, vx, vy, w)
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
@@ -313,6 +340,8 @@ class Session:
             self.apply_pending()
         if self.outcome is not None:
             return
+        if self.external is not None:
+            self.external.pull(self)
         frame_number = self.frame_number
         time_s = frame_number * self._frame_dt_s
         vision = self.vision
@@ -384,6 +413,8 @@ class Session:
         navigation.set_ball(b.x, b.y, b.vx, b.vy)
         navigation.run()
         motion.run()
+        if self.external is not None:
+            self.external.push(self, actions)
         self.sim.step(actions)
 
     def run_to_end(self, *, max_frames: int | None = None) -> TrialResult:

@@ -19,7 +19,7 @@ import queue
 import statistics
 import threading
 from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
@@ -279,6 +279,7 @@ def skill_state_markdown(frame: FrameRecord) -> str:
         row("frustrated for s", [s.frustrated_for_s for s in skills])
         row("is_finished", [s.is_finished for s in skills])
         row("state", [s.state for s in skills])
+        row("code", [s.code or "–" for s in skills])
         for k in keys:
             row(k, [s.exposed.get(k) if isinstance(s.exposed, dict) else s.exposed for s in skills])
         parts.append("\n".join(rows))
@@ -292,6 +293,7 @@ class StatePanel:
     """The Skills tab: the skill state of the frame shown (live, at 10 Hz, or the timeline's) and recent events."""
 
     def __init__(self, server: viser.ViserServer) -> None:
+        self.code_md = server.gui.add_markdown("", visible=False)  # skill files that did not load
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
@@ -307,6 +309,12 @@ class StatePanel:
         if text != self._last:
             self._last = text
             set_markdown(self.table, text)
+
+    def show_code(self, text: str) -> None:
+        """Show the skill files in error (``""``: none), above the table."""
+        if self.code_md.content != text:
+            self.code_md.content = text
+        self.code_md.visible = bool(text)
 
     def add_event(self, event: Event) -> None:
         self._events.appendleft(_event_line(event))
@@ -340,8 +348,8 @@ def _event_line(event: Event) -> str:
 
 
 class PlotPanel:
-    """Values the user picks, over the last seconds before the frame shown, with a marker where
-    a param changed: drawn from a history (the live Recorder, or the timeline's snapshot or file),
+    """Values the user picks, over the last seconds before the frame shown, with markers where a
+    param changed or code was reloaded: drawn from a history (the live Recorder, or the timeline's snapshot or file),
     so the live plot and a recorded one are the same plot."""
 
     NONE = "(none)"
@@ -407,18 +415,21 @@ class PlotPanel:
         t_end = history.time_s(index)
         first = max(0, min(history.index_of_time(t_end - self.window_s), index))
         param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE) if first <= m.index <= index}
+        code = {m.index for m in history.markers(MarkerKind.CODE_RELOAD) if first <= m.index <= index}
         step = max(1, (index - first + 1) // self.MAX_POINTS)
-        idx = sorted(set(range(index, first - 1, -step)) | param)
+        idx = sorted(set(range(index, first - 1, -step)) | param | code)
         if len(idx) < 2:
             t = np.array([t_end - 1e-3, t_end])
             ys = [np.full(2, row.get(k, math.nan)) for k in selection]
-            set_prop(self.plot, "data", (t, *ys, np.array([0.0, float(index in param)])))
+            set_prop(self.plot, "data", (t, *ys, np.array([0.0, float(index in param)]),
+                                         np.array([0.0, float(index in code)])))
             return
         rows = [self._row(history, i) for i in idx]
         t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
         ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
         marks = np.array([float(i in param) for i in idx], dtype=np.float64)
-        set_prop(self.plot, "data", (t, *ys, marks))  # fresh float64 arrays: viser's casts would copy them
+        code_marks = np.array([float(i in code) for i in idx], dtype=np.float64)
+        set_prop(self.plot, "data", (t, *ys, marks, code_marks))  # fresh float64 arrays: viser's casts would copy them
 
     def _pick(self) -> tuple[str, ...]:
         """Offer the known series in the pickers; (re)build the plot for the picked ones."""
@@ -444,7 +455,9 @@ class PlotPanel:
             series.append(viser.uplot.Series(label=name, stroke=self.COLORS[i % len(self.COLORS)], width=2))
         series.append(viser.uplot.Series(label="param change", stroke="#ff9800", width=1, scale="mark",
                                          fill="rgba(255,152,0,0.15)"))
-        data = (np.array([0.0, 1.0]), *[np.full(2, math.nan) for _ in selection], np.zeros(2))
+        series.append(viser.uplot.Series(label="code reload", stroke="#9c27b0", width=1, scale="mark",
+                                         fill="rgba(156,39,176,0.15)"))
+        data = (np.array([0.0, 1.0]), *[np.full(2, math.nan) for _ in selection], np.zeros(2), np.zeros(2))
         with self.folder:
             self.plot = self.server.gui.add_uplot(
                 data,
@@ -491,6 +504,19 @@ def _skill_in_use(session: Session, name: str) -> dict[str, Any] | None:
         if skill is not None and skill.params is not None:
             return params_to_dict(skill.params)
     return None
+
+
+def _same_specs(a: Mapping[str, ParamSpec] | None, b: Mapping[str, ParamSpec]) -> bool:
+    """Two schemas show the same widgets (names, labels, bounds, docs; enums by their values)."""
+    if a is None or list(a) != list(b):
+        return False
+
+    def shape(s: ParamSpec) -> tuple[Any, ...]:
+        kind = s.type
+        values = tuple(m.value for m in kind) if isinstance(kind, type) and issubclass(kind, enum.Enum) else kind
+        return (values, s.doc, s.min, s.max, s.step)
+
+    return all(shape(a[k]) == shape(b[k]) for k in a)
 
 
 def _plain(value: Any) -> Any:
@@ -583,14 +609,8 @@ class ParamsPanel:
         self._box = gui.add_folder(None)  # the skills' folders (no header): rebuilt inside it, in place
         self.open_skill: str | None = None  # the skill whose folder is built open (the play's)
         for name, cls in sorted(catalog.classes.items()):
-            if cls.Params is None:
-                continue
-            specs = self.editor.specs(name)
-            st = _SkillParams(name, cls, self.editor.path(name), specs)
-            st.in_use = self._file_values(st)
-            st.baseline = dict(st.in_use)
-            self.skills[name] = st
-            self._build_folder(st, expanded=False)
+            if cls.Params is not None:
+                self._add_skill(name, cls)
 
         @self.reload_button.on_click
         def _(_event: viser.GuiEvent) -> None:
@@ -607,6 +627,43 @@ class ParamsPanel:
         self._ops.put(None)
 
     # ----- building ------------------------------------------------------------------------
+
+    def _add_skill(self, name: str, cls: type) -> _SkillParams:
+        """The folder of one skill, generated from its Params dataclass (the editor knows its schema)."""
+        specs = self.editor.specs(name)
+        st = _SkillParams(name, cls, self.editor.path(name), specs)
+        st.in_use = self._file_values(st)
+        st.baseline = dict(st.in_use)
+        self.skills[name] = st
+        self._build_folder(st, expanded=name == self.open_skill)
+        return st
+
+    def update_skills(self, session: Session, classes: Mapping[str, type], removed: Iterable[str]) -> None:
+        """Skill code was reloaded (on the loop thread): a new skill gets its folder, a removed
+        one loses it, a skill whose Params changed shape gets its folder generated again."""
+        with self._lock:
+            for name in removed:
+                st = self.skills.pop(name, None)
+                self.editor.forget(name)
+                if st is not None:
+                    st.folder.remove()
+            for name, cls in classes.items():
+                if cls.Params is None:
+                    continue
+                st = self.skills.get(name)
+                old_specs = st.specs if st is not None else None
+                self.editor.define(name, cls.Params)
+                if st is not None and _same_specs(old_specs, self.editor.specs(name)):
+                    st.cls = cls  # same widgets; the new class's enums and types from now on
+                    st.specs = self.editor.specs(name)
+                    continue
+                if st is not None:
+                    st.folder.remove()
+                st = self._add_skill(name, cls)
+                values = _skill_in_use(session, name)
+                self._after_load(st, values, [], external=True)
+            self.skills = dict(sorted(self.skills.items()))  # the folders' order (attach) is by name
+        self.attach(session)
 
     def _file_values(self, st: _SkillParams) -> dict[str, Any]:
         try:
@@ -705,6 +762,11 @@ class ParamsPanel:
                 st.baseline = {k: v for k, v in st.in_use.items() if k not in st.overridden}
                 self._show(st)
             self._open_first(play_skill)
+            names = list(self.skills)
+            for name, st in self.skills.items():  # the play's skill first, then by name
+                order = 0.0 if name == self.open_skill else 1.0 + names.index(name)
+                if st.folder.order != order:
+                    st.folder.order = order
             self._show_status(play_skill)
 
     def mark_errors(self, problems: list[Problem]) -> None:

@@ -15,6 +15,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import viser
@@ -34,6 +35,7 @@ MARKER_COLORS = {
     MarkerKind.FRUSTRATED: ("#8e24aa", "frustrated"),
     MarkerKind.SKILL_ERROR: ("#d32f2f", "skill error"),
     MarkerKind.KICK: ("#1565c0", "kick"),
+    MarkerKind.CODE_RELOAD: ("#00838f", "code reload"),
 }
 # The slider's track in viser's panel: after its label column (7.25em), before its number box
 # (3rem and a gap); the strip is laid out the same way so that a mark sits under its frame.
@@ -85,6 +87,7 @@ def load_upload(name: str, content: bytes) -> Recording:
             raise RecordingError(name, exc.reason) from None
         if rec.meta is None or not len(rec):
             raise RecordingError(name, "it holds no frames")
+        rec.path = Path(name)  # the file as the user named it (the temporary copy is gone)
         return rec
     finally:
         with contextlib.suppress(OSError):
