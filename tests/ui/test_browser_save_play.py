@@ -60,7 +60,8 @@ def test_save_a_timeline_frame_as_a_play_and_run_it(page, workspace: Path) -> No
     slider = page.locator(f'[id="{labels.first.get_attribute("for")}"]').get_by_role("slider")
     slider.focus()
     slider.press("Home")
-    wait_until(lambda: slider.get_attribute("aria-valuenow") == "0", CLICK_S, "the slider at the first frame")
+    wait_until(lambda: slider.get_attribute("aria-valuenow") == slider.get_attribute("aria-valuemin"), CLICK_S,
+               "the slider at the first frame (it reads frame numbers: its minimum)")
     slider.blur()
     shown = wait_until(lambda: scrubbed_frame(page), CLICK_S, "scrubbing the first recorded frame")
 
