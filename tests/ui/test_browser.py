@@ -222,11 +222,12 @@ def frame_number(page) -> int:
 def param_row(page, skill: str, label: str):
     """The slider (role) and its number box of a generated param widget of ``skill``."""
     page.get_by_role("button", name="Reload params").wait_for()  # the Params tab is on screen
-    labels = page.locator("label:visible", has_text=label)
-    if labels.count() == 0:  # the play's own skill folder is open; others open on their title
+    # Each param's name is on a full-width line of its own above its widget (whose label is its unit).
+    captions = page.locator("strong:visible", has_text=re.compile(f"^{re.escape(label)}$"))
+    if captions.count() == 0:  # the play's own skill folder is open; others open on their title
         page.get_by_text(skill, exact=True).filter(visible=True).first.click()
-        labels.first.wait_for()
-    for_id = labels.first.get_attribute("for")
+        captions.first.wait_for()
+    for_id = captions.first.locator("xpath=following::label[1]").get_attribute("for")
     root = page.locator(f'[id="{for_id}"]')
     return root.get_by_role("slider"), root.locator("xpath=following-sibling::div//input")
 
@@ -382,8 +383,9 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     labels.first.wait_for()
     slider = page.locator(f'[id="{labels.first.get_attribute("for")}"]').get_by_role("slider")
     slider.focus()
-    slider.press("Home")  # the first recorded frame (its number depends on when recording began)
-    wait_until(lambda: slider.get_attribute("aria-valuenow") == "0", CLICK_S, "the slider at the first frame")
+    slider.press("Home")  # the first recorded frame (the slider reads frame numbers: its minimum)
+    wait_until(lambda: slider.get_attribute("aria-valuenow") == slider.get_attribute("aria-valuemin"), CLICK_S,
+               "the slider at the first frame")
     # Leave the slider before clicking: its blur sends the slider's value once more, and if that
     # came after the click it would move the cursor back to the first frame.
     slider.blur()
@@ -409,12 +411,9 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
 
 def test_tune_tab_reports_bad_params(page) -> None:
     tab(page, "Tune")
-    label = page.locator("label:visible", has_text="Params to tune").first
-    label.wait_for()
-    # viser's text input does not carry the id its label points at: the input in the label's row.
-    box = label.locator("xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
-    box.fill("zz_probe.nope")
-    box.press("Enter")
-    page.get_by_role("button", name="Start tune").click()
+    page.get_by_text("Params to tune").first.wait_for()
+    page.get_by_text("speed_mps", exact=True).filter(visible=True).first.wait_for()  # the play's skill's, offered
+    page.get_by_role("button", name="Start tune").click()  # none ticked
     notification(page, "Cannot tune")
+    page.get_by_text("tick at least one param").first.wait_for()
     tab(page, "Run")

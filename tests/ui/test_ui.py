@@ -24,7 +24,7 @@ from workbench.runtime.runner import Session
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, SelectPlay, SetSpeed, SetVision, Start, Step
 from workbench.ui.panels import skill_state_markdown
-from workbench.ui.scene import FieldScene, digit_segments
+from workbench.ui.scene import ID_HEIGHT_FRAC, FieldScene, digit_segments
 from workbench.ui.server import Workbench, port_is_free, serve
 from workbench.workspace import Workspace
 
@@ -393,25 +393,29 @@ def test_browser_edit_is_one_param_change_marker(app: Workbench) -> None:
     wait_for(lambda: app.timeline.history is None and len(app.recorder) == 2, "recorded")
     h = app.recorder.take()
     marks = h.markers(MarkerKind.PARAM_CHANGE)
-    assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5"]
-    # The strip under the timeline's slider places it along the recording.
-    strip = marker_strip(h, marks).split("`")[1]
-    assert strip.count("P") == 1 and len(strip) == 48
+    # Made while paused at frame 1: stamped there (where it was made), not at the next frame.
+    assert [m.label for m in marks] == ["go.speed_mps: 1.0 -> 2.5 (while paused)"]
+    assert [h.frame_number(m.index) for m in marks] == [1]
+    assert [c.frame_number for c in h.param_changes()] == [2]  # in force from the next frame
+    # The strip under the timeline's slider places it along the recording, in its kind's colour.
+    strip = marker_strip(h, marks)
+    assert strip.count('data-kind="param_change"') == 1 and "left:0.00%" in strip and "param change" in strip
     app.timeline._go(lambda h, i: 0)
-    wait_for(lambda: "P" in app.timeline.strip.content, "the strip under the slider")
+    wait_for(lambda: 'data-kind="param_change"' in app.timeline.strip.content, "the strip under the slider")
 
 
 def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, ws: Workspace) -> None:
     tune = app.tune
-    tune.params.value = "go.nope"
+    # The play's skills' bounded params are offered, none ticked: starting says to tick one.
+    assert list(tune.picks) == ["go.speed_mps", "go.laps_count"]
     assert tune.start()
-    wait_for(lambda: not tune.running, "the bad input is refused", bound_s=30)
-    assert app.notes[-1][0] == "Cannot tune" and "nope" in app.notes[-1][1]
+    wait_for(lambda: not tune.running, "the empty pick is refused", bound_s=30)
+    assert app.notes[-1][0] == "Cannot tune" and "tick at least one param" in app.notes[-1][1]
     assert tune.apply_best() == [] and app.notes[-1][0] == "Nothing to apply"
 
     app.command(SelectPlay("go"))
     wait_for(lambda: app.session.play.name == "go", "the tuned play")
-    tune.params.value = "go.speed_mps"
+    tune.picks["go.speed_mps"].value = True
     tune.budget.value = 3
     tune.trials.value = 1
     assert tune.start()
@@ -421,6 +425,11 @@ def test_tune_tab_runs_reports_and_applies_only_an_improvement(app: Workbench, w
     assert result is not None and len(result.candidates) == 3
     assert len(tune.scores) == 3 and tune.progress.value == 100.0
     assert "3/3" in tune.status.content
+    # The score explained with its numbers, the plot's axis fitted to the scores seen.
+    assert re.search(r"best\*\*: \d+/1 succeeded .*→ score", tune.status.content), tune.status.content
+    lo, hi = tune.plot.scales["y"]["range"]
+    span = max(tune.scores) - min(tune.scores)
+    assert lo <= min(tune.scores) and max(tune.scores) <= hi <= max(tune.scores) + max(0.1 * span, 0.02) + 1e-9
     path = ws.params_dir / "go.yaml"
     before = path.read_text()
     written = tune.apply_best()
@@ -475,7 +484,7 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
             np.testing.assert_allclose(arrows[:, :2], true[:, :2], atol=1e-4)
             np.testing.assert_allclose(arrows[:, 2], height + 0.002, atol=1e-6)
             # Each robot's id ("3", "10", "0") in seven-segment digits on its top, upright.
-            size = session.system.robot.radius_m * 0.6
+            size = session.system.robot.radius_m * ID_HEIGHT_FRAC
             want = np.concatenate([digit_segments(str(i), size) + true[n, :2] for n, (_, i) in enumerate(order)])
             np.testing.assert_allclose(scene.ids.points[..., :2], want, atol=1e-4)
             np.testing.assert_allclose(scene.ids.points[..., 2], height + 0.004, atol=1e-6)

@@ -32,6 +32,7 @@ from workbench.config.editor import EditConflict, ParamsEditor
 from workbench.config.params import ParamsError, ParamSpec, Problem, load_params_file, params_to_dict
 from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import Team
+from workbench.plays.validation import Standing, failure_words, standing
 from workbench.recording import FrameRecord, History, MarkerKind
 from workbench.runtime.skill import Event
 from workbench.runtime.vision import VisionPreset
@@ -190,14 +191,17 @@ class ControlsPanel:
     def update_status(self, text: str) -> None:
         set_markdown(self.status, text)
 
-    def show_outcome(self, frame: FrameRecord | None) -> None:
-        """The run's outcome as of ``frame`` (nothing while it runs)."""
+    def show_outcome(self, frame: FrameRecord | None, validations: Sequence[Any] = ()) -> None:
+        """The run's outcome as of ``frame`` (nothing while it runs); for a failure, which of the play's
+        ``validations`` failed and where."""
         if frame is None or frame.outcome is None:
             self.outcome.content = ""
             return
         icon = {"success": "✓", "failure": "✗", "timeout": "⌛"}.get(frame.outcome.value, "")
+        failed = failure_words(validations, frame.validation_status, frame)
+        where = f"\n\n**Failed:** {failed} (the red ✕ on the field)" if failed else ""
         self.outcome.content = (
-            f"### {icon} {frame.outcome.value.upper()} at {frame.time_s:.2f} s\n{_fmt(frame.reason)}"
+            f"### {icon} {frame.outcome.value.upper()} at {frame.time_s:.2f} s\n{_fmt(frame.reason)}{where}"
         )
 
     def record(self, session: Session) -> None:
@@ -220,14 +224,27 @@ class ControlsPanel:
         if frame is None:
             self.validations.content = ""
             return
-        rows = ["| | validation |", "|---|---|"]
-        for v, s in zip(validations, frame.validation_status, strict=False):
-            if frame.frame_number == 0:
-                mark = "–"  # not judged before the first frame
-            else:
-                mark = "**done**" if s.satisfied else ("holds" if s.holds else "**fails**")
-            rows.append(f"| {mark} | {_fmt(v.label)} |")
-        set_markdown(self.validations, "\n".join(rows))
+        set_markdown(self.validations, validations_markdown(validations, frame))
+
+
+_STANDING_SHOWN = {  # how each standing reads in the validations table (bold: the run's fate is decided)
+    Standing.UNJUDGED: "–", Standing.PENDING: "pending", Standing.HOLDING: "holding", Standing.DONE: "**done**",
+    Standing.NOT_REACHED: "**not reached**", Standing.HOLDS: "holds", Standing.FAILS: "**fails**",
+}
+
+
+def validations_markdown(validations: Sequence[Any], frame: FrameRecord) -> str:
+    """The play's validations with their standing in ``frame`` (live or recorded): an ``eventually``
+    that has not held yet is pending, not failing."""
+    ended = frame.outcome is not None
+    rows = ["| now | validation |", "|---|---|"]
+    for v, st in zip(validations, frame.validation_status, strict=False):
+        word = standing(v, st, frame_number=frame.frame_number, ended=ended)
+        shown = _STANDING_SHOWN[word]
+        if word is Standing.HOLDING and st.since_s is not None and v.hold_s:
+            shown += f" ({max(frame.time_s - st.since_s, 0.0):.1f} of {v.hold_s:g} s)"
+        rows.append(f"| {shown} | {_fmt(v.label)} |")
+    return "\n".join(rows)
 
 
 # ----- live skill state ------------------------------------------------------------------
@@ -280,6 +297,7 @@ class StatePanel:
         self.table = server.gui.add_markdown("_waiting for the first frame_")
         self.events_md = server.gui.add_markdown("")
         self._events: deque[str] = deque(maxlen=8)
+        self._recorded: tuple[Any, list[Event]] | None = None  # scrubbing: (the history, its events)
         self._last = ""
 
     def update(self, frame: FrameRecord | None) -> None:
@@ -299,9 +317,31 @@ class StatePanel:
         self.code_md.visible = bool(text)
 
     def add_event(self, event: Event) -> None:
-        line = f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
-        self._events.appendleft(line)
-        self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events)
+        self._events.appendleft(_event_line(event))
+        if self._recorded is None:  # scrubbing shows the recorded frame's events instead
+            self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events)
+
+    def show_recorded_events(self, history: Any, index: int) -> None:
+        """Scrubbing: the events of the scrubbed run up to the frame under the cursor, never the live
+        run's (call from the owner's loop; nothing is sent unless the list changed)."""
+        if self._recorded is None or self._recorded[0] is not history:
+            self._recorded = (history, list(history.events()))  # one pass over the history, once a snapshot
+        t = history.time_s(index)
+        lines = [_event_line(e) for e in self._recorded[1] if e.time_s <= t + 1e-9][-self._events.maxlen:][::-1]
+        text = (f"**Events up to frame {history.frame_number(index)}** (recorded)\n\n"
+                + ("\n".join(lines) or "_none_"))
+        if self.events_md.content != text:
+            self.events_md.content = text
+
+    def show_live_events(self) -> None:
+        """Back to live: the live run's recent events again (cheap when already shown)."""
+        if self._recorded is not None:
+            self._recorded = None
+            self.events_md.content = "**Recent events**\n\n" + "\n".join(self._events) if self._events else ""
+
+
+def _event_line(event: Event) -> str:
+    return f"- `{event.time_s:7.2f} s` {event.kind.value}: {_fmt(event.message)}"
 
 
 # ----- the plot --------------------------------------------------------------------------
@@ -483,8 +523,39 @@ def _plain(value: Any) -> Any:
     return value.value if isinstance(value, enum.Enum) else value
 
 
-def _label(spec: ParamSpec) -> str:
-    return f"{spec.name} ({spec.unit})" if spec.unit else spec.name
+def widget_label(spec: ParamSpec) -> str:
+    """A param widget's own label: short (its unit, or what it holds), so it never breaks; the
+    name, doc and bounds are on the full-width line above it (:func:`param_caption`)."""
+    if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+        return "choice"
+    if spec.type is bool:
+        return "on"
+    if spec.type is str:
+        return "text"
+    return spec.unit or ("count" if spec.type is int else "value")
+
+
+def _bound(v: float) -> str:
+    return f"{v:g}"
+
+
+def param_caption(spec: ParamSpec) -> str:
+    """The line above a param's widget: its name (whole, on a line of its own), its doc, unit and bounds."""
+    facts = []
+    if spec.unit:
+        facts.append(spec.unit)
+    if spec.min is not None and spec.max is not None:
+        facts.append(f"{_bound(spec.min)} to {_bound(spec.max)}")
+    elif spec.min is not None:
+        facts.append(f"at least {_bound(spec.min)}")
+    elif spec.max is not None:
+        facts.append(f"at most {_bound(spec.max)}")
+    if spec.step is not None:
+        facts.append(f"step {_bound(spec.step)}")
+    if isinstance(spec.type, type) and issubclass(spec.type, enum.Enum):
+        facts.append("one of " + ", ".join(str(m.value) for m in spec.type))
+    tail = f" <small>({', '.join(facts)})</small>" if facts else ""
+    return f"**{spec.name}**{tail}<br/><small>{_fmt(spec.doc)}</small>"
 
 
 def _nice_step(span: float) -> float:
@@ -535,7 +606,8 @@ class ParamsPanel:
         self.reload_button = gui.add_button("Reload params", hint="load_skill_params on every robot's SkillSet")
         self.undo_button = gui.add_button("Undo last edit", disabled=True)
         self.status = gui.add_markdown("")
-        self._box = gui.add_folder(None)  # holds the skills' folders, so a new skill's joins them
+        self._box = gui.add_folder(None)  # the skills' folders (no header): rebuilt inside it, in place
+        self.open_skill: str | None = None  # the skill whose folder is built open (the play's)
         for name, cls in sorted(catalog.classes.items()):
             if cls.Params is not None:
                 self._add_skill(name, cls)
@@ -558,22 +630,12 @@ class ParamsPanel:
 
     def _add_skill(self, name: str, cls: type) -> _SkillParams:
         """The folder of one skill, generated from its Params dataclass (the editor knows its schema)."""
-        gui = self.server.gui
         specs = self.editor.specs(name)
         st = _SkillParams(name, cls, self.editor.path(name), specs)
         st.in_use = self._file_values(st)
         st.baseline = dict(st.in_use)
-        with self._box:
-            st.folder = gui.add_folder(name, expand_by_default=False)
-        with st.folder:
-            st.error_md = gui.add_markdown("", visible=False)
-            st.note_md = gui.add_markdown("", visible=False)
-            for spec in specs.values():
-                st.widgets[spec.name] = self._add_widget(st, spec)
-            reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
-                                   "disk, before your browser edits")
-            reset.on_click(lambda e, n=name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
         self.skills[name] = st
+        self._build_folder(st, expanded=name == self.open_skill)
         return st
 
     def update_skills(self, session: Session, classes: Mapping[str, type], removed: Iterable[str]) -> None:
@@ -620,11 +682,41 @@ class ParamsPanel:
             return ""
         return spec.type(spec.min if spec.min is not None else 0)
 
+    def _build_folder(self, st: _SkillParams, *, expanded: bool) -> None:
+        """(Re)build ``st``'s folder, open or closed: a browser keeps a folder's open state from when
+        it first drew it, so opening the play's skill's folder means building it anew."""
+        gui = self.server.gui
+        if st.folder is not None:
+            st.folder.remove()
+        st.widgets = {}
+        order = 0.0 if expanded else 1.0 + list(self.skills).index(st.name)
+        with self._box:
+            st.folder = gui.add_folder(st.name, expand_by_default=expanded, order=order)
+            with st.folder:
+                st.error_md = gui.add_markdown("", visible=False)
+                st.note_md = gui.add_markdown("", visible=False)
+                for spec in st.specs.values():
+                    gui.add_markdown(param_caption(spec))
+                    st.widgets[spec.name] = self._add_widget(st, spec)
+                reset = gui.add_button("Reset to file values", hint="the values the file had when last loaded from "
+                                       "disk, before your browser edits")
+                reset.on_click(lambda e, n=st.name: self._ops.put(lambda: self._reset_to_file(n, e.client)))
+        self._show(st)
+
+    def _open_first(self, play_skill: str | None) -> None:
+        """The play's skill's folder open and first, the one open before closed in its place."""
+        if play_skill == self.open_skill:
+            return
+        before, self.open_skill = self.open_skill, play_skill
+        for name in (before, play_skill):
+            if name in self.skills:
+                self._build_folder(self.skills[name], expanded=name == play_skill)
+
     def _add_widget(self, st: _SkillParams, spec: ParamSpec) -> Any:
         gui = self.server.gui
         value = st.in_use.get(spec.name)
-        hint = f"{spec.doc} (expects {spec.expected()})"
-        label = _label(spec)
+        hint = f"{spec.name}: {spec.doc} (expects {spec.expected()})"
+        label = widget_label(spec)
         kind = spec.type
         if isinstance(kind, type) and issubclass(kind, enum.Enum):
             options = [str(m.value) for m in kind]
@@ -669,9 +761,12 @@ class ParamsPanel:
                 st.in_use = dict(in_use.get(name) or self._file_values(st))
                 st.baseline = {k: v for k, v in st.in_use.items() if k not in st.overridden}
                 self._show(st)
-                base = float(self.status.order)
-                st.folder.order = base + 0.5 if name == play_skill else base + 1.0 + list(self.skills).index(name)
-                st.folder.expand_by_default = name == play_skill
+            self._open_first(play_skill)
+            names = list(self.skills)
+            for name, st in self.skills.items():  # the play's skill first, then by name
+                order = 0.0 if name == self.open_skill else 1.0 + names.index(name)
+                if st.folder.order != order:
+                    st.folder.order = order
             self._show_status(play_skill)
 
     def mark_errors(self, problems: list[Problem]) -> None:
@@ -748,6 +843,7 @@ class ParamsPanel:
                 st.in_use = dict(values)
                 if external:
                     st.baseline = {k: v for k, v in values.items() if k not in st.overridden}
+                    self.editor.follow_file(st.name, values)  # the history says what the file holds
         self._show(st)
         return diff
 
@@ -791,11 +887,12 @@ class ParamsPanel:
             lines.append("⚠ Files in error: " + ", ".join(f"**{self._rel(st.path)}**" for st in bad))
         else:
             lines.append("All params files load.")
-        u = self.editor.last_step
-        if u is not None:
-            lines.append(f"Last edit: `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}")
+        steps = self.editor.recent_steps(3)
+        if steps:
+            lines.append("Edits, newest first (Undo takes back the top one):\n"
+                         + "\n".join(f"- `{u.skill}.{u.key}` {_fmt(u.old)} → {_fmt(u.new)}" for u in steps))
         self.status.content = "\n\n".join(lines)
-        self.undo_button.disabled = u is None
+        self.undo_button.disabled = not steps
 
     def _rel(self, path: Path) -> str:
         return f"params/{path.name}"

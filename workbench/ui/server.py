@@ -180,6 +180,7 @@ class Workbench:
         tabs = gui.add_tab_group()
         with tabs.add_tab("Run", viser.Icon.PLAYER_PLAY):
             self.controls = ControlsPanel(self.server, self, ws.play_names(), play, seed, vision.value)
+            self.scene.add_view_controls(gui)  # the camera presets and the legend
             with gui.add_folder("Field", expand_by_default=False):
                 self._add_field_controls()
         with tabs.add_tab("Skills", viser.Icon.LIST_DETAILS):
@@ -188,7 +189,7 @@ class Workbench:
             self.plot = PlotPanel(self.server)
         with tabs.add_tab("Params", viser.Icon.ADJUSTMENTS):
             self.params = ParamsPanel(self.server, self, self.catalog, ws.params_dir,
-                                      on_edit=self.recorder.note_param_change)
+                                      on_edit=self._note_edit)
         with tabs.add_tab("Tune", viser.Icon.ADJUSTMENTS_ALT):
             self.tune = TunePanel(self.server, ws, play=lambda: self.play_name, vision=lambda: self.vision,
                                   notify=self._notify_any)
@@ -300,6 +301,7 @@ class Workbench:
             ("circles", "Debug circles"),
             ("texts", "Debug text"),
             ("destinations", "Destinations and paths"),
+            ("trajectory", "Ball trajectory"),
             ("validations", "Validations"),
             ("labels", "Robot ids"),
             ("planned_paths", "Planned paths"),
@@ -343,7 +345,8 @@ class Workbench:
         self._attach_scene(session, frame)
         self.params.attach(session)
         self.plot.attach(frame)
-        self.controls.show_outcome(frame)
+        self.tune.show_play(session.play.name)
+        self.controls.show_outcome(frame, session.play.validations)
         self.controls.show_tally(session.play.name)
         self.controls.update_validations(session.play.validations, frame)
         self._anchor()
@@ -373,6 +376,10 @@ class Workbench:
         self._wake.set()
         self.notify("Recording opened", f"{meta.play} · {len(recording)} frames: Start, Step or Reset goes back "
                     "to the live run", client=client)
+
+    def _note_edit(self, file: str, key: str, old: Any, new: Any) -> None:
+        """A browser edit, for the recording: while paused it is stamped at the frame shown (where it was made)."""
+        self.recorder.note_param_change(file, key, old, new, paused=not self.running)
 
     def _run_from_here(self, history: History, index: int) -> None:
         self.command(RunFromHere(history, index))
@@ -469,6 +476,7 @@ class Workbench:
             self._attach_scene(s, frame)
             with self.server.atomic():
                 self.scene.update(frame)
+            self.scene.follow()  # the tabs whose camera follows the ball
             self.draw_ms = 0.9 * self.draw_ms + 0.1 * (time.perf_counter() - t0) * 1000
             st.next_scene = now + _SCENE_PERIOD_S
             st.shown += 1
@@ -496,6 +504,7 @@ class Workbench:
     def _show_timeline(self, s: Session) -> bool:
         """Scrubbing: draw the frame under the cursor instead of the live world (True)."""
         if not self.timeline.scrubbing:
+            self.state.show_live_events()
             return False
         self.running = False  # scrubbing pauses the run
         s.apply_pending()
@@ -512,6 +521,12 @@ class Workbench:
             with self.server.atomic():
                 self.scene.update(frame)
             self.state.update(frame)
+            shown = opened if opened is not None and h is opened and opened.meta is not None else None
+            validations = shown.meta.validations if shown is not None else s.play.validations  # type: ignore[union-attr]
+            if h is not None and i is not None:  # every panel shows the scrubbed frame, nothing later
+                self.state.show_recorded_events(h, i)
+            self.controls.update_validations(validations, frame)
+            self.controls.show_outcome(frame, validations)
             self.controls.update_status(
                 f"**timeline** · recorded t = {frame.time_s:.2f} s · frame {frame.frame_number} · live run paused at "
                 f"t = {s.time_s:.2f} s (Start, Step or Reset goes back to it)")
@@ -556,7 +571,7 @@ class Workbench:
         self.running = False
         self.controls.record(s)
         frame = self._live(s)
-        self.controls.show_outcome(frame)
+        self.controls.show_outcome(frame, s.play.validations)
         self.controls.update_validations(s.play.validations, frame)
         assert s.outcome is not None
         kind = "ok" if s.outcome.value == "success" else "error" if s.outcome.value == "failure" else "info"
@@ -696,7 +711,7 @@ class Workbench:
         )
         self.controls.update_validations(s.play.validations, self._live(s))
         if self.recorder.session is s:
-            self.timeline.follow(len(self.recorder), s.time_s)
+            self.timeline.follow(len(self.recorder), s.time_s, s.frame_number)
 
     # ----- events and files ----------------------------------------------------------------
 
