@@ -180,19 +180,18 @@ class ViewTimer:
             "scene": [],
             "panels": [],
             "panel part 0 (status, validations, timeline)": [],
-            "panel part 1 (skill state table, robots 1/3)": [],
-            "panel part 2 (skill state table, robots 2/3)": [],
-            "panel part 3 (skill state table, robots 3/3, sent)": [],
-            "panel part 4 (plot)": [],
-            "plot_sample": [],
+            "panel part 1 (skill state table, sent)": [],
+            "panel part 2 (plot, from the live history)": [],
+            "live_frame": [],  # the live FrameRecord, built once a pass for the scene and panels
         }
+        self._depth = 0  # a timed call inside another (live_frame inside panels) counts once a frame
         self.frame_times: list[float] = []
         self.frame_cpu: list[float] = []
         self.frame_process_cpu: list[float] = []
         self.on = False
         self._wrap(app.scene, "update", "scene")
         self._wrap(app, "_refresh_panels", "panels")
-        self._wrap(app.plot, "sample", "plot_sample")
+        self._wrap(app, "_live", "live_frame")
         self._atomic = app.server.atomic
         app.server.atomic = self._timed_atomic  # the scene's messages are flushed as the block ends
 
@@ -203,11 +202,16 @@ class ViewTimer:
             if not self.on:
                 return inner(*args, **kwargs)
             w0, c0 = time.perf_counter(), time.thread_time()
+            self._depth += 1
             try:
                 return inner(*args, **kwargs)
             finally:
+                self._depth -= 1
                 w, c = time.perf_counter() - w0, time.thread_time() - c0
-                self._add(kind, w, c)
+                if self._depth:  # inside another timed call: its time is in that one's already
+                    self.calls[kind].append((w, c))
+                else:
+                    self._add(kind, w, c)
                 parts = args[1] if len(args) > 1 else None
                 if kind == "panels" and isinstance(parts, range) and len(parts) == 1:
                     name = next(k for k in self.calls if k.startswith(f"panel part {parts[0]} "))

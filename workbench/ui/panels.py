@@ -388,6 +388,7 @@ class PlotPanel:
         """A new run: offer its series (those of its first frame) before it has a history."""
         self._run, self._rows, self._shown = None, {}, None
         self.known = sorted(frame_row(frame))
+        self._pick()  # offered in the pickers now, before the first frame is drawn
 
     def _row(self, history: History, index: int) -> dict[str, float]:
         number = history.frame_number(index)
@@ -416,8 +417,10 @@ class PlotPanel:
         first = max(0, min(history.index_of_time(t_end - self.window_s), index))
         param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE) if first <= m.index <= index}
         code = {m.index for m in history.markers(MarkerKind.CODE_RELOAD) if first <= m.index <= index}
+        # Every step-th frame by frame number (so the next refresh reuses these rows), the newest, the markers'.
         step = max(1, (index - first + 1) // self.MAX_POINTS)
-        idx = sorted(set(range(index, first - 1, -step)) | param | code)
+        offset = history.frame_number(first) % step
+        idx = sorted({*range(first + (step - offset) % step, index + 1, step), index} | param | code)
         if len(idx) < 2:
             t = np.array([t_end - 1e-3, t_end])
             ys = [np.full(2, row.get(k, math.nan)) for k in selection]

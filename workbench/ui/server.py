@@ -166,6 +166,7 @@ class Workbench:
         self._frame: FrameRecord | None = None  # the live frame, once built this pass (see _live)
         self._frame_of: Session | None = None
         self._scene_of: Session | Recording | None = None  # whose robots and validations the scene has
+        self._changed_at: tuple[Session, int] | None = None  # the session and frame last changed between frames
         self.draw_ms = 0.0
         self.shown_fps = 0.0
         self.frames_per_s = 0.0
@@ -244,6 +245,7 @@ class Workbench:
             return
 
         def run() -> None:
+            self._changed_at = (session, session.frame_number)  # its recorded frame is not the world now
             try:
                 change(session)
             except Exception as exc:
@@ -692,10 +694,15 @@ class Workbench:
             self.scene.attach(self.scene.system, source.frame(0).robot_list, source.meta.validations)
 
     def _live(self, s: Session) -> FrameRecord:
-        """The live frame: built once per frame (or per change between frames), for every part that draws it."""
+        """The live frame, once a pass for every part that draws it: the recorder's newest frame
+        when it is the session's now (read back: a quarter of what building one costs), else
+        (before the first frame, after a change between frames) built by ``live_frame``."""
         frame = self._frame
         if frame is None or self._frame_of is not s:
-            frame = self._frame = live_frame(s)
+            rec = self.recorder
+            current = (rec.session is s and len(rec) and rec.frame_number(-1) == s.frame_number
+                       and self._changed_at != (s, s.frame_number))
+            frame = self._frame = rec.frame(-1) if current else live_frame(s)
             self._frame_of = s
         return frame
 
