@@ -18,7 +18,7 @@ import numpy as np
 from workbench.model.geometry import wrap_angle
 from workbench.model.world import BallState, RobotState, Team
 
-__all__ = ["BallObservation", "RobotObservation", "VisionFrame", "VisionModule", "VisionPreset"]
+__all__ = ["BallObservation", "RobotObservation", "Track", "VisionFrame", "VisionModule", "VisionPreset"]
 
 
 class VisionPreset(enum.Enum):
@@ -78,8 +78,8 @@ class _Realism:
     beta: float = 0.1
 
 
-class _Track:
-    """Alpha-beta tracker for one object's (x, y[, heading]).
+class Track:
+    """Alpha-beta tracker for one object's (x, y[, heading]): the realistic preset's and SSL vision in's.
 
     A measurement far from the prediction (a kick, a collision, a robot moved by hand) is a
     new motion, not noise: the tracker restarts from it, with the velocity of the last two
@@ -131,8 +131,8 @@ class VisionModule:
         # Frames between the world and what a frame shows of it (motion control predicts across it).
         self.latency_frames = 0 if preset is VisionPreset.PERFECT else self._delay_frames
         self._pending: deque[tuple[BallState, list[RobotState]]] = deque()
-        self._tracks: dict[tuple[Team, int], _Track] = {}
-        self._ball_track = _Track()
+        self._tracks: dict[tuple[Team, int], Track] = {}
+        self._ball_track = Track()
         self.current: VisionFrame = VisionFrame(0, 0.0, BallObservation(0, 0, 0, 0, 0, seen=False))
 
     def forget(self) -> None:
@@ -140,7 +140,7 @@ class VisionModule:
         recording), so the next frame is seen afresh instead of blending into the old one."""
         self._pending.clear()
         self._tracks.clear()
-        self._ball_track = _Track()
+        self._ball_track = Track()
 
     def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
         """Build (and keep as ``current``) the frame for this instant of the true world."""
@@ -220,7 +220,7 @@ class VisionModule:
         for i, r in enumerate(seen_robots):
             track = self._tracks.get((r.team, r.robot_id))
             if track is None:
-                track = self._tracks[(r.team, r.robot_id)] = _Track()
+                track = self._tracks[(r.team, r.robot_id)] = Track()
             if not track.started:
                 drops[i] = False
             if drops[i]:

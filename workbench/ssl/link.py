@@ -42,7 +42,7 @@ from google.protobuf.message import DecodeError
 from workbench.config.params import ParamsError
 from workbench.model.field import FieldGeometry
 from workbench.model.world import BallState, RobotState, Team
-from workbench.runtime.vision import _Track
+from workbench.runtime.vision import Track
 from workbench.ssl.options import Address, Color, SslOptions
 from workbench.ssl.wire import (
     MAX_ROBOT_ID,
@@ -165,7 +165,7 @@ class _Object:
     __slots__ = ("track", "t_capture", "received")
 
     def __init__(self) -> None:
-        self.track = _Track()
+        self.track = Track()
         self.t_capture = -math.inf
         self.received = -math.inf
 
@@ -174,7 +174,7 @@ class _Object:
         if self.track.started and dt < SAME_INSTANT_S:  # another camera's view of the same instant
             return
         if self.track.started and dt > 1.0:  # gone for a while: start afresh
-            self.track = _Track()
+            self.track = Track()
         self.track.update(x, y, h, dt if self.track.started else 0.0, _ALPHA, _BETA)
         self.t_capture, self.received = t_capture, received
 
