@@ -8,6 +8,7 @@ with a bound.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import os
 import re
@@ -18,6 +19,7 @@ import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -143,8 +145,9 @@ def workspace(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return root
 
 
-@pytest.fixture(scope="module")
-def server(workspace: Path) -> Iterator[str]:
+@contextlib.contextmanager
+def served(workspace: Path) -> Iterator[str]:
+    """``workbench serve`` of ``workspace`` (the probe play) in its own process; its URL."""
     port = free_port()
     proc = subprocess.Popen(
         [sys.executable, "-m", "workbench.cli", "serve", "--port", str(port), "--workspace", str(workspace),
@@ -169,32 +172,49 @@ def server(workspace: Path) -> Iterator[str]:
         proc.kill()
         pytest.fail("workbench serve did not print its URL:\n" + "".join(lines))
     assert url.endswith(f":{port}")
-    yield url
-    proc.terminate()
     try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+        yield url
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
 
 
-@pytest.fixture(scope="module")
-def page(server: str, tmp_path_factory: pytest.TempPathFactory):
+@contextlib.contextmanager
+def opened(url: str, profile: Path, width: int, height: int, timeout_s: float) -> Iterator[Any]:
+    """A page of Debian's Chromium on ``url`` at ``width`` x ``height``, once its panel is usable."""
     ensure_chromium()
     sync_api = pytest.importorskip("playwright.sync_api")
     with sync_api.sync_playwright() as p:
         ctx = p.chromium.launch_persistent_context(
-            str(tmp_path_factory.mktemp("chromium-profile")),
+            str(profile),
             executable_path=str(CHROMIUM),
             headless=True,
             args=CHROMIUM_ARGS,
-            viewport={"width": 800, "height": 600},
+            viewport={"width": width, "height": height},
         )
-        pg = ctx.pages[0] if ctx.pages else ctx.new_page()
-        pg.set_default_timeout(CLICK_S * 1000)
-        pg.goto(server)
-        pg.get_by_role("button", name="Start").wait_for(timeout=LOAD_S * 1000)
+        try:
+            pg = ctx.pages[0] if ctx.pages else ctx.new_page()
+            pg.set_default_timeout(timeout_s * 1000)
+            pg.goto(url)
+            pg.get_by_role("button", name="Start").wait_for(timeout=LOAD_S * 1000)
+            yield pg
+        finally:
+            ctx.close()
+
+
+@pytest.fixture(scope="module")
+def server(workspace: Path) -> Iterator[str]:
+    with served(workspace) as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def page(server: str, tmp_path_factory: pytest.TempPathFactory):
+    with opened(server, tmp_path_factory.mktemp("chromium-profile"), 800, 600, CLICK_S) as pg:
         yield pg
-        ctx.close()
 
 
 # ----- helpers on the page ---------------------------------------------------------------

@@ -11,15 +11,12 @@ from __future__ import annotations
 
 import io
 import re
-import subprocess
-import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
-from test_browser import CHROMIUM, CHROMIUM_ARGS, CLICK_S, LOAD_S, ensure_chromium, free_port, status, wait_until
+from test_browser import CLICK_S, LOAD_S, opened, served, status, wait_until
 from test_browser import workspace as workspace  # noqa: F401 - the fixture: the repo's content + the probe
 
 from workbench.ui import camera
@@ -31,45 +28,15 @@ W, H = 1600, 1000
 
 @pytest.fixture(scope="module")
 def wide_server(workspace: Path) -> Iterator[str]:  # noqa: F811 - the imported fixture
-    port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "workbench.cli", "serve", "--port", str(port), "--workspace",
-                             str(workspace), "--play", "zz_probe"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    assert proc.stdout is not None
-    url, lines, deadline = None, [], time.monotonic() + 30
-    while time.monotonic() < deadline:
-        line = proc.stdout.readline()
-        if not line:
-            break
-        lines.append(line)
-        if m := re.search(r"Skill Workbench: (http://\S+)", line):
-            url = m.group(1)
-            break
-    if url is None:
-        proc.kill()
-        pytest.fail("workbench serve did not print its URL:\n" + "".join(lines))
-    yield url
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
+    with served(workspace) as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
 def wide(wide_server: str, tmp_path_factory: pytest.TempPathFactory):
-    ensure_chromium()
-    sync_api = pytest.importorskip("playwright.sync_api")
-    with sync_api.sync_playwright() as p:
-        ctx = p.chromium.launch_persistent_context(
-            str(tmp_path_factory.mktemp("chromium-wide")), executable_path=str(CHROMIUM), headless=True,
-            args=CHROMIUM_ARGS, viewport={"width": W, "height": H})
-        pg = ctx.pages[0] if ctx.pages else ctx.new_page()
-        pg.set_default_timeout(4 * CLICK_S * 1000)  # 1600 x 1000 in software rendering, on a loaded machine
-        pg.goto(wide_server)
-        pg.get_by_role("button", name="Start").wait_for(timeout=LOAD_S * 1000)
+    # 1600 x 1000 in software rendering, on a loaded machine: longer bounds than the 800 x 600 page's.
+    with opened(wide_server, tmp_path_factory.mktemp("chromium-wide"), W, H, 4 * CLICK_S) as pg:
         yield pg
-        ctx.close()
 
 
 def shot(page) -> np.ndarray:
