@@ -29,10 +29,13 @@ leg an obstacle that covers the target is ignored (the skill asked to be there: 
 screen, a ball by a robot), so contact is decided by physics.
 
 The field boundary is said here, once: every one of our robots' targets is kept within the
-field lines plus ``PLAY_MARGIN_M``, or, for a target at the ball (within ``BALL_ZONE_M``), plus
-``run_off_m`` (the run-off to the wall: what a robot needs to reach a ball lying there); out of
-the goals; intermediate points stay inside the field; and a robot that could not stop before
-its box's edge brakes first. Skills do not each clamp their own targets.
+field lines plus ``PLAY_MARGIN_M``, or, for a target at the ball (within ``BALL_ZONE_M``) of a
+robot near it (within ``ROBOT_ZONE_M``: the others come through the field), plus ``run_off_m``
+(the run-off to the wall: what a robot needs to reach a ball lying there); out of the goals;
+two of ours that want one spot do not both aim at it (the one further away takes the place
+beside it); intermediate points stay inside the field; a robot that waits for a team-mate
+waits inside the field; and a robot that could not stop before its box's edge brakes first.
+Skills do not each clamp their own targets.
 
 The work is ``navigate`` in ``native.c`` (one call a frame for every robot, before
 ``motion_control``): the Session packs each robot's velocity and flags beside the motion
@@ -57,7 +60,8 @@ HORIZON_S = 1.0  # moving obstacles are predicted at most this far ahead
 VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless this much shorter
 WALL_GAP_M = 0.005  # a robot's surface keeps this far from the wall
 PLAY_MARGIN_M = 0.05  # how far beyond the field lines a robot goes when its target is not at the ball
-BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (the ball by the wall)
+BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (the ball by the wall),
+ROBOT_ZONE_M = 0.5  # for a robot this close to the ball (validation robots_in_field's ball_zone_m)
 
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 
@@ -96,6 +100,8 @@ class NavigationBatch:
         self.keys = list(keys)
         self.index = {key: i for i, key in enumerate(self.keys)}
         n = len(self.keys)
+        if n > lib.NAV_MAX_ROBOTS:
+            raise ValueError(f"navigation plans at most {lib.NAV_MAX_ROBOTS} robots a session, not {n}")
         f, rc = system.field, system.robot
         reach = 2 * rc.radius_m
         grown = rc.radius_m + DEFENSE_CLEARANCE_M
@@ -113,6 +119,7 @@ class NavigationBatch:
                 "play_x": f.half_length_m + PLAY_MARGIN_M,
                 "play_y": f.half_width_m + PLAY_MARGIN_M,
                 "ball_zone": BALL_ZONE_M,
+                "robot_zone": ROBOT_ZONE_M,
                 "goal_line_x": f.half_length_m,
                 "goal_mouth_y": f.goal_width_m / 2 + rc.radius_m,
                 "defense_x": f.half_length_m - f.defense_area_depth_m - grown,

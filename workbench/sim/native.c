@@ -461,16 +461,50 @@ static void brake_at_box(const NavLimits *n, double *r, double vx, double vy, in
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
                      double *via, int wide);
 
+/* A robot that waits for a team-mate does so where it is, or, out in the run-off when its
+ * target is not at the ball by it, at the nearest point inside the field (a scrum by the wall
+ * does not keep the ones at its back out there). */
+static void wait_in_field(const NavLimits *n, double *r, int wide) {
+    r[3] = r[0];
+    r[4] = r[1];
+    keep_in_field(n, &r[3], &r[4], wide);
+}
+
 void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
+    /* First every robot's target kept in the field (and out of the defense areas), in via[5 i
+     * + 3, 4]: where each one wants to be, so that two of ours do not aim at one spot. */
+    int wide[NAV_MAX_ROBOTS];
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
-        /* Into the run-off only for a target at the ball (a robot reaching a ball by the wall). */
-        double *r = motion + 7 * i;
+        /* Into the run-off only for a target at the ball, and a robot near it (a robot reaching
+         * a ball by the wall; the others come through the field and keep out of its way). */
+        double *r = motion + 7 * i, *v = via + 5 * i;
         double bx = r[3] - ball[0], by = r[4] - ball[1];
-        int wide = bx * bx + by * by <= n->ball_zone * n->ball_zone;
-        plan_one(n, i, count, motion, nav, ball, via, wide);
-        brake_at_box(n, r, nav[3 * i], nav[3 * i + 1], wide);
+        double rx = r[0] - ball[0], ry = r[1] - ball[1];
+        wide[i] = bx * bx + by * by <= n->ball_zone * n->ball_zone &&
+                  rx * rx + ry * ry <= n->robot_zone * n->robot_zone;
+        v[3] = r[3], v[4] = r[4];
+        if ((int)nav[3 * i + 2] & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &v[3], &v[4]);
+        keep_in_field(n, &v[3], &v[4], wide[i]);
     }
+    for (int i = 0; i < count; i++) {
+        if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
+        plan_one(n, i, count, motion, nav, ball, via, wide[i]);
+        brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1], wide[i]);
+    }
+}
+
+/* (gx, gy) moved out to a robot's reach from (px, py) when it is closer, away from that point
+ * (or, right on it, towards the robot r). */
+static void move_off(const NavLimits *n, double *gx, double *gy, double px, double py, const double *r) {
+    double ox = *gx - px, oy = *gy - py, o = sqrt(ox * ox + oy * oy);
+    if (o >= n->robot_reach) return;
+    if (o < 1e-9) {
+        ox = r[0] - px, oy = r[1] - py, o = sqrt(ox * ox + oy * oy);
+        if (o < 1e-9) return;
+    }
+    *gx = px + ox / o * n->robot_reach;
+    *gy = py + oy / o * n->robot_reach;
 }
 
 /* One robot's path: the target kept in the field (and out of the defense areas), the straight
@@ -483,23 +517,23 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         int flags = (int)nav[3 * i + 2];
         double *r = motion + 7 * i;
         double *v = via + 5 * i;
-        double gx = r[3], gy = r[4];
-        if (flags & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &gx, &gy);
-        keep_in_field(n, &gx, &gy, wide);
+        double gx = v[3], gy = v[4]; /* kept in the field by navigate */
         if (flags & NAV_ROBOTS) {
+            /* Two of ours wanting one spot (a crowd at the ball): the one further from it
+             * takes the nearest place beside it, instead of both shoving for it. */
+            double mine = (gx - r[0]) * (gx - r[0]) + (gy - r[1]) * (gy - r[1]);
+            for (int j = 0; j < count; j++) {
+                int fj = (int)nav[3 * j + 2];
+                if (j == i || !(fj & NAV_PLAN) || !(fj & NAV_ROBOTS)) continue;
+                const double *wj = via + 5 * j + 3, *rj = motion + 7 * j;
+                double theirs = (wj[0] - rj[0]) * (wj[0] - rj[0]) + (wj[1] - rj[1]) * (wj[1] - rj[1]);
+                if (theirs < mine || (theirs == mine && j < i)) move_off(n, &gx, &gy, wj[0], wj[1], r);
+            }
+            keep_in_field(n, &gx, &gy, wide);
             /* A target on a team-mate moves out to its reach: ours do not shove each other
              * (an opponent on the target is contact the skill asked for). */
             for (int j = 0; j < count; j++) {
-                if (j == i || !((int)nav[3 * j + 2] & NAV_PLAN)) continue;
-                double px = motion[7 * j], py = motion[7 * j + 1];
-                double ox = gx - px, oy = gy - py, o = sqrt(ox * ox + oy * oy);
-                if (o >= n->robot_reach) continue;
-                if (o < 1e-9) {
-                    ox = r[0] - px, oy = r[1] - py, o = sqrt(ox * ox + oy * oy);
-                    if (o < 1e-9) continue;
-                }
-                gx = px + ox / o * n->robot_reach;
-                gy = py + oy / o * n->robot_reach;
+                if (j != i && ((int)nav[3 * j + 2] & NAV_PLAN)) move_off(n, &gx, &gy, motion[7 * j], motion[7 * j + 1], r);
             }
             keep_in_field(n, &gx, &gy, wide);
         }
@@ -520,10 +554,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         if (d < 2.0 * n->robot_reach && blocker >= 0 && blocker < count) {
             /* A target a body or two away behind a robot (a scrum at the ball): no detour
              * helps; a team-mate is waited for, an opponent driven at (contact decides). */
-            if ((int)nav[3 * blocker + 2] & NAV_PLAN) {
-                r[3] = sx;
-                r[4] = sy;
-            }
+            if ((int)nav[3 * blocker + 2] & NAV_PLAN) wait_in_field(n, r, wide);
             return;
         }
         /* Candidates: last frame's point; around the blocker (a robot or the ball, where it will
@@ -637,10 +668,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         if (!best_first_free) {
             /* No way round: a team-mate in the way is waited for (ours do not shove each
              * other), anything else is driven at (contact decides). */
-            if (blocker >= 0 && blocker < count && ((int)nav[3 * blocker + 2] & NAV_PLAN)) {
-                r[3] = sx;
-                r[4] = sy;
-            }
+            if (blocker >= 0 && blocker < count && ((int)nav[3 * blocker + 2] & NAV_PLAN)) wait_in_field(n, r, wide);
             return;
         }
         v[0] = best_x;

@@ -75,7 +75,8 @@ typedef struct {
     double horizon;      /* seconds a moving obstacle is predicted ahead, at most */
     double box_x, box_y; /* a robot's centre keeps within |x| <= box_x, |y| <= box_y (to the wall) */
     double play_x, play_y; /* and within these, unless its target is at the ball */
-    double ball_zone;    /* a target this close to the ball may be in the run-off */
+    double ball_zone;    /* a target this close to the ball may be in the run-off, */
+    double robot_zone;   /* for a robot this close to the ball */
     double goal_line_x, goal_mouth_y; /* within |y| < goal_mouth_y, within |x| <= goal_line_x */
     double defense_x, defense_y; /* defense areas grown by a robot's reach: |x| >= defense_x, |y| <= defense_y */
     double via_bonus;    /* metres of path the last frame's intermediate point is preferred by */
@@ -83,6 +84,9 @@ typedef struct {
 
 /* The bits of a robot's navigation flags: planned (one of ours), and what its path avoids. */
 enum { NAV_PLAN = 1, NAV_ROBOTS = 2, NAV_BALL = 4, NAV_DEFENSE_AREAS = 8 };
+
+/* The most robots one navigate call plans (a session has at most 2 x 11 and a few spare). */
+enum { NAV_MAX_ROBOTS = 64 };
 
 /* Every robot's path, one call a frame, before motion_control: motion[7 i ...] as motion_control
  * reads it (its destination x, y rewritten to the point to drive at), nav[3 i ...] = vx, vy,
