@@ -26,6 +26,7 @@ ours:
 validations:
   - always: robots_in_field
     margin_m: 0.1
+    grace_s: 1.0
   - always: no_skill_error
   - eventually: no_skill_error
     hold_s: 60

@@ -54,6 +54,8 @@ def play_problems(tmp_path: Path, text: str) -> list[str]:
         (("[-1.0, 1.0]", "[1.0, -1.0]"), "range [lo, hi] with lo <= hi"),
         (("ours:", "ourz:"), "'ourz': unknown key"),
         (("heading_deg: 0", "heading_deg: 0, speed: 3"), "'ours[0].speed': unknown key"),
+        (("    distance_m: 0.05\n", "    distance_m: 0.05\n    grace_s: 1\n"),
+         "unknown argument of robot_near_point (allowed: robot, point, distance_m, hold_s)"),
     ],
 )
 def test_bad_play_names_key_and_line(tmp_path: Path, change: tuple[str, str], expect: str) -> None:
@@ -105,3 +107,33 @@ def test_always_fails_at_the_first_frame_it_does_not_hold(workspace_factory) -> 
 def test_timeout_when_eventually_never_holds(workspace_factory) -> None:
     s = run_play(workspace_factory, "  - {eventually: ball_in_goal, goal: theirs}\n", timeout=0.5)
     assert s.outcome is Outcome.TIMEOUT and s.frame_number == 30 and "ball_in_goal" in s.reason
+
+
+def test_always_with_grace_fails_only_once_it_has_not_held_for_the_grace(workspace_factory) -> None:
+    s = run_play(
+        workspace_factory,
+        "  - {eventually: ball_in_goal, goal: theirs}\n"
+        "  - {always: robot_near_point, robot: 0, point: [3, 0], distance_m: 0.1, grace_s: 0.5}\n",
+    )
+    assert s.outcome is Outcome.FAILURE and s.time_s == pytest.approx(0.5 + 1 / 60, abs=1e-6)
+    assert "always robot_near_point(robot=0, point=(3.0, 0.0), distance_m=0.1) (grace 0.5 s)" in s.reason
+
+
+ROLLING = BASE.replace("ball: {position: [[-1.0, 1.0], 0.5]}",
+                       "ball: {position: [0.0, 0.5], speed_mps: 1.0, direction_deg: 0}")
+
+
+@pytest.mark.parametrize(("grace", "outcome"), [("", Outcome.FAILURE), (", grace_s: 1.0", Outcome.TIMEOUT)])
+def test_a_lapse_shorter_than_the_grace_is_not_a_failure(workspace_factory, grace: str, outcome: Outcome) -> None:
+    # The ball starts at 1 m/s and slows below 0.8 m/s well within a second.
+    text = ROLLING.split("validations:")[0].replace("timeout_s: 1.0", "timeout_s: 1.5")
+    validations = ("  - {eventually: ball_in_goal, goal: theirs}\n"
+                   f"  - {{always: ball_speed_below, speed_mps: 0.8{grace}}}\n")
+    ws = workspace_factory({"skills/still.py": STILL, "plays/p.yaml": text + "validations:\n" + validations})
+    s = Session(ws, load_play(ws.play_file("p"), skill_names={"still"}), seed=1)
+    s.run_to_end()
+    assert s.outcome is outcome, s.reason
+    if outcome is Outcome.FAILURE:
+        assert s.frame_number == 1
+    else:
+        assert s.validation_status[1].holds  # the ball is below 0.8 m/s again: the lapse is over

@@ -51,3 +51,16 @@ def test_a_failed_run_says_which_validation_and_where(workspace_factory) -> None
     me = s.robots[next(k for k in s.robots if k[1] == 0 and k[0].value == "ours")]
     assert words is not None and words.startswith("`robot_near_point`")
     assert f"robot 0 at ({me.x:.2f}, {me.y:.2f}) m" in words and f"t = {s.time_s:.2f} s" in words
+
+
+def test_an_always_within_its_grace_is_lapsed_not_failing(workspace_factory) -> None:
+    s = session_of(workspace_factory, "  - {always: robot_near_point, robot: 0, point: [3, 0], distance_m: 0.1,"
+                                      " grace_s: 0.5}\n")
+    s.step()  # a run with no eventually would succeed in its first frame, but not while a rule is lapsed
+    assert s.outcome is None and standings(s) == [Standing.LAPSED]
+    assert "| lapsed (0.0 of 0.5 s grace) | always robot_near_point" in validations_markdown(s.play.validations,
+                                                                                           live_frame(s))
+    assert failure_words(s.play.validations, s.validation_status, s) is None
+    s.run_to_end()
+    assert s.outcome is Outcome.FAILURE and standings(s) == [Standing.FAILS]
+    assert failure_words(s.play.validations, s.validation_status, s).startswith("`robot_near_point`")

@@ -232,6 +232,8 @@ def play_text(
         entry: dict[str, Any] = {v.mode: v.kind, **v.args}
         if v.mode == "eventually" and v.hold_s > 0:
             entry["hold_s"] = v.hold_s
+        if v.mode == "always" and v.grace_s > 0:
+            entry["grace_s"] = v.grace_s
         lines.append(f"  - {_js(entry)}")
     return "\n".join(lines) + "\n"
 

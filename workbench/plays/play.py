@@ -399,22 +399,24 @@ def _validations(r: _Reader, value: Any, node: yaml.Node, robot_ids: set[int]) -
             r.fail(f"{key}.{mode.value}", f"unknown validation {kind_name!r} (known: {', '.join(KINDS)})", item)
             continue
         args: dict[str, Any] = dict(kind.optional)
-        hold_s = 0.0
+        hold_s = grace_s = 0.0
+        timing = "hold_s" if mode is Mode.EVENTUALLY else "grace_s"  # how long it must hold / may lapse
         for arg, arg_value in entry.items():
             if arg == mode.value:
                 continue
-            if arg == "hold_s" and mode is Mode.EVENTUALLY:
-                hold_s = r.number(arg_value, item, f"{key}.hold_s", lo=0.0) or 0.0
+            if arg == timing:
+                seconds = r.number(arg_value, item, f"{key}.{timing}", lo=0.0) or 0.0
+                hold_s, grace_s = (seconds, 0.0) if mode is Mode.EVENTUALLY else (0.0, seconds)
                 continue
             if arg not in kind.args and arg not in kind.optional:
-                allowed = ", ".join([*kind.args, *kind.optional, *(["hold_s"] if mode is Mode.EVENTUALLY else [])])
+                allowed = ", ".join([*kind.args, *kind.optional, timing])
                 r.fail(f"{key}.{arg}", f"unknown argument of {kind_name} (allowed: {allowed})", item)
                 continue
             args[arg] = _arg(r, kind.args.get(arg, "float"), arg_value, f"{key}.{arg}", item, robot_ids)
         for arg in kind.args:
             if arg not in entry:
                 r.fail(f"{key}.{arg}", f"missing argument of {kind_name}: {ARG_TYPES[kind.args[arg]]}", item)
-        out.append(Validation(mode, kind_name, args, hold_s))
+        out.append(Validation(mode, kind_name, args, hold_s, grace_s))
     return tuple(out)
 
 

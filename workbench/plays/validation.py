@@ -3,8 +3,10 @@
 Each kind is a predicate on the true world (and the skills' own flags), with declared
 arguments so that a play file is checked before it runs. A play succeeds in the first frame
 in which every ``eventually`` validation holds (each for its ``hold_s``); it fails in the
-first frame an ``always`` validation does not hold. :func:`standing` says where one stands in a
-frame (an ``eventually`` that has not held yet is *pending*, not failing), :func:`failure_words`
+first frame an ``always`` validation has not held for longer than its ``grace_s`` (0: the first
+frame it does not hold; a grace lets a rule lapse while the world puts it right, as a robot that
+followed the ball into the run-off drives back when the ball goes). :func:`standing` says where
+one stands in a frame (an ``eventually`` that has not held yet is *pending*, not failing), :func:`failure_words`
 which one failed a run and where on the field.
 """
 
@@ -296,12 +298,14 @@ class Validation:
     kind: str
     args: dict[str, Any]
     hold_s: float = 0.0
+    grace_s: float = 0.0  # always: how long it may not hold before the run fails
 
     @property
     def label(self) -> str:
         shown = ", ".join(f"{k}={v}" for k, v in self.args.items())
         hold = f" for {self.hold_s:g} s" if self.hold_s else ""
-        return f"{self.mode.value} {self.kind}({shown}){hold}"
+        grace = f" (grace {self.grace_s:g} s)" if self.grace_s else ""
+        return f"{self.mode.value} {self.kind}({shown}){hold}{grace}"
 
     def holds(self, session: Session) -> bool:
         """Does it hold in ``session``'s current frame? Always a plain ``bool`` (what the frame declares)."""
@@ -320,15 +324,20 @@ class Standing(enum.Enum):
     DONE = "done"  # eventually: held for its hold_s
     NOT_REACHED = "not reached"  # eventually: the run ended before it was done
     HOLDS = "holds"  # always: holds so far
+    LAPSED = "lapsed"  # always: does not hold now, for less than its grace_s (not failed)
     FAILS = "fails"  # always: does not hold (the run fails in that frame)
 
 
 def standing(v: Validation, status: Any, *, frame_number: int, ended: bool) -> Standing:
-    """``v``'s standing from its status (``holds``, ``satisfied``) in a frame; ``ended``: the run is over."""
+    """``v``'s standing from its status (``holds``, ``satisfied``) in a frame; ``ended``: the run is over.
+
+    An ``always`` validation's ``satisfied`` says it does not hold but is within its grace."""
     if frame_number == 0:
         return Standing.UNJUDGED
     if Mode(v.mode) is Mode.ALWAYS:  # a recording's validations carry the mode as its value
-        return Standing.HOLDS if status.holds else Standing.FAILS
+        if status.holds:
+            return Standing.HOLDS
+        return Standing.LAPSED if status.satisfied else Standing.FAILS
     if status.satisfied:
         return Standing.DONE
     if ended:
@@ -347,9 +356,10 @@ def subject(v: Validation, world: Any) -> tuple[str, float, float] | None:
 
 
 def failed_validation(validations: Any, statuses: Any) -> int | None:
-    """The index of the ``always`` validation that failed the run (the first that does not hold), or None."""
+    """The index of the ``always`` validation that failed the run (the first that does not hold
+    past its grace), or None."""
     for i, (v, status) in enumerate(zip(validations, statuses, strict=False)):
-        if Mode(v.mode) is Mode.ALWAYS and not status.holds:
+        if Mode(v.mode) is Mode.ALWAYS and not status.holds and not status.satisfied:
             return i
     return None
 

@@ -250,6 +250,7 @@ class ValidationInfo:
     kind: str
     args: dict[str, Any]
     hold_s: float
+    grace_s: float = 0.0  # an always validation's grace (files before it: none)
 
 
 @dataclass(frozen=True, slots=True)

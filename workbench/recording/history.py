@@ -501,7 +501,8 @@ class Recorder(History):
             roster=tuple((r.team, r.robot_id) for r in session.robot_list),
             assignments={rid: a.skill.get_name() for rid, a in session.assignments.items()},
             validations=tuple(
-                ValidationInfo(v.label, v.mode.value, v.kind, dict(v.args), v.hold_s) for v in play.validations
+                ValidationInfo(v.label, v.mode.value, v.kind, dict(v.args), v.hold_s, v.grace_s)
+                for v in play.validations
             ),
             division=play.division,
             play_file=str(play.file),

@@ -108,8 +108,8 @@ class Assignment:
 @dataclass(slots=True)
 class ValidationStatus:
     holds: bool = False
-    since_s: float | None = None  # eventually: when it started holding
-    satisfied: bool = False
+    since_s: float | None = None  # eventually: when it started holding; always: when it stopped
+    satisfied: bool = False  # eventually: held for its hold_s; always: does not hold, within its grace
 
 
 @dataclass
@@ -584,9 +584,16 @@ class Session:
             ok = v.holds(self)
             status.holds = ok
             if v.mode is Mode.ALWAYS:
-                if not ok:
+                if ok:
+                    status.since_s, status.satisfied = None, False
+                    continue
+                if status.since_s is None:
+                    status.since_s = t
+                status.satisfied = t - status.since_s < v.grace_s - 1e-9
+                if not status.satisfied:
                     self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
                     return
+                all_done = False  # a run does not succeed while one of its rules is lapsed
                 continue
             if ok:
                 if status.since_s is None:

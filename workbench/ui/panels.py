@@ -229,7 +229,8 @@ class ControlsPanel:
 
 _STANDING_SHOWN = {  # how each standing reads in the validations table (bold: the run's fate is decided)
     Standing.UNJUDGED: "–", Standing.PENDING: "pending", Standing.HOLDING: "holding", Standing.DONE: "**done**",
-    Standing.NOT_REACHED: "**not reached**", Standing.HOLDS: "holds", Standing.FAILS: "**fails**",
+    Standing.NOT_REACHED: "**not reached**", Standing.HOLDS: "holds", Standing.LAPSED: "lapsed",
+    Standing.FAILS: "**fails**",
 }
 
 
@@ -243,6 +244,8 @@ def validations_markdown(validations: Sequence[Any], frame: FrameRecord) -> str:
         shown = _STANDING_SHOWN[word]
         if word is Standing.HOLDING and st.since_s is not None and v.hold_s:
             shown += f" ({max(frame.time_s - st.since_s, 0.0):.1f} of {v.hold_s:g} s)"
+        elif word is Standing.LAPSED and st.since_s is not None:
+            shown += f" ({max(frame.time_s - st.since_s, 0.0):.1f} of {v.grace_s:g} s grace)"
         rows.append(f"| {shown} | {_fmt(v.label)} |")
     return "\n".join(rows)
 

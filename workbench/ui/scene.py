@@ -117,7 +117,8 @@ _FOLLOWS_ROBOT = {"robot_faces_point", "robot_has_ball", "skill_finished", "not_
 
 _STANDING_RGB = {
     Standing.UNJUDGED: UNJUDGED_RGB, Standing.PENDING: PENDING_RGB, Standing.HOLDING: PASS_RGB,
-    Standing.DONE: DONE_RGB, Standing.NOT_REACHED: FAIL_RGB, Standing.HOLDS: PASS_RGB, Standing.FAILS: FAIL_RGB,
+    Standing.DONE: DONE_RGB, Standing.NOT_REACHED: FAIL_RGB, Standing.HOLDS: PASS_RGB, Standing.LAPSED: PENDING_RGB,
+    Standing.FAILS: FAIL_RGB,
 }
 
 
