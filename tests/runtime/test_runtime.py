@@ -311,3 +311,26 @@ def test_has_ball_asks_a_skill_that_sees_the_ball_its_own_way(fast_path_session:
     skill_set = fast_path_session.skill_sets[0]
     assert not skill_set.get_skill("blind").has_ball()  # the ball is 2 m away
     assert skill_set.get_skill("seeing").has_ball() and skill_set.get_skill("seeing").has_ball(0.0)
+
+
+def test_get_skill_hands_back_the_skill_typed_as_what_the_caller_relies_on(session: Session) -> None:
+    from typing import Protocol, runtime_checkable
+
+    from workbench.api import Skill
+
+    @runtime_checkable
+    class Counts(Protocol):  # what a caller of "child" relies on: a count of its runs
+        runs: int
+
+    @runtime_checkable
+    class Gains(Protocol):
+        gains: list
+
+    skill_set = session.skill_sets[1]
+    child = skill_set.get_skill("child", Counts)
+    assert child is skill_set.get_skill("child") and child.runs == 0
+    assert skill_set.get_skill("counter", Skill) is skill_set.get_skill("counter")
+    with pytest.raises(TypeError, match=r"skill 'child' is a Child, not a Gains \(it has no gains\)"):
+        skill_set.get_skill("child", Gains)
+    with pytest.raises(KeyError, match="no skill 'kid'"):
+        skill_set.get_skill("kid", Counts)

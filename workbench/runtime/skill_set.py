@@ -5,7 +5,7 @@ from __future__ import annotations
 import traceback
 from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar, overload
 
 from workbench.config.params import ParamsError, Problem, load_params_file
 from workbench.model.destination import Destination
@@ -14,6 +14,8 @@ from workbench.runtime.skill import SKILL_FAILURES, DebugDraw, Event, EventKind,
 from workbench.runtime.vision import VisionModule
 
 __all__ = ["ParamSource", "SkillSet"]
+
+T = TypeVar("T")
 
 
 class ParamSource:
@@ -110,11 +112,30 @@ class SkillSet:
         if old is not None:
             self._last_ran_skills = [s for s in self._last_ran_skills if s is not old]
 
-    def get_skill(self, name: str) -> Skill:
+    @overload
+    def get_skill(self, name: str) -> Skill: ...
+
+    @overload
+    def get_skill(self, name: str, kind: type[T]) -> T: ...
+
+    def get_skill(self, name: str, kind: type[Any] | None = None) -> Any:
+        """This robot's skill ``name``; with ``kind``, typed as that and checked to be one.
+
+        ``kind`` is what the caller relies on: best a ``typing.Protocol`` marked
+        ``@runtime_checkable`` that names the methods it calls (a skill cannot import another
+        skill's class, and with live code that class is new on every save), or a base class.
+        TypeError if the skill is not one; KeyError if there is no such skill.
+        """
         try:
-            return self.skills[name]
+            skill = self.skills[name]
         except KeyError:
             raise KeyError(f"no skill {name!r}; skills: {', '.join(self.skills)}") from None
+        if kind is not None and not isinstance(skill, kind):
+            named = {*vars(kind), *getattr(kind, "__annotations__", {})}  # its methods and attributes
+            missing = [m for m in named if not m.startswith("_") and not hasattr(skill, m)]
+            why = f" (it has no {', '.join(sorted(missing))})" if missing else ""
+            raise TypeError(f"skill {name!r} is a {type(skill).__name__}, not a {kind.__name__}{why}")
+        return skill
 
     def evaluate_skills(self) -> list[Skill]:
         """Call ``evaluate`` on every skill that ran this frame, in the order they ran; keep
