@@ -1,7 +1,9 @@
 # Crowd play: 11 v 11 on Division A (22 robots). Every robot is one of ours, each running a skill that goes
 # for the same ball (the bench_sim crowd): robots crowd the ball as in a game. For 60 s no
-# robot may leave the field (by more than 0.1 m; near the ball it may use the run-off up to the
-# wall), and no skill may raise; navigation keeps them off each other and inside the field.
+# robot may leave the field by more than 0.1 m, but for one in the crowd at the ball (within
+# 1 m of it), which may be pressed into the run-off up to the wall; one that is out there has
+# 1 s to come back in (a ball that goes leaves robots out there). No skill may raise.
+# Navigation keeps them off each other and inside the field.
 description: 22 robots, every one running a skill, 60 s on Division A
 skill: move_to_ball
 division: A
@@ -36,6 +38,7 @@ ours:
 validations:
   - always: robots_in_field
     margin_m: 0.1
+    ball_zone_m: 1.0
     grace_s: 1.0
   - always: no_skill_error
   - eventually: no_skill_error
