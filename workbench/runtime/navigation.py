@@ -33,8 +33,10 @@ field lines plus ``PLAY_MARGIN_M``, or, for a target at the ball (within ``BALL_
 robot near it (within ``ROBOT_ZONE_M``: the others come through the field), plus ``run_off_m``
 (the run-off to the wall: what a robot needs to reach a ball lying there); out of the goals;
 two of ours that want one spot do not both aim at it (the one further away takes the place
-beside it); intermediate points stay inside the field; a robot that waits for a team-mate
-waits inside the field; and a robot that could not stop before its box's edge brakes first.
+beside it); intermediate points stay inside the field; a robot out in the run-off whose
+target is not at the ball by it first drives straight back in (past team-mates if it must: a
+crowd pressed it out, or the ball it followed went), and one that waits for a team-mate waits
+inside the field; and a robot that could not stop before its box's edge brakes first.
 Skills do not each clamp their own targets.
 
 The work is ``navigate`` in ``native.c`` (one call a frame for every robot, before

@@ -541,6 +541,13 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         r[4] = v[4] = gy;
         int had_via = v[2] != 0.0;
         v[2] = 0.0;
+        if (!wide && (fabs(r[0]) > n->play_x + 0.01 || fabs(r[1]) > n->play_y + 0.01)) {
+            /* Out in the run-off with its target elsewhere (pressed out by a crowd, or left
+             * there by a ball that went): first straight back in, past team-mates if it must
+             * (a centimetre's leeway: one that has come back to the edge goes on normally). */
+            wait_in_field(n, r, 0);
+            return;
+        }
         if (!(flags & (NAV_ROBOTS | NAV_BALL | NAV_DEFENSE_AREAS))) return;
         double v_max = r[6] > 0.0 && r[6] < n->v_max ? r[6] : n->v_max;
         double sx = r[0], sy = r[1];
