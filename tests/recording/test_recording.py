@@ -330,7 +330,7 @@ def test_each_topic_schema_names_every_field_of_its_declaration() -> None:
     import typing
 
     from workbench.recording.codec import declared_fields
-    from workbench.recording.frame import FrameRecord, Marker
+    from workbench.recording.frame import FrameRecord, Marker, SkillRecord
     from workbench.recording.mcap import MARKERS, TOPICS
 
     frame_fields = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
@@ -369,7 +369,9 @@ def test_each_topic_schema_names_every_field_of_its_declaration() -> None:
     for cls in declared:
         obj = found[cls.__name__]
         assert set(obj["properties"]) == _declared_names(cls), cls.__name__
-        assert obj["required"] == list(obj["properties"])
+        held = {f.name for f in declared_fields(cls) if f.metadata.get("held")}  # written where they change
+        assert obj["required"] == [p for p in obj["properties"] if p not in held]
+    assert {f.name for f in declared_fields(SkillRecord) if f.metadata.get("held")} == {"code"}
     assert found["SkillRecord"]["properties"]["timer_s"]["type"] == ["number", "null"]
     assert found["SkillRecord"]["properties"]["timer_s"]["description"].startswith("the skill's timer")
     assert found["RobotState"]["properties"]["team"]["enum"] == ["ours", "theirs"]

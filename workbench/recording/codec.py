@@ -41,6 +41,8 @@ from itertools import chain
 from operator import attrgetter
 from typing import Any
 
+import numpy as np
+
 __all__ = [
     "NO_EMPTY",
     "Codec",
@@ -125,13 +127,14 @@ class Codec:
     """How values of one declared type are kept in memory and written to a file.
 
     ``check(v)``: whether a value is of the type (unions dispatch on it); ``json_check(d)``:
-    whether JSON data is, ``compact_check(c)`` whether a compact value is; ``packs``: False
+    whether JSON data is, ``compact_check(c)`` whether a compact value is (``compact_types``:
+    the types a compact value has, where they are known); ``packs``: False
     when ``pack`` is the identity (the value is already a compact atom); ``floaty``: kept as a
     packed double (floats and bools); ``empty``: what a frame without a message for it reads.
     """
 
     __slots__ = ("name", "schema", "check", "json_check", "to_json", "from_json", "pack", "unpack",
-                 "packs", "floaty", "empty", "compact_check", "py_types")
+                 "packs", "floaty", "empty", "compact_check", "py_types", "compact_types")
 
     def __init__(self, name: str, schema: dict[str, Any], *, check: Callable[[Any], bool],
                  json_check: Callable[[Any], bool], to_json: Callable[[Any], Any],
@@ -151,6 +154,8 @@ class Codec:
         self.empty = empty
         self.compact_check = check
         self.py_types = py_types  # the usual types of its values: a union packs them without a check
+        # The types its compact values have, when known: a union unpacks them without a check.
+        self.compact_types: tuple[type, ...] = py_types if not self.packs else ()
 
     def __repr__(self) -> str:
         return f"<Codec {self.name}>"
@@ -180,12 +185,11 @@ def _float_codec(exact: bool) -> Codec:
             raise _refuse("float", d)
         return float(d)
 
-    def unpack(v: float) -> float:
-        return round(v * _QUANTUM) / _QUANTUM if -1e12 < v < 1e12 else v
-
-    return Codec("float", {"type": "number"}, check=_is_float, json_check=_is_float, to_json=to_json,
-                 from_json=from_json, unpack=_identity if exact else unpack, floaty=True, empty=0.0,
-                 py_types=(float,))
+    codec = Codec("float", {"type": "number"}, check=_is_float, json_check=_is_float, to_json=to_json,
+                  from_json=from_json, unpack=_identity if exact else _q, floaty=True, empty=0.0,
+                  py_types=(float,))
+    codec.compact_types = (float, int)  # an int where a float is declared is kept as it is
+    return codec
 
 
 def _exact_type_codec(py: type, json_name: str, empty: Any, *, floaty: bool = False) -> Codec:
@@ -297,6 +301,7 @@ def _enum_codec(cls: type[enum.Enum]) -> Codec:
     codec = Codec(cls.__name__, schema, check=check, json_check=lambda d: d in by_value, to_json=to_json,
                   from_json=from_json, pack=pack, unpack=by_value.__getitem__, py_types=(cls,))
     codec.compact_check = lambda c: c in by_value
+    codec.compact_types = ()  # values of any type: a union checks them
     return codec
 
 
@@ -361,13 +366,31 @@ def _union_codec(members: tuple[Codec, ...]) -> Codec:
 
         codec.pack = pack
     if any(m.unpack is not _identity for m in members):
+        # By the compact value's type where one member alone can have it (the members before it
+        # all known not to), else the first member whose check accepts it.
+        by_compact: dict[type, Callable[[Any], Any]] = {}
+        for m in members:
+            if not m.compact_types:
+                break
+            for t in m.compact_types:
+                by_compact.setdefault(t, m.unpack)
+
         def unpack(c: Any) -> Any:
+            got = by_compact.get(type(c))
+            if got is not None:
+                return got(c)
             for m in members:
                 if m.compact_check(c):
                     return m.unpack(c)
             return c
 
         codec.unpack = unpack
+        others = [u for t, u in by_compact.items() if t is not float and t is not int]
+        if by_compact.get(float) is _q and all(u is _identity for u in others):
+            # A measured float or an atom (a timer or None): the rounding written out, the rest kept.
+            kept = tuple(t for t, u in by_compact.items() if u is _identity)
+            codec.unpack = lambda c: _q(c) if type(c) is float else c if type(c) in kept else unpack(c)
+    codec.compact_types = ()
     codec.packs = codec.pack is not _identity
     return codec
 
@@ -406,6 +429,7 @@ def _sequence_codec(container: type, item: Codec) -> Codec:
     codec = Codec(name, schema, check=check, json_check=lambda d: type(d) is list, to_json=to_json,
                   from_json=from_json, pack=pack, unpack=unpack, empty=make(), py_types=(list, tuple))
     codec.compact_check = _is_sequence
+    codec.compact_types = ()  # a tuple, as a record's: a union checks
     return codec
 
 
@@ -445,17 +469,19 @@ def _columns_for(cls: type, fields: Sequence[tuple[FieldInfo, Codec]]) -> Callab
     n_floaty = len(floaty)
     get_floats = attrgetter(*floaty)
     others = [(attrgetter(f.name), c.pack if c.packs else None) for f, c in fields if not c.floaty]
-    # Where each field comes from on the way back: (from the doubles?, position, unpack, is bool).
+    # Where each field comes from on the way back: (from the doubles?, position, how): the
+    # doubles' column rounded, exact or as a bool, or another field's column unpacked.
     plan = []
     fi = oi = 0
     for _, c in fields:
         if c.floaty:
-            plan.append((True, fi, c.unpack, c.name == "bool"))
+            plan.append((True, fi, "bool" if c.name == "bool" else "exact" if c.unpack is _identity else "rounded"))
             fi += 1
         else:
-            plan.append((False, oi, c.unpack, False))
+            plan.append((False, oi, c.unpack))
             oi += 1
     single_float = n_floaty == 1
+    any_exact = any(p[0] and p[2] != "rounded" for p in plan)
 
     def build(make: Callable[[Any], Any]) -> tuple[Callable[[Any], Any], Callable[[Any], Any]]:
         def pack(v: Any) -> tuple[tuple[Any, ...], bytes]:
@@ -472,23 +498,33 @@ def _columns_for(cls: type, fields: Sequence[tuple[FieldInfo, Codec]]) -> Callab
             return columns, floats
 
         def unpack(c: tuple[tuple[Any, ...], bytes]) -> Any:
+            # Column by column, each one array or map call: no Python frame per item and field.
             columns, packed = c
-            doubles = memoryview(packed).cast("d") if packed else ()
-            count = len(doubles) // n_floaty
-            out = []
-            for i in range(count):
-                base = i * n_floaty
-                values = [
-                    (bool(doubles[base + k]) if is_bool else un(doubles[base + k])) if from_floats
-                    else un(columns[k][i])
-                    for from_floats, k, un, is_bool in plan
-                ]
-                out.append(cls(*values))
-            return make(out)
+            if not packed:
+                return make(())
+            doubles = np.frombuffer(packed, dtype=np.float64).reshape(-1, n_floaty)
+            rounded = _rounded(doubles).T.tolist()
+            exact = doubles.T.tolist() if any_exact else rounded
+            values: list[Any] = []
+            for from_floats, k, how in plan:
+                if not from_floats:
+                    values.append(columns[k] if how is _identity else map(how, columns[k]))
+                elif how == "rounded":
+                    values.append(rounded[k])
+                else:
+                    values.append(exact[k] if how == "exact" else map(bool, exact[k]))
+            return make(list(map(cls, *values)))
 
         return pack, unpack
 
     return build
+
+
+def _rounded(doubles: np.ndarray) -> np.ndarray:
+    """Doubles to 6 decimals as :func:`_q` rounds each (numpy's round is the same rint of v * 1e6,
+    / 1e6; + 0.0 makes a negative zero positive, as Python's round does), huge and non-finite
+    values as they are."""
+    return np.where(np.abs(doubles) < 1e12, np.round(doubles, 6) + 0.0, doubles)
 
 
 _COLUMNS: dict[Codec, Callable[..., Any]] = {}
@@ -566,6 +602,7 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
     codec = Codec(name, schema, check=check, json_check=lambda d: type(d) is dict, to_json=to_json,
                   from_json=from_json, empty={}, py_types=(dict,))
     codec.compact_check = lambda c: type(c) is dict or type(c) is tuple
+    codec.compact_types = (dict,) if value not in _COLUMNS else ()
     pack_value, unpack_value = value.pack, value.unpack
     if value in _COLUMNS:  # values with float fields: (keys, columns), as a sequence of them
         pack_values, unpack_values = _items_packer(value, tuple)
@@ -585,6 +622,8 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
     elif value.packs:
         codec.pack = lambda v: dict(zip(v, map(pack_value, v.values()), strict=True))
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
+    elif unpack_value is _any_unpack:  # free-form values (exposed_values): the rounding written out
+        codec.unpack = lambda c: {k: _q(x) if type(x) is float else x for k, x in c.items()}
     elif unpack_value is not _identity:  # kept as it is (pickled with its frame)
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     else:
@@ -607,7 +646,6 @@ def field_codec(f: FieldInfo) -> Codec:
 
 def _record_codec(cls: type) -> Codec:
     fields = [(f, field_codec(f)) for f in declared_fields(cls) if f.metadata.get("recorded", True)]
-    names = [f.name for f, _ in fields]
     wires = [wire_name(f) for f, _ in fields]
     properties = {}
     for (f, c), wire in zip(fields, wires, strict=True):
@@ -615,11 +653,15 @@ def _record_codec(cls: type) -> Codec:
         if f.metadata.get("doc"):
             prop["description"] = f.metadata["doc"]
         properties[wire] = prop
-    schema: dict[str, Any] = {"type": "object", "title": cls.__name__, "properties": properties, "required": wires}
+    required = [wire for (f, _), wire in zip(fields, wires, strict=True) if not f.metadata.get("held")]
+    schema: dict[str, Any] = {"type": "object", "title": cls.__name__, "properties": properties, "required": required}
     if _doc(cls):
         schema["description"] = _doc(cls)
     getters = [(f.name, wire, c.to_json) for (f, c), wire in zip(fields, wires, strict=True)]
     readers = [(f.name, wire, c.from_json, f.default) for (f, c), wire in zip(fields, wires, strict=True)]
+    # The compact form leaves out the held fields (its history keeps them where they change).
+    json_fields, fields = fields, [(f, c) for f, c in fields if not f.metadata.get("held")]
+    names = [f.name for f, _ in fields]
 
     positional = _is_namedtuple(cls)  # a NamedTuple packs plain tuples too (a DebugDraw's points)
     get_all: Callable[[Any], Any] = tuple if positional else attrgetter(*names)
@@ -627,7 +669,7 @@ def _record_codec(cls: type) -> Codec:
 
     def check(v: Any) -> bool:
         if positional:
-            return isinstance(v, tuple) and len(v) == len(names)
+            return isinstance(v, tuple) and len(v) == len(json_fields)
         return all(hasattr(v, n) for n in names)
 
     def to_json(v: Any) -> dict[str, Any]:
@@ -665,9 +707,8 @@ def _record_codec(cls: type) -> Codec:
                   from_json=from_json)
     if all(c.floaty for _, c in fields):
         # All numbers: kept as a tuple of them (the ball), or columns in a sequence (robots).
-        unpacks = [(c.unpack, c.name == "bool") for _, c in fields]
         codec.pack = (lambda v: (get_all(v),)) if single else get_all
-        codec.unpack = lambda c: cls(*[bool(x) if b else u(x) for (u, b), x in zip(unpacks, c, strict=True)])
+        codec.unpack = _record_unpacker(cls, [bool if c.name == "bool" else c.unpack for _, c in fields], positional)
     else:
         packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs]
         unpacks2 = [c.unpack for _, c in fields]
@@ -686,13 +727,25 @@ def _record_codec(cls: type) -> Codec:
             codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
         else:
             codec.pack = pack
-        codec.unpack = lambda c: cls(*[u(x) for u, x in zip(unpacks2, c, strict=True)])
+        codec.unpack = _record_unpacker(cls, unpacks2, positional)
     codec.packs = codec.pack is not _identity
     codec.compact_check = _is_tuple
     keys_only = all(c.schema.get("type") in ("integer", "string") for _, c in fields if not c.floaty)
     if any(c.floaty for _, c in fields) and keys_only and not positional:
         _COLUMNS[codec] = _columns_for(cls, fields)
     return codec
+
+
+def _record_unpacker(cls: type, unpacks: Sequence[Callable[[Any], Any]], positional: bool) -> Callable[[Any], Any]:
+    """A record from its compact tuple, by a function written for the type (as dataclasses writes
+    ``__init__``): each field's unpack called only where it does something, a NamedTuple made
+    as the tuple it is (without its Python ``__new__``)."""
+    args = ", ".join(f"c[{i}]" if u is _identity else f"u{i}(c[{i}])" for i, u in enumerate(unpacks))
+    scope: dict[str, Any] = {f"u{i}": u for i, u in enumerate(unpacks) if u is not _identity}
+    scope |= {"cls": cls, "new": tuple.__new__}
+    body = f"new(cls, ({args},))" if positional else f"cls({args})"
+    exec(f"def unpack(c):\n    return {body}\n", scope)  # noqa: S102 (the source is ours, from the declaration)
+    return scope["unpack"]
 
 
 # ----- the entry point ---------------------------------------------------------------------

@@ -9,7 +9,9 @@ back. A field added here appears in memory, in the schema, in the file and in th
 Field metadata a codec reads: ``topic`` (the MCAP topic the field is written on; the frame's
 ``frame_number`` and ``time_s`` have none and head every message), ``doc`` (its description),
 ``exact`` (a time kept exactly instead of to 6 decimals), ``recorded`` (False: not kept, such
-as a frame's index in its history), ``json`` (a key in the file other than the field's name).
+as a frame's index in its history), ``json`` (a key in the file other than the field's name),
+``held`` (a skill row's field that changes rarely, its code version: kept once for each robot
+and skill where it changes, not in every frame's row; every frame read back has it).
 Types declared elsewhere (BallState, RobotState, VisionFrame, Destination, ValidationStatus,
 Event) are used as they are: their field names are the file's keys.
 """
@@ -50,8 +52,11 @@ __all__ = [
 FORMAT_VERSION = 2
 
 
-def _meta(doc: str, *, topic: str | None = None, exact: bool = False, recorded: bool = True) -> dict[str, Any]:
+def _meta(doc: str, *, topic: str | None = None, exact: bool = False, recorded: bool = True,
+          held: bool = False) -> dict[str, Any]:
     out: dict[str, Any] = {"doc": doc}
+    if held:
+        out["held"] = True
     if topic is not None:
         out["topic"] = topic
     if exact:
@@ -123,7 +128,9 @@ class SkillRecord:
     exposed: dict[str, Any] | str = field(metadata=_meta("exposed_values(), or 'raised Name'"))
     last_error: str | None = field(metadata=_meta("the traceback of the last hook that raised"))
     code: str | None = field(default=None, metadata=_meta(
-        "the version of its file the skill object runs ('hash · load time'), null if not loaded from a file"))
+        "the version of its file the skill object runs ('hash · load time'), null if not loaded from a file; "
+        "written in a robot's first row of the skill and where it changes (a live-code reload), "
+        "a row without it runs the code of that robot's previous row of the skill", held=True))
 
 
 # A debug colour: a name, '#rrggbb', RGB 0-255 or RGB 0-1 (what the scene's parse_color reads).
@@ -209,8 +216,10 @@ class FrameRecord:
         metadata=_meta("each of our robots' Destination at the end of the frame (kicks already cleared)",
                        topic="/destinations"))
     paths: dict[int, tuple[PathPoint, ...]] = field(
-        metadata=_meta("each of our robots' planned path (navigation): where it was seen, the intermediate point "
-                       "if the straight way was blocked, its target kept in the field", topic="/destinations"))
+        metadata=_meta("each of our robots' planned path (navigation) from where it was seen (its position in "
+                       "vision): the intermediate point if the straight way was blocked, its target kept in the "
+                       "field (in older files the path starts with the seen position itself)",
+                       topic="/destinations"))
     skills: dict[int, tuple[SkillRecord, ...]] = field(
         metadata=_meta("per robot, the skills the live panel shows (assigned first)", topic="/skills"))
     stopped: frozenset[int] = field(metadata=_meta("our robots stopped by a skill error", topic="/skills"))

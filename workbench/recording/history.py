@@ -3,9 +3,11 @@
 
 A frame is kept in the compact form :mod:`workbench.recording.codec` derives from
 :class:`~workbench.recording.frame.FrameRecord`'s declaration: its head (``frame_number``,
-``time_s``) and one bytes object, the other fields' packed values pickled in declared order
-(floats of the world, vision and Destinations packed by column). Frames never change once
-stored, so a snapshot shares them. Objects (:class:`FrameRecord`) are built only when a frame
+``time_s``), one bytes object, the other fields' packed values pickled in declared order
+(floats of the world, vision and Destinations packed by column), and the skill rows' held
+fields (their code version, ``held`` in the declaration): a table shared by every frame it
+holds for, made anew only when a skill's code changes. Frames never change once stored, so a
+snapshot shares them. Objects (:class:`FrameRecord`) are built only when a frame
 is read; measured values are read to 6 decimals, exactly what the file holds.
 """
 
@@ -43,19 +45,20 @@ from workbench.runtime.skill import Event, EventKind, Skill
 from workbench.workspace import code_version
 
 __all__ = [
-    "DEFAULT_MAX_DURATION_S", "History", "Recorder", "Recording", "frame_values", "live_frame", "pack_frame",
-    "unpack_frame",
+    "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "frame_values", "held_values", "live_frame",
+    "pack_frame", "unpack_frame",
 ]
 
 DEFAULT_MAX_DURATION_S = 120.0
 
 # ----- the compact form, derived from the declaration --------------------------------------
 #
-# A kept frame is (frame_number, time_s, body): the frame's head (the fields on no topic) as
-# they are, for the timeline's cheap lookups, and the other fields' packed values pickled
-# into one bytes object. Bytes are never tracked by the garbage collector (nested tuples are,
-# until a collection of their generation has seen every level: a frame's take several), so a
-# full 120 s buffer does not slow its full collections; and they take half the memory.
+# A kept frame is (frame_number, time_s, body, held): the frame's head (the fields on no topic)
+# as they are, for the timeline's cheap lookups, the other fields' packed values pickled into
+# one bytes object, and the held table (shared, never changed once made). Bytes are never
+# tracked by the garbage collector (nested tuples are, until a collection of their generation
+# has seen every level: a frame's take several), so a full 120 s buffer does not slow its full
+# collections; and they take half the memory.
 
 _RECORDED = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
 _HEAD = tuple(f.name for f in _RECORDED if "topic" not in f.metadata)
@@ -65,18 +68,33 @@ _BODY_PACKS = tuple(c.pack if c.packs else None for _, c in _BODY)
 _BODY_UNPACKS = tuple((name, c.unpack) for name, c in _BODY)
 _NUMBER = _HEAD.index("frame_number")
 _TIME = _HEAD.index("time_s")
+_BLOB = len(_HEAD)  # then the held values
 _CHANGES = _BODY_NAMES.index("param_changes")
 _EVENTS = _BODY_NAMES.index("events")
+# A skill row's held fields (its code version): not in the rows of the blob, but in a table per
+# robot and skill name that a frame refers to, one table object shared by every frame it holds for.
+HELD = tuple(f.name for f in declared_fields(SkillRecord) if f.metadata.get("held"))
+_set_field = object.__setattr__  # a row's held fields, set as it is built (a frozen dataclass)
+
+Held = dict[int, dict[str, tuple[Any, ...]]]  # robot id -> skill name -> the held fields' values
 
 
-def pack_frame(**values: Any) -> tuple[Any, ...]:
-    """A frame's compact form from its fields' values (live objects or recorded ones, by name)."""
+def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
+    """The held fields' values of skill rows (SkillRecords or ``_Shown``), per robot and skill name."""
+    return {rid: {row.name: tuple(getattr(row, n) for n in HELD) for row in rows} for rid, rows in skills.items()}
+
+
+def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
+    """A frame's compact form from its fields' values (live objects or recorded ones, by name).
+
+    ``held``: the held fields' values in force (a Recorder passes the table it keeps, the same
+    object from frame to frame until a skill's code changes); None reads them from the rows."""
     body = [v if p is None else p(v) for p, v in zip(_BODY_PACKS, map(values.__getitem__, _BODY_NAMES), strict=True)]
     try:
         blob = pickle.dumps(body, protocol=5)
     except (pickle.PicklingError, TypeError, AttributeError, ValueError):  # a free-form value (exposed_values)
         blob = pickle.dumps(_picklable(body), protocol=5)  # that does not pickle: kept as its JSON reads
-    return (*map(values.__getitem__, _HEAD), blob)
+    return (*map(values.__getitem__, _HEAD), blob, held_values(values["skills"]) if held is None else held)
 
 
 def _picklable(value: Any) -> Any:
@@ -106,13 +124,24 @@ def _picklable(value: Any) -> Any:
 
 
 def _body(packed: tuple[Any, ...]) -> list[Any]:
-    return pickle.loads(packed[-1])
+    return pickle.loads(packed[_BLOB])
 
 
 def unpack_frame(packed: tuple[Any, ...], index: int) -> FrameRecord:
-    """The FrameRecord of a compact frame (floats to 6 decimals, times exact)."""
+    """The FrameRecord of a compact frame (floats to 6 decimals, times exact), each skill row
+    with its held fields from the frame's table."""
     head = dict(zip(_HEAD, packed, strict=False))
     body = {name: un(c) for (name, un), c in zip(_BODY_UNPACKS, _body(packed), strict=True)}
+    held = packed[_BLOB + 1]
+    if held:
+        for rid, rows in body["skills"].items():
+            mine = held.get(rid)
+            if mine:
+                for row in rows:
+                    values = mine.get(row.name)
+                    if values is not None:
+                        for name, value in zip(HELD, values, strict=True):
+                            _set_field(row, name, value)
     return FrameRecord(index=index, **head, **body)
 
 
@@ -417,6 +446,8 @@ class Recorder(History):
         self._seed: int | None = None
         self._lock = threading.Lock()
         self._hooked: weakref.WeakSet[Session] = weakref.WeakSet()
+        self._held: Held = {}  # the shown skills' held values (code versions), shared by the frames they hold for
+        self._held_stale = True
 
     @property
     def capacity(self) -> int:
@@ -537,6 +568,7 @@ class Recorder(History):
             self._sources.append((rid, skill_set, assigned, shown, {e.name for e in shown}))
         self._outcome_seen = session.outcome is not None
         self._last_kick = session.sim.last_kick
+        self._held_stale = True  # new skill objects: their code versions may have changed
         # Changes made before this run began belong to the run before (its meta holds their values).
         self._pending_changes.clear()
 
@@ -620,11 +652,17 @@ class Recorder(History):
             self._outcome_seen = True
             self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {session.reason}")
 
-        frames.append(pack_frame(**frame_values(session, skills, events, changes)))
+        if self._held_stale:  # a skill shown for the first time, or a code reload: the table anew, if it changed
+            self._held_stale = False
+            held = held_values({rid: shown for rid, _, _, shown, _ in self._sources if shown})
+            if held != self._held:
+                self._held = held
+        frames.append(pack_frame(self._held, **frame_values(session, skills, events, changes)))
 
     def _add_shown(self, shown: list[_Shown], assigned: Skill | None, skill: Skill) -> None:
         """A skill ran for the first time: show it from now on, in the panel's order."""
         shown.append(_Shown(skill))
+        self._held_stale = True
         order = self._catalog_order
         shown.sort(key=lambda e: (e.skill is not assigned, order.get(e.name, len(order))))
 
@@ -653,6 +691,7 @@ def frame_values(session: Session, skills: Mapping[int, Sequence[Any]],
                  events: tuple[Event, ...] = (), param_changes: tuple[ParamChange, ...] = ()) -> dict[str, Any]:
     """The session's frame as it stands, by :class:`FrameRecord`'s field names (live objects:
     pack them at once). ``skills`` are the panel's rows per robot (SkillRecords or ``_Shown``)."""
+    path = session.navigation.path
     debug = {}
     for rid, skill_set in session.skill_sets.items():
         d = skill_set.debug
@@ -665,7 +704,7 @@ def frame_values(session: Session, skills: Mapping[int, Sequence[Any]],
         "robot_list": session.robot_list,
         "vision": session.vision.current,
         "destinations": session.destinations,
-        "paths": {rid: session.navigation.path((Team.OURS, rid)) for rid in session.destinations},
+        "paths": {rid: path((Team.OURS, rid))[1:] for rid in session.destinations},  # its start: in vision
         "skills": skills,
         "stopped": [rid for rid, a in session.assignments.items() if a.stopped],
         "validation_status": session.validation_status,

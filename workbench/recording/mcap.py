@@ -7,7 +7,9 @@ fields of :class:`~workbench.recording.frame.FrameRecord` name in their metadata
 fields by name, and each schema is generated from the same declaration
 (:mod:`workbench.recording.codec`). The file's metadata record ``skill_workbench`` holds the
 fields of :class:`~workbench.recording.frame.RecordingMeta` (strings as they are, other
-values as JSON), plus ``frames`` and ``reproduce``.
+values as JSON), plus ``frames`` and ``reproduce``. A skill row's held fields (its code
+version) are in a robot's first row of the skill and where they change; the reader carries
+them on to the rows without them.
 
 :func:`load_recording` reads a file back; a truncated, foreign, older or newer file raises
 :class:`RecordingError` naming the file and why. A value that does not match its declared type
@@ -38,8 +40,8 @@ from workbench.recording.codec import (
     wire_name,
 )
 from workbench.recording.errors import RecordingError
-from workbench.recording.frame import FORMAT_VERSION, FrameRecord, Marker, RecordingMeta
-from workbench.recording.history import History, Recording, pack_frame, unpack_frame
+from workbench.recording.frame import FORMAT_VERSION, FrameRecord, Marker, RecordingMeta, SkillRecord
+from workbench.recording.history import History, Recording, held_values, pack_frame, unpack_frame
 
 __all__ = ["METADATA_NAME", "TOPICS", "Topic", "load_recording", "save_recording"]
 
@@ -112,14 +114,54 @@ def _topics() -> dict[str, Topic]:
 TOPICS: dict[str, Topic] = _topics()
 _FRAME_TOPICS = tuple(t for name, t in TOPICS.items() if name != MARKERS)
 _MARKER_CODEC = codec_for(Marker)
+# The skill rows' held fields (their code version) are written where they change: in a robot's
+# first row of a skill and where the value differs from that robot's previous row of it.
+_SKILLS = next(f for f in declared_fields(FrameRecord) if f.name == "skills")
+_SKILLS_TOPIC, _SKILLS_WIRE = _SKILLS.metadata["topic"], wire_name(_SKILLS)
+_HELD_WIRES = tuple(wire_name(f) for f in declared_fields(SkillRecord) if f.metadata.get("held"))
+_NAME_WIRE = wire_name(next(f for f in declared_fields(SkillRecord) if f.name == "name"))
+
+
+def _leave_out_held(skills: dict[str, Any], written: dict[tuple[str, Any], tuple[Any, ...]]) -> None:
+    """Drop from the rows (JSON) the held values equal to those written last for the robot and skill."""
+    for rid, rows in skills.items():
+        for row in rows:
+            key = (rid, row[_NAME_WIRE])
+            values = tuple(row[w] for w in _HELD_WIRES)
+            if written.get(key) == values:
+                for w in _HELD_WIRES:
+                    del row[w]
+            else:
+                written[key] = values
+
+
+def _carry_held(skills: Any, last: dict[tuple[str, Any], dict[str, Any]]) -> None:
+    """Fill in the rows (JSON) without held values from that robot's previous row of the skill
+    (files written before they were held have them in every row)."""
+    if type(skills) is not dict:
+        return  # refused by the reader, with the field named
+    for rid, rows in skills.items():
+        if type(rows) is not list:
+            continue
+        for row in rows:
+            if type(row) is not dict:
+                continue
+            seen = last.setdefault((rid, row.get(_NAME_WIRE)), {})
+            for w in _HELD_WIRES:
+                if w in row:
+                    seen[w] = row[w]
+                elif w in seen:
+                    row[w] = seen[w]
 
 
 # ----- saving ----------------------------------------------------------------------------
 
 
-def _frame_messages(frame: FrameRecord) -> Iterator[tuple[str, dict[str, Any]]]:
+def _frame_messages(frame: FrameRecord, written: dict[tuple[str, Any], tuple[Any, ...]]
+                    ) -> Iterator[tuple[str, dict[str, Any]]]:
     """The messages of one frame, by topic (JSON-ready dicts); a topic whose fields are all
-    empty this frame has none."""
+    empty this frame has none. ``written``: the skill rows' held values written so far (see
+    ``_leave_out_held``), updated."""
     for topic in _FRAME_TOPICS:
         fields = topic.fields
         values = [getattr(frame, name) for name, _, _ in fields]
@@ -132,6 +174,8 @@ def _frame_messages(frame: FrameRecord) -> Iterator[tuple[str, dict[str, Any]]]:
                 body[wire] = codec.to_json(v)
             except DeclarationError as exc:
                 raise exc.inside(f"{topic.topic} {name}") from None
+        if topic.topic == _SKILLS_TOPIC:
+            _leave_out_held(body[_SKILLS_WIRE], written)
         yield topic.topic, body
 
 
@@ -187,12 +231,13 @@ def save_recording(history: History, path: str | os.PathLike[str]) -> Path:
             markers_by_index: dict[int, list[Marker]] = {}
             for m in history._markers:
                 markers_by_index.setdefault(m.index - first, []).append(m)
+            written: dict[tuple[str, Any], tuple[Any, ...]] = {}
             for i, packed in enumerate(history._frames):
                 frame = unpack_frame(packed, i)
                 fn = frame.frame_number
                 ns = round(frame.time_s * 1e9)
                 try:
-                    for topic, message in _frame_messages(frame):
+                    for topic, message in _frame_messages(frame, written):
                         writer.add_message(channels[topic], ns, dumps(message).encode(), ns, sequence=fn)
                     for m in markers_by_index.get(i, ()):
                         body = _MARKER_CODEC.to_json(m)
@@ -334,12 +379,16 @@ def _read_frames(messages: list[tuple[str, bytes]]) -> tuple[list[tuple[Any, ...
     empties = {name: c.empty for t in _FRAME_TOPICS for name, _, c in t.fields}
     frames: list[tuple[Any, ...]] = []
     markers: list[Marker] = []
+    last_held: dict[tuple[str, Any], dict[str, Any]] = {}
+    held: Any = None
     for seq, fn in enumerate(sorted(by_frame)):
         values = dict(empties)
         for topic, body in by_frame[fn]:
             if topic.topic == MARKERS:
                 markers.append(_MARKER_CODEC.from_json(body, {"index": seq}))
                 continue
+            if topic.topic == _SKILLS_TOPIC:
+                _carry_held(body.get(_SKILLS_WIRE), last_held)
             for name, wire, codec in topic.fields:
                 try:
                     values[name] = codec.from_json(body[wire])
@@ -348,5 +397,8 @@ def _read_frames(messages: list[tuple[str, bytes]]) -> tuple[list[tuple[Any, ...
         missing = [name for name, v in values.items() if v is NO_EMPTY]
         if missing:
             raise ValueError(f"frame {fn} has no {', '.join(missing)}")
-        frames.append(pack_frame(**values))
+        now = held_values(values["skills"])
+        if now != held:  # one table object for the frames it holds for, as a Recorder keeps it
+            held = now
+        frames.append(pack_frame(held, **values))
     return frames, markers

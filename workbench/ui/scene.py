@@ -668,15 +668,23 @@ class FieldScene:
             put(self.dest_lines, "points", path.round(4).tobytes(), paths)
 
     def _update_planned_paths(self, frame: FrameRecord) -> None:
-        """Each of our robots' planned path (navigation): from where it was seen, through its
-        intermediate point if the straight way was blocked, to its target kept in the field."""
+        """Each of our robots' planned path (navigation): from where it was seen (the frame's
+        vision), through its intermediate point if the straight way was blocked, to its target
+        kept in the field."""
         ours = self._teams[Team.OURS].keys
         show = self.options.planned_paths and bool(ours)
         self._put(self.planned_paths, "visible", show, show)
         if not show:
             return
-        segs = [(a.x, a.y, b.x, b.y) for rid in ours for path in [frame.paths.get(rid, ())]
-                for a, b in zip(path, path[1:], strict=False)]
+        seen, paths = frame.vision.ours, frame.paths
+        segs = []
+        for rid in ours:
+            path = paths.get(rid)
+            if not path:
+                continue
+            me = seen.get(rid)
+            points = [(me.x, me.y), *path] if me is not None else path
+            segs += [(a[0], a[1], b[0], b[1]) for a, b in zip(points, points[1:], strict=False)]
         if not segs:
             return
         arr = np.array(segs, dtype=np.float64)
