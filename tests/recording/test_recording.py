@@ -468,6 +468,84 @@ def test_a_snapshot_can_be_taken_and_saved_from_another_thread(ws, tmp_path: Pat
     assert lengths == sorted(lengths) and len(load_recording(tmp_path / "while-running.mcap")) >= 1
 
 
+# ----- what a frame holds once: code versions, paths -----------------------------------
+
+
+def _reload_probe(ws, session: Session, target: str) -> None:
+    """Save a new version of the probe skill and swap it in at the next frame (as the server does)."""
+    from workbench.runtime.code_reload import CodeReloader, apply_code_change
+
+    path = ws.skills_dir / "probe.py"
+    path.write_text(PROBE.replace("self.target = (float(target[0]), float(target[1]))", target))
+    change = CodeReloader(ws).prepare([path])
+    assert "probe" in change.loaded, change.problems
+    session.submit(lambda: apply_code_change(session, change))
+
+
+def _file_rows(path: Path) -> list[dict]:
+    """Every skill row of a file, as written (JSON), in frame order."""
+    from mcap.reader import make_reader
+
+    rows = []
+    with path.open("rb") as stream:
+        for _, channel, message in make_reader(stream).iter_messages():
+            if channel.topic == "/skills":
+                rows += [row for robot in json.loads(message.data)["skills"].values() for row in robot]
+    return rows
+
+
+def test_each_skill_row_says_its_code_version_after_a_reload_read_back_from_a_file(ws, tmp_path: Path,
+                                                                                   monkeypatch) -> None:
+    """The code version is written once per change (a robot's first row of the skill, the row
+    after a reload), and every frame read back, from memory, a file, or a file with the version
+    in every row (as files were written before), says which code each skill ran."""
+    from workbench.recording import mcap
+    from workbench.workspace import code_version
+
+    session = new_session(ws)
+    recorder = Recorder(max_duration_s=0.25).attach(session)  # 15 frames: the first ones are dropped
+    old = code_version(type(session.assigned_skill(0))).label()
+    for _ in range(20):
+        session.step()
+    _reload_probe(ws, session, "self.target = (float(target[0]), float(target[1])) if target else (0.0, 0.0)")
+    for _ in range(5):
+        session.step()
+    new = code_version(type(session.assigned_skill(0))).label()
+    assert new != old and len(recorder) == 15
+    codes = [recorder.frame(i).skill(0, "probe").code for i in range(len(recorder))]
+    assert codes == [old] * 10 + [new] * 5  # the oldest frame kept still says its code
+
+    path = recorder.save(tmp_path / "reload.mcap")
+    written = [row.get("code") for row in _file_rows(path)]
+    assert written == [old] + [None] * 9 + [new] + [None] * 4  # once, then where it changed
+    loaded = load_recording(path)
+    assert [loaded.frame(i).skill(0, "probe").code for i in range(len(loaded))] == codes
+    assert [loaded.frame(i) for i in range(len(loaded))] == [recorder.frame(i) for i in range(len(recorder))]
+
+    monkeypatch.setattr(mcap, "_leave_out_held", lambda skills, written: None)  # the version in every row
+    every = recorder.save(tmp_path / "every-row.mcap")
+    assert [row["code"] for row in _file_rows(every)] == codes
+    assert [f.skill(0, "probe").code for f in load_recording(every).frames()] == codes
+
+
+def test_a_path_holds_what_follows_the_seen_position(ws) -> None:
+    """A planned path leaves out where the robot was seen (the frame's vision has it); the live
+    frame and the recorded one hold the same."""
+    from workbench.recording import live_frame
+
+    session = new_session(ws)
+    recorder = Recorder().attach(session)
+    for _ in range(10):
+        session.step()
+    frame = recorder.frame(-1)
+    assert frame == dataclasses.replace(live_frame(session), index=frame.index)
+    seen = frame.vision.ours[0]
+    route = session.navigation.path((Team.OURS, 0))
+    assert close(route[0][0], seen.x) and close(route[0][1], seen.y)
+    assert [(p.x, p.y) for p in frame.paths[0]] == [(round(x, 6), round(y, 6)) for x, y in route[1:]]
+    assert set(frame.paths) == set(frame.destinations)
+
+
 # ----- the ring buffer and the history API ---------------------------------------------
 
 

@@ -503,8 +503,17 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
 
         for _ in range(5):
             session.step()
-        scene.update(live_frame(session))
+        frame = live_frame(session)
+        scene.update(frame)
         check()
+        # The planned paths: each from where its robot was seen (the frame's vision) on to its target.
+        want_legs = []
+        for rid in (3, 10):
+            points = [(frame.vision.ours[rid].x, frame.vision.ours[rid].y), *frame.paths[rid]]
+            want_legs += [(a[0], a[1], b[0], b[1]) for a, b in zip(points, points[1:], strict=False)]
+        legs = scene.planned_paths.points
+        assert scene.planned_paths.visible and len(legs) == len(want_legs) >= 2
+        np.testing.assert_allclose(legs[:, :, :2].reshape(-1, 4), want_legs, atol=1e-4)
         session.move_robot((Team.OURS, 10), 1.0, -1.0, 0.5)  # moved between frames: everything follows
         scene.update(live_frame(session))
         assert scene._poses[(Team.OURS, 10)] == pytest.approx((1.0, -1.0, 0.5))
