@@ -706,8 +706,9 @@ def _record_codec(cls: type) -> Codec:
     codec = Codec(cls.__name__, schema, check=check, json_check=lambda d: type(d) is dict, to_json=to_json,
                   from_json=from_json)
     if all(c.floaty for _, c in fields):
-        # All numbers: kept as a tuple of them (the ball), or columns in a sequence (robots).
-        codec.pack = (lambda v: (get_all(v),)) if single else get_all
+        # All numbers: kept as a tuple of them (the ball), or columns in a sequence (robots); a
+        # NamedTuple (a path's point) as the tuple it is.
+        codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
         codec.unpack = _record_unpacker(cls, [bool if c.name == "bool" else c.unpack for _, c in fields], positional)
     else:
         packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs]

@@ -46,7 +46,7 @@ from workbench.workspace import code_version
 
 __all__ = [
     "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "frame_values", "held_values", "live_frame",
-    "pack_frame", "unpack_frame",
+    "pack_frame", "unpack_fields", "unpack_frame",
 ]
 
 DEFAULT_MAX_DURATION_S = 120.0
@@ -66,6 +66,7 @@ _BODY = tuple((f.name, field_codec(f)) for f in _RECORDED if "topic" in f.metada
 _BODY_NAMES = tuple(name for name, _ in _BODY)
 _BODY_PACKS = tuple(c.pack if c.packs else None for _, c in _BODY)
 _BODY_UNPACKS = tuple((name, c.unpack) for name, c in _BODY)
+_BODY_BY_NAME = {name: (i, c.unpack) for i, (name, c) in enumerate(_BODY)}
 _NUMBER = _HEAD.index("frame_number")
 _TIME = _HEAD.index("time_s")
 _BLOB = len(_HEAD)  # then the held values
@@ -127,14 +128,14 @@ def _body(packed: tuple[Any, ...]) -> list[Any]:
     return pickle.loads(packed[_BLOB])
 
 
-def unpack_frame(packed: tuple[Any, ...], index: int) -> FrameRecord:
-    """The FrameRecord of a compact frame (floats to 6 decimals, times exact), each skill row
-    with its held fields from the frame's table."""
-    head = dict(zip(_HEAD, packed, strict=False))
-    body = {name: un(c) for (name, un), c in zip(_BODY_UNPACKS, _body(packed), strict=True)}
+def unpack_fields(packed: tuple[Any, ...], names: Iterable[str] = _BODY_NAMES) -> dict[str, Any]:
+    """Fields of a compact frame (not its head), by name, read as :func:`unpack_frame` reads
+    them: each skill row with its held fields from the frame's table."""
+    body = _body(packed)
+    out = {name: un(body[i]) for name in names for i, un in [_BODY_BY_NAME[name]]}
     held = packed[_BLOB + 1]
-    if held:
-        for rid, rows in body["skills"].items():
+    if held and "skills" in out:
+        for rid, rows in out["skills"].items():
             mine = held.get(rid)
             if mine:
                 for row in rows:
@@ -142,7 +143,12 @@ def unpack_frame(packed: tuple[Any, ...], index: int) -> FrameRecord:
                     if values is not None:
                         for name, value in zip(HELD, values, strict=True):
                             _set_field(row, name, value)
-    return FrameRecord(index=index, **head, **body)
+    return out
+
+
+def unpack_frame(packed: tuple[Any, ...], index: int) -> FrameRecord:
+    """The FrameRecord of a compact frame (floats to 6 decimals, times exact)."""
+    return FrameRecord(index=index, **dict(zip(_HEAD, packed, strict=False)), **unpack_fields(packed))
 
 
 # ----- the history API ---------------------------------------------------------------------
@@ -179,6 +185,12 @@ class History:
             raise IndexError(f"frame index {index} out of range (0..{n - 1})")
         self._meta()
         return unpack_frame(self._frames[i], i)
+
+    def fields(self, index: int, names: Iterable[str]) -> dict[str, Any]:
+        """Some fields of the frame at ``index`` (not its head), by name, as ``frame(index)``
+        holds them: for a panel that draws a few of every frame (the plot)."""
+        self._meta()
+        return unpack_fields(self._frames[index], names)
 
     def frames(self) -> Iterator[FrameRecord]:
         for i in range(len(self._frames)):

@@ -31,9 +31,9 @@ import viser.uplot
 from workbench.config.editor import EditConflict, ParamsEditor
 from workbench.config.params import ParamsError, ParamSpec, Problem, load_params_file, params_to_dict
 from workbench.config.yaml_edit import YamlEditError
-from workbench.model.world import Team
+from workbench.model.world import BallState, RobotState, Team
 from workbench.plays.validation import Standing, failure_words, standing
-from workbench.recording import FrameRecord, History, MarkerKind
+from workbench.recording import FrameRecord, History, MarkerKind, SkillRecord
 from workbench.runtime.skill import Event
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, Reset, SelectPlay, SetSpeed, SetVision, Start, Step
@@ -387,14 +387,14 @@ class PlotPanel:
     def attach(self, frame: FrameRecord) -> None:
         """A new run: offer its series (those of its first frame) before it has a history."""
         self._run, self._rows, self._shown = None, {}, None
-        self.known = sorted(frame_row(frame))
+        self.known = sorted(frame_row(frame.ball, frame.robot_list, frame.skills))
         self._pick()  # offered in the pickers now, before the first frame is drawn
 
     def _row(self, history: History, index: int) -> dict[str, float]:
         number = history.frame_number(index)
         row = self._rows.get(number)
-        if row is None:
-            row = self._rows[number] = frame_row(history.frame(index))
+        if row is None:  # read once a frame: only the fields the plot draws
+            row = self._rows[number] = frame_row(**history.fields(index, _PLOT_FIELDS))
             if not self._known_keys.issuperset(row):
                 self.known = sorted(self._known_keys.union(row))
         return row
@@ -418,7 +418,7 @@ class PlotPanel:
         param = {m.index for m in history.markers(MarkerKind.PARAM_CHANGE) if first <= m.index <= index}
         code = {m.index for m in history.markers(MarkerKind.CODE_RELOAD) if first <= m.index <= index}
         # Every step-th frame by frame number (so the next refresh reuses these rows), the newest, the markers'.
-        step = max(1, (index - first + 1) // self.MAX_POINTS)
+        step = max(1, -(-(index - first + 1) // self.MAX_POINTS))  # rounded up: MAX_POINTS at most
         offset = history.frame_number(first) % step
         idx = sorted({*range(first + (step - offset) % step, index + 1, step), index} | param | code)
         if len(idx) < 2:
@@ -470,17 +470,20 @@ class PlotPanel:
             )
 
 
-def frame_row(frame: FrameRecord) -> dict[str, float]:
-    """A frame's plot values, by series name."""
+_PLOT_FIELDS = ("ball", "robot_list", "skills")  # the fields of a frame the plot reads
+
+
+def frame_row(ball: BallState, robot_list: Sequence[RobotState],
+              skills: Mapping[int, Sequence[SkillRecord]]) -> dict[str, float]:
+    """A frame's plot values, by series name, from its ``ball``, ``robot_list`` and ``skills``."""
     row: dict[str, float] = {}
-    ball = frame.ball
     row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
     row["ball height m"] = ball.z
-    robots = frame.robots
-    for robot_id, skills in frame.skills.items():
-        if not skills:
+    robots = {(r.team, r.robot_id): r for r in robot_list}
+    for robot_id, rows in skills.items():
+        if not rows:
             continue
-        s = skills[0]  # the assigned one first
+        s = rows[0]  # the assigned one first
         prefix = f"r{robot_id} {s.name}"
         row[f"{prefix} evaluate"] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
         row[f"{prefix} timer s"] = s.timer_s if isinstance(s.timer_s, int | float) else math.nan
@@ -489,7 +492,7 @@ def frame_row(frame: FrameRecord) -> dict[str, float]:
         if me is not None:
             row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
             row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
-        for sk in skills:
+        for sk in rows:
             if isinstance(sk.exposed, dict):
                 for k, v in sk.exposed.items():
                     if isinstance(v, int | float):
