@@ -709,7 +709,8 @@ def _record_codec(cls: type) -> Codec:
         # All numbers: kept as a tuple of them (the ball), or columns in a sequence (robots); a
         # NamedTuple (a path's point) as the tuple it is.
         codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
-        codec.unpack = _record_unpacker(cls, [bool if c.name == "bool" else c.unpack for _, c in fields], positional)
+        codec.unpack = _record_unpacker(cls, names, [bool if c.name == "bool" else c.unpack for _, c in fields],
+                                        positional)
     else:
         packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs]
         unpacks2 = [c.unpack for _, c in fields]
@@ -728,7 +729,7 @@ def _record_codec(cls: type) -> Codec:
             codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
         else:
             codec.pack = pack
-        codec.unpack = _record_unpacker(cls, unpacks2, positional)
+        codec.unpack = _record_unpacker(cls, names, unpacks2, positional)
     codec.packs = codec.pack is not _identity
     codec.compact_check = _is_tuple
     keys_only = all(c.schema.get("type") in ("integer", "string") for _, c in fields if not c.floaty)
@@ -737,15 +738,41 @@ def _record_codec(cls: type) -> Codec:
     return codec
 
 
-def _record_unpacker(cls: type, unpacks: Sequence[Callable[[Any], Any]], positional: bool) -> Callable[[Any], Any]:
-    """A record from its compact tuple, by a function written for the type (as dataclasses writes
-    ``__init__``): each field's unpack called only where it does something, a NamedTuple made
-    as the tuple it is (without its Python ``__new__``)."""
-    args = ", ".join(f"c[{i}]" if u is _identity else f"u{i}(c[{i}])" for i, u in enumerate(unpacks))
+def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable[[Any], Any]],
+                     positional: bool) -> Callable[[Any], Any]:
+    """A record from its compact tuple (the values of ``names``), by a function written for the
+    type (as dataclasses writes ``__init__``): each field's unpack called only where it does
+    something; a NamedTuple made as the tuple it is (without its Python ``__new__``); a frozen
+    dataclass with slots and no ``__post_init__`` filled slot by slot (its ``__init__`` goes
+    through ``object.__setattr__`` for every field), its other fields (held, not recorded) set
+    to their defaults."""
+    values = [f"c[{i}]" if u is _identity else f"u{i}(c[{i}])" for i, u in enumerate(unpacks)]
     scope: dict[str, Any] = {f"u{i}": u for i, u in enumerate(unpacks) if u is not _identity}
-    scope |= {"cls": cls, "new": tuple.__new__}
-    body = f"new(cls, ({args},))" if positional else f"cls({args})"
-    exec(f"def unpack(c):\n    return {body}\n", scope)  # noqa: S102 (the source is ours, from the declaration)
+    scope |= {"cls": cls, "new": tuple.__new__, "make": object.__new__}
+    params = getattr(cls, "__dataclass_params__", None)
+    fillable = (params is not None and params.frozen and "__slots__" in cls.__dict__
+                and not hasattr(cls, "__post_init__")
+                and all(f.name in names or f.default is not dataclasses.MISSING
+                        or f.default_factory is not dataclasses.MISSING for f in dataclasses.fields(cls)))
+    if positional:
+        source = f"    return new(cls, ({', '.join(values)},))\n"
+    elif fillable:
+        lines = ["    o = make(cls)"]
+        given = dict(zip(names, values, strict=True))
+        for i, f in enumerate(dataclasses.fields(cls)):
+            scope[f"s{i}"] = cls.__dict__[f.name].__set__
+            if f.name in given:
+                lines.append(f"    s{i}(o, {given[f.name]})")
+            elif f.default is not dataclasses.MISSING:
+                scope[f"d{i}"] = f.default
+                lines.append(f"    s{i}(o, d{i})")
+            else:
+                scope[f"d{i}"] = f.default_factory
+                lines.append(f"    s{i}(o, d{i}())")
+        source = "\n".join(lines) + "\n    return o\n"
+    else:
+        source = f"    return cls({', '.join(values)})\n"
+    exec("def unpack(c):\n" + source, scope)  # noqa: S102 (the source is ours, from the declaration)
     return scope["unpack"]
 
 
