@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import gc
 import json
+import os
 import platform
 import statistics
 import tempfile
@@ -192,7 +193,9 @@ def main() -> None:
             f"{r['file_mb_per_minute']:7.2f} {r['save_s']:7.2f} {r['load_s']:7.2f}"
         )
     calibration = timeit.timeit("sum(range(1000))", number=2000) / 2000 * 1e6
-    print(f"this machine: sum(range(1000)) takes {calibration:.1f} us (about 8-10 us on an idle modern core)")
+    load = " ".join(f"{v:.2f}" for v in os.getloadavg())
+    print(f"this machine: sum(range(1000)) takes {calibration:.1f} us (about 8-10 us on an idle modern core); "
+          f"load average {load}")
     print(f"targets: <= {TARGET_MS_PER_FRAME} ms a frame, a minute of 12 robots <= {TARGET_MB_PER_MINUTE} MB")
     print(f"ring buffer (120 s, 12 robots with skills): about {memory['buffer_mb_120s']} MB in memory")
 

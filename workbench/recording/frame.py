@@ -191,7 +191,7 @@ class DebugRecord:
 
 @dataclass(frozen=True, slots=True)
 class FrameRecord:
-    """One recorded frame, read back as objects (built anew on every ``History.frame`` call).
+    """One recorded frame, read back as objects (built when ``History.frame`` reads it; never change one).
 
     Named like the Session's own attributes: ``ball``, ``robot_list``/``robots`` (the true world
     after the frame's physics, at ``time_s``), ``vision`` (the frame the skills saw, at

@@ -163,6 +163,7 @@ class History:
     """
 
     meta: RecordingMeta | None
+    _last_read: tuple[tuple[Any, ...], int, FrameRecord] | None = None  # (compact frame, index, its value)
     _frames: Sequence[tuple[Any, ...]]
     _markers: Sequence[Marker]  # index: the frame's sequence number since the recording started
     _first_seq: int
@@ -178,19 +179,33 @@ class History:
     # ----- frames
 
     def frame(self, index: int) -> FrameRecord:
-        """The frame at ``index`` (negative counts from the newest), as objects."""
+        """The frame at ``index`` (negative counts from the newest), as objects.
+
+        The frame read last is kept: read again (the live frame, by the scene and then a
+        panel), it is the same value, not built twice."""
         n = len(self._frames)
         i = index + n if index < 0 else index
         if not 0 <= i < n:
             raise IndexError(f"frame index {index} out of range (0..{n - 1})")
         self._meta()
-        return unpack_frame(self._frames[i], i)
+        packed = self._frames[i]
+        last = self._last_read
+        if last is not None and last[0] is packed and last[1] == i:
+            return last[2]
+        frame = unpack_frame(packed, i)
+        self._last_read = (packed, i, frame)
+        return frame
 
     def fields(self, index: int, names: Iterable[str]) -> dict[str, Any]:
         """Some fields of the frame at ``index`` (not its head), by name, as ``frame(index)``
-        holds them: for a panel that draws a few of every frame (the plot)."""
+        holds them: for a panel that draws a few of every frame (the plot). Those of the frame
+        read last are its own."""
         self._meta()
-        return unpack_fields(self._frames[index], names)
+        packed = self._frames[index]
+        last = self._last_read
+        if last is not None and last[0] is packed:
+            return {name: getattr(last[2], name) for name in names}
+        return unpack_fields(packed, names)
 
     def frames(self) -> Iterator[FrameRecord]:
         for i in range(len(self._frames)):
