@@ -514,6 +514,10 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
         legs = scene.planned_paths.points
         assert scene.planned_paths.visible and len(legs) == len(want_legs) >= 2
         np.testing.assert_allclose(legs[:, :, :2].reshape(-1, 4), want_legs, atol=1e-4)
+        # The ball's ring moves with the ball (its child) and stays on the carpet.
+        assert scene.ball_ring.name.startswith(scene.ball.name + "/")
+        ring_at = np.asarray(scene.ball.position) + np.asarray(scene.ball_ring.position)
+        np.testing.assert_allclose(ring_at, (frame.ball.x, frame.ball.y, 0.01), atol=1e-6)
         session.move_robot((Team.OURS, 10), 1.0, -1.0, 0.5)  # moved between frames: everything follows
         scene.update(live_frame(session))
         assert scene._poses[(Team.OURS, 10)] == pytest.approx((1.0, -1.0, 0.5))

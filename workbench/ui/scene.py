@@ -108,6 +108,7 @@ _NAMED = {
 _LINE_Z = 0.002
 _VALIDATION_Z = 0.004
 _DEBUG_Z = 0.008
+_RING_Z = 0.01  # the ball's ring, above the carpet
 _CIRCLE_SEGMENTS = 48
 _SHOOT_GAIN_PER_S = 2.0  # a 1 m shift-drag shoots at 2 m/s
 _UNSET = object()
@@ -405,9 +406,10 @@ class FieldScene:
             "/ball_marker", radius=r * 1.1, height=0.001, color=(20, 20, 20), position=(0, 0, 0.0015), visible=False,
             cast_shadow=False,
         )
-        # The ball's ring: a unit circle, scaled to BALL_MARKER_PX on screen (see _ball_ring).
-        self.ball_ring = sc.add_line_segments("/ball_ring", _circle(0, 0, 1.0, 0.0, 32).astype(np.float32),
-                                              BALL_MARKER_RGB, thickness=0.012, position=(0, 0, 0.01))
+        # The ball's ring: a unit circle, scaled to BALL_MARKER_PX on screen (see _ball_ring); a child of
+        # the ball, so it moves with it (no message of its own a frame), kept at the carpet.
+        self.ball_ring = sc.add_line_segments("/ball/ring", _circle(0, 0, 1.0, 0.0, 32).astype(np.float32),
+                                              BALL_MARKER_RGB, thickness=0.012, position=(0, 0, _RING_Z - r))
         self.trajectory = sc.add_line_segments("/ball_trajectory", np.zeros((1, 2, 3), np.float32), TRAJECTORY_RGB,
                                                thickness=0.012, visible=False)
         self.shoot_preview = sc.add_line_segments(
@@ -795,7 +797,8 @@ class FieldScene:
             radius = max(BALL_MARKER_PX / 2 / scale, self.system.ball.radius_m * 1.6)
             set_scene_props(self.ball_ring, {"points": _circle(0, 0, radius, 0.0, 32).astype(np.float32),
                                              "thickness": 2.5 / scale})
-        self._put(self.ball_ring, "position", (round(ball.x, 4), round(ball.y, 4)), (ball.x, ball.y, 0.01))
+        r = self.system.ball.radius_m  # relative to the ball's centre (r + z above the carpet)
+        self._put(self.ball_ring, "position", (round(ball.z, 4), r), (0.0, 0.0, _RING_Z - r - ball.z))
 
     def _update_trajectory(self, ball: Any) -> None:
         """Where the ball rolls on its own: straight on, slowing at the rolling deceleration, to where it stops."""
