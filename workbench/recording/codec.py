@@ -14,7 +14,11 @@ reader at once:
   in a sequence are packed by column, 8 bytes each, Enums kept as their values);
   ``unpack`` rounds measured floats to 6 decimals (1 um, 1 urad, 1 us), so a frame read from
   memory equals the same frame read back from its file. A field whose metadata says
-  ``exact`` (a frame's time) is kept exactly.
+  ``exact`` (a frame's time) is kept exactly; one that says ``held`` (a skill row's code
+  version) is left out of the compact form (its history keeps it where it changes) and is not
+  required in the schema (the file writes it where it changes). ``unpack`` works a column or a
+  record at a time: the doubles of a column rounded by numpy, each record by a function
+  written from its declaration.
 
 ``pack`` reads a value's declared attributes by name, so it packs a live object (a Session's
 ``BallState``, a skill set's ``DebugDraw``) as well as a recorded one.
