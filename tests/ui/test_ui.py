@@ -578,6 +578,39 @@ def _timers(md: str) -> list[float]:
     return [float(t) for t in re.findall(r"\| timer s \| ([0-9.]+) \|", md)]
 
 
+def test_plot_draws_the_recorded_values_from_the_fields_it_reads(workspace_factory) -> None:
+    """The plot reads only the fields it draws of each frame: every sample is the value the whole
+    frame gives, and a window holds at most MAX_POINTS samples on its grid (plus the newest)."""
+    from workbench.recording import Recorder
+    from workbench.ui.panels import PlotPanel, frame_row
+
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/duel.yaml": PLAY_WITH_OPPONENTS})
+    session = Session(ws, load_play(ws.play_file("duel"), skill_names=set(ws.skills().classes)), seed=0)
+    recorder = Recorder().attach(session)
+    for _ in range(700):  # more than the 10 s window
+        session.step()
+    server = viser.ViserServer(port=free_port(), verbose=False)
+    try:
+        plot = PlotPanel(server)
+        plot.show(recorder, len(recorder) - 1)
+        names = [next(k for k in plot.known if k.endswith(" timer s")), "r3 distance to ball m"]
+        for picker, name in zip(plot.pickers, names, strict=False):
+            picker.value = name
+        for _ in range(7):  # new frames on each refresh, as the live loop shows them
+            for _ in range(6):
+                session.step()
+            plot.show(recorder, len(recorder) - 1)
+        t, *ys = (np.asarray(a) for a in plot.plot.data[:3])
+        assert PlotPanel.MAX_POINTS // 2 < len(t) <= PlotPanel.MAX_POINTS + 1
+        for k, time_s in enumerate(t):
+            f = recorder.frame(recorder.index_of_time(float(time_s)))
+            assert f.time_s == pytest.approx(time_s)
+            whole = frame_row(f.ball, f.robot_list, f.skills)
+            assert [y[k] for y in ys] == pytest.approx([whole[n] for n in names])
+    finally:
+        server.stop()
+
+
 def test_state_panel_shows_the_frame_it_is_given(workspace_factory) -> None:
     """The Skills panel draws a frame value: the live one reads as the Session's skills now, a
     recorded one as they were, and a new session's frame shows its robots only."""
