@@ -503,8 +503,21 @@ def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> Non
 
         for _ in range(5):
             session.step()
-        scene.update(live_frame(session))
+        frame = live_frame(session)
+        scene.update(frame)
         check()
+        # The planned paths: each from where its robot was seen (the frame's vision) on to its target.
+        want_legs = []
+        for rid in (3, 10):
+            points = [(frame.vision.ours[rid].x, frame.vision.ours[rid].y), *frame.paths[rid]]
+            want_legs += [(a[0], a[1], b[0], b[1]) for a, b in zip(points, points[1:], strict=False)]
+        legs = scene.planned_paths.points
+        assert scene.planned_paths.visible and len(legs) == len(want_legs) >= 2
+        np.testing.assert_allclose(legs[:, :, :2].reshape(-1, 4), want_legs, atol=1e-4)
+        # The ball's ring moves with the ball (its child) and stays on the carpet.
+        assert scene.ball_ring.name.startswith(scene.ball.name + "/")
+        ring_at = np.asarray(scene.ball.position) + np.asarray(scene.ball_ring.position)
+        np.testing.assert_allclose(ring_at, (frame.ball.x, frame.ball.y, 0.01), atol=1e-6)
         session.move_robot((Team.OURS, 10), 1.0, -1.0, 0.5)  # moved between frames: everything follows
         scene.update(live_frame(session))
         assert scene._poses[(Team.OURS, 10)] == pytest.approx((1.0, -1.0, 0.5))
@@ -563,6 +576,39 @@ validations:
 
 def _timers(md: str) -> list[float]:
     return [float(t) for t in re.findall(r"\| timer s \| ([0-9.]+) \|", md)]
+
+
+def test_plot_draws_the_recorded_values_from_the_fields_it_reads(workspace_factory) -> None:
+    """The plot reads only the fields it draws of each frame: every sample is the value the whole
+    frame gives, and a window holds at most MAX_POINTS samples on its grid (plus the newest)."""
+    from workbench.recording import Recorder
+    from workbench.ui.panels import PlotPanel, frame_row
+
+    ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/duel.yaml": PLAY_WITH_OPPONENTS})
+    session = Session(ws, load_play(ws.play_file("duel"), skill_names=set(ws.skills().classes)), seed=0)
+    recorder = Recorder().attach(session)
+    for _ in range(700):  # more than the 10 s window
+        session.step()
+    server = viser.ViserServer(port=free_port(), verbose=False)
+    try:
+        plot = PlotPanel(server)
+        plot.show(recorder, len(recorder) - 1)
+        names = [next(k for k in plot.known if k.endswith(" timer s")), "r3 distance to ball m"]
+        for picker, name in zip(plot.pickers, names, strict=False):
+            picker.value = name
+        for _ in range(7):  # new frames on each refresh, as the live loop shows them
+            for _ in range(6):
+                session.step()
+            plot.show(recorder, len(recorder) - 1)
+        t, *ys = (np.asarray(a) for a in plot.plot.data[:3])
+        assert PlotPanel.MAX_POINTS // 2 < len(t) <= PlotPanel.MAX_POINTS + 1
+        for k, time_s in enumerate(t):
+            f = recorder.frame(recorder.index_of_time(float(time_s)))
+            assert f.time_s == pytest.approx(time_s)
+            whole = frame_row(f.ball, f.robot_list, f.skills)
+            assert [y[k] for y in ys] == pytest.approx([whole[n] for n in names])
+    finally:
+        server.stop()
 
 
 def test_state_panel_shows_the_frame_it_is_given(workspace_factory) -> None:
