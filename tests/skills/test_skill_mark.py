@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from workbench.model.world import Team
@@ -117,3 +118,100 @@ def test_a_pass_to_where_a_running_opponent_will_be_is_blocked(workspace_factory
         states.append(skill.state.value)
     assert "block" in states[5:]
     assert skill.params.pass_lane_m < 0.9  # outside the lane of the opponent's present position
+
+
+def _runner_workspace(workspace_factory, play: str):
+    files = {"plays/runner.yaml": play}
+    for name in ("mark", "simple_screen"):
+        files[f"skills/{name}.py"] = (REPO / "skills" / f"{name}.py").read_text()
+        files[f"params/{name}.yaml"] = (REPO / "params" / f"{name}.yaml").read_text()
+    return workspace_factory(files)
+
+
+TURNING_RUNNER_PLAY = """\
+skill: mark
+timeout_s: 30
+ball:
+  position: [0.5, -2.5]
+ours:
+  - id: 0
+    position: [-1.6, 0.0]
+    heading_deg: 0
+    skill: mark
+    args: {opponent_id: 1}
+theirs:
+  - id: 1
+    position: [-2.2, 0.0]
+    behaviour: path
+    path: [[-2.2, -1.2], [-2.2, 1.2]]
+    speed_mps: 1.5
+validations:
+  - eventually: ball_in_goal
+    goal: theirs
+"""
+
+
+def test_a_pass_to_the_lane_of_a_runner_that_is_turning_is_read_at_once(workspace_factory) -> None:
+    # The runner turns at the end of its lane (almost standing, 1.2 m off the ball's path, farther
+    # than the pass lane): at its pace it is back on the path by the time the ball is.
+    ws = _runner_workspace(workspace_factory, TURNING_RUNNER_PLAY)
+    session = Session(ws, load_play(ws.play_file("runner")), seed=6)
+    skill = session.assigned_skill(0)
+    for _ in range(400):
+        session.step()
+        opp = session.robots[(Team.THEIRS, 1)]
+        if opp.y > 1.1 and abs(opp.vy) < 0.2 and session.time_s > 1.0:
+            break
+    else:
+        raise AssertionError("the runner never turned at the end of its lane")
+    assert skill.state.value == "mark"
+    session.move_ball(-0.3, 0.0, -3.0, 0.0)
+    states = []
+    for _ in range(6):
+        session.step()
+        states.append(skill.state.value)
+    assert "block" in states
+
+
+LATE_PLAY = """\
+skill: mark
+timeout_s: 3
+ball:
+  position: [1.4, 0.0]
+  speed_mps: 3.0
+  direction_deg: 180
+ours:
+  - id: 0
+    position: [-1.7, 0.4]
+    velocity_mps: [0.0, 1.2]
+    heading_deg: 0
+    skill: mark
+    args: {opponent_id: 1}
+theirs:
+  - id: 1
+    position: [-2.2, 0.9]
+    behaviour: path
+    path: [[-2.2, 0.0], [-2.2, 1.0]]
+    speed_mps: 1.0
+validations:
+  - eventually: ball_in_goal
+    goal: theirs
+"""
+
+
+def _closest_ball_to_runner(workspace_factory, lunge_m: float) -> float:
+    ws = _runner_workspace(workspace_factory, LATE_PLAY)
+    session = Session(ws, load_play(ws.play_file("runner")), seed=1, overrides={"mark": {"lunge_m": lunge_m}})
+    closest = math.inf
+    for _ in range(150):
+        session.step()
+        ball, opp = session.sim.ball(), session.robots[(Team.THEIRS, 1)]
+        closest = min(closest, math.hypot(ball.x - opp.x, ball.y - opp.y))
+    return closest
+
+
+def test_late_for_the_block_it_crosses_the_path_moving_and_keeps_the_ball_from_the_runner(workspace_factory) -> None:
+    # The marker runs the wrong way, 0.4 m off the pass's path, as the pass to the runner's lane
+    # comes: braking onto the path it arrives after the ball; aiming past it, it gets its body there.
+    assert _closest_ball_to_runner(workspace_factory, 0.2) > 0.25
+    assert _closest_ball_to_runner(workspace_factory, 0.0) < 0.25
