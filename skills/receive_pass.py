@@ -14,8 +14,9 @@ The ball's path is the line through its recent positions (the tracker's velocity
 kick), and targets are led by the robot's velocity times the vision delay, or motion control,
 steering on a late pose, overshoots the path by a few centimetres: a mouth is 10 cm wide.
 
-Its targets are not clamped here: navigation keeps them within the field and the run-off, so
-it meets a pass along the touch line in the run-off too. If the ball bounces off the mouth,
+Its targets are not clamped here: navigation keeps them within the field lines (and lets a
+target at the ball into the run-off), so it meets a pass along the touch line in the field; a
+pass that has run over the line is out of play. If the ball bounces off the mouth,
 ``update`` gives more next time; if it gets past the robot, ``update`` makes it aim to be in
 place earlier (a longer lead time).
 """
