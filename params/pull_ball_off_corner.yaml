@@ -3,7 +3,7 @@
 
 corner_threshold_m: 0.35       # the ball centre this close to two walls is "in the corner"; raise it to take over sooner
 ball_speed_threshold_mps: 0.4  # only for a ball slower than this; faster balls are for intercept_ball
-stand_off_m: 0.35              # lines up this far out on the diagonal first; raise it if the robot clips the ball lining up
+stand_off_m: 0.3               # lines up this far out on the diagonal first; raise it (below 0.35: navigation keeps a target farther from the ball out of the run-off) if the robot clips the ball lining up
 line_up_tolerance_m: 0.04      # at the stand-off spot within this before going in
 line_up_tolerance_deg: 8.0     # facing the ball within this before going in
 creep_speed_mps: 0.4           # last approach speed, dribbler on; lower it if the ball bounces off

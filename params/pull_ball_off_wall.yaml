@@ -6,7 +6,7 @@ ball_speed_threshold_mps: 0.4  # only for a ball slower than this; faster balls 
 approach_angle_deg: 30.0       # approach heading from square-on toward along the wall; lower it if it glances the ball away (42 is the most the robot's shape allows)
 min_approach_angle_deg: 0.0    # adaptation never squares the approach below this
 angle_step_deg: 10.0           # taken off the approach angle after each bump; 0 turns that adaptation off
-stand_off_m: 0.35              # lines up this far from the ball first; raise it if the robot clips the ball lining up
+stand_off_m: 0.3               # lines up this far from the ball first; raise it (below 0.35: navigation keeps a target farther from the ball out of the run-off) if the robot clips the ball lining up
 line_up_tolerance_m: 0.04      # at the stand-off spot within this before going in; lower it for a cleaner line
 line_up_tolerance_deg: 8.0     # facing the ball within this before going in
 creep_speed_mps: 0.4           # last approach speed, dribbler on; lower it if the ball bounces off

@@ -30,7 +30,11 @@ class PullBallOffCornerParams:
         doc="the skill is for a ball slower than this", min=0.05, max=2.0, step=0.05
     )
     stand_off_m: float = param(
-        doc="lines up this far out from the ball (robot centre) before going in", min=0.15, max=0.8, step=0.01
+        # Below navigation's 0.35 m: only a target that close to the ball may lie in the run-off.
+        doc="lines up this far out from the ball (robot centre) before going in",
+        min=0.15,
+        max=0.34,
+        step=0.01,
     )
     line_up_tolerance_m: float = param(doc="at the stand-off spot within this", min=0.01, max=0.2, step=0.005)
     line_up_tolerance_deg: float = param(doc="facing the ball within this before going in", min=1.0, max=30.0, step=1.0)

@@ -41,7 +41,11 @@ class PullBallOffWallParams:
         doc="approach angle taken off after bumping the ball away", min=0.0, max=20.0, step=1.0
     )
     stand_off_m: float = param(
-        doc="lines up this far from the ball (robot centre) before creeping in", min=0.15, max=0.8, step=0.01
+        # Below navigation's 0.35 m: only a target that close to the ball may lie in the run-off.
+        doc="lines up this far from the ball (robot centre) before creeping in",
+        min=0.15,
+        max=0.34,
+        step=0.01,
     )
     line_up_tolerance_m: float = param(doc="at the stand-off spot within this", min=0.01, max=0.2, step=0.005)
     line_up_tolerance_deg: float = param(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from helpers import repo_skill_files, step_until
 
 from workbench.model.world import Team
@@ -70,3 +71,40 @@ def test_no_progress_switches_technique(workspace_factory) -> None:
             break
     assert skill.last_evaluation is False
     assert skill.technique.value == "spin"
+
+
+CORNER_A = """
+skill: pull_ball_off_corner
+division: A
+timeout_s: 12
+ball:
+  position: BALL
+ours:
+  - id: 0
+    position: [4.5, -0.4]
+    heading_deg: -110
+    skill: pull_ball_off_corner
+validations:
+  - eventually: skill_finished
+    robot: 0
+"""
+
+
+@pytest.mark.parametrize("ball", ["[6.45, -4.7]", "[6.47, -4.72]"])
+def test_in_a_division_a_corner_it_lines_up_in_the_deep_run_off_and_pulls_the_ball_out(
+    workspace_factory, ball: str
+) -> None:
+    # 0.45 m behind the goal line (Division A's run-off there is 0.6 m): the line-up spot on the
+    # diagonal lies in the run-off, where navigation lets only a target within 0.35 m of the ball
+    # go (a line-up spot 0.35 m out sat at the field line's clamp, depending on rounding).
+    files = repo_skill_files(*SKILLS)
+    files["plays/corner_a.yaml"] = CORNER_A.replace("BALL", ball)
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("corner_a")), seed=1)
+    skill = s.assigned_skill(0)
+    f = s.system.field
+    assert s.sim.ball().x - f.half_length_m > 0.4
+    step_until(s, lambda: skill.state.value == "go in", 5.0)
+    step_until(s, lambda: skill.is_finished(), 6.0)
+    assert s.sim.possession() == (Team.OURS, 0)
+    assert s.sim.ball().x <= f.half_length_m

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from helpers import repo_skill_files, step_until
 
 from workbench.model.world import Team
@@ -111,4 +112,20 @@ def test_in_division_a_it_pulls_an_end_wall_ball_back_inside_the_goal_line(works
     step_until(s, lambda: skill.is_finished(), 11.0)
     ball = s.sim.ball()
     assert ball.x <= f.half_length_m, "finished only once the ball is back over the goal line"
+    assert s.sim.possession() == (Team.OURS, 0)
+
+
+@pytest.mark.parametrize("ball", ["[6.45, 2.5]", "[6.4, -2.0]"])
+def test_in_division_a_it_lines_up_for_a_ball_deep_behind_the_goal_line(workspace_factory, ball: str) -> None:
+    # 0.4-0.45 m behind the goal line: the line-up spot lies in the run-off, where navigation lets
+    # only a target within 0.35 m of the ball go (a spot 0.35 m out sat at the line's clamp).
+    files = repo_skill_files(*SKILLS)
+    files["plays/end.yaml"] = END_WALL_A.replace("[6.26, 2.5]", ball)
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("end")), seed=1)
+    skill = s.assigned_skill(0)
+    f = s.system.field
+    assert s.sim.ball().x - f.half_length_m > 0.35
+    step_until(s, lambda: skill.is_finished(), 8.0)
+    assert s.sim.ball().x <= f.half_length_m
     assert s.sim.possession() == (Team.OURS, 0)
