@@ -1,5 +1,6 @@
 """Navigation beneath the Destination (workbench/runtime/navigation.py, ``navigate`` in native.c):
-the planner's invariants on the real simulator, a skill that opts out, the field boundary, and
+the planner's invariants on the real simulator, a skill that opts out, the field boundary, the
+``avoid_ball`` and ``avoid_defense_areas`` flags (each against the same way without it), and
 skill errors in ``run --json``."""
 
 from __future__ import annotations
@@ -18,20 +19,27 @@ from workbench.plays.play import load_play
 from workbench.runtime.navigation import PLAY_MARGIN_M, ROBOT_CLEARANCE_M, run_off_m
 from workbench.runtime.runner import Outcome, Session
 
-# A skill that drives to a configured point; it opts out of avoiding robots when told to.
+# A skill that drives to a configured point; it opts out of avoiding robots when told to, and
+# asks to go round the ball or keep out of the defense areas when told to (every frame).
 GOTO = """
 from workbench.api import Skill
 
 
 class Goto(Skill):
-    def configure(self, *, point, contact=False):
+    def configure(self, *, point, contact=False, avoid_ball=False, avoid_defense_areas=False):
         self.point = (float(point[0]), float(point[1]))
         self.contact = bool(contact)
+        self.avoid_ball = bool(avoid_ball)
+        self.avoid_defense_areas = bool(avoid_defense_areas)
 
     def execute(self):
         self.command.set_pose(self.point[0], self.point[1], 0.0)
         if self.contact:
             self.command.avoid_robots = False
+        if self.avoid_ball:
+            self.command.avoid_ball = True
+        if self.avoid_defense_areas:
+            self.command.avoid_defense_areas = True
 """
 
 RAISER = """
@@ -234,3 +242,105 @@ validations:
         capture_output=True, text=True,
     )
     assert "skill errors in 2 trials (4 in all)" in readable.stdout
+
+
+def flags_play(point, *, start, ball, flag: str, on: bool, timeout_s: float = 6.0) -> str:
+    """goto_play with the ball at ``ball`` and the skill's ``flag`` (avoid_ball or
+    avoid_defense_areas) set every frame when ``on``."""
+    text = goto_play(point, start=start, timeout_s=timeout_s).replace("[0.0, 2.5]", f"[{ball[0]}, {ball[1]}]")
+    return text.replace("contact: false}", f"contact: false, {flag}: {str(on).lower()}}}")
+
+
+def closest_to_ball(s: Session) -> tuple[float, float]:
+    """Run to the end: (closest the robot's centre came to the ball's, how far the ball moved)."""
+    b0 = s.sim.ball()
+    closest = math.inf
+    while s.outcome is None:
+        s.step()
+        me, b = s.robots[(Team.OURS, 0)], s.sim.ball()
+        closest = min(closest, math.hypot(me.x - b.x, me.y - b.y))
+    b = s.sim.ball()
+    return closest, math.hypot(b.x - b0.x, b.y - b0.y)
+
+
+def test_avoid_ball_goes_round_a_ball_on_the_straight_way_and_gets_there(workspace_factory) -> None:
+    text = flags_play((2.0, 0.0), start=(-2.0, 0.0), ball=(0.0, 0.02), flag="avoid_ball", on=True)
+    s = session_of(workspace_factory, text)
+    touch = s.system.robot.radius_m + s.system.ball.radius_m
+    closest, moved = closest_to_ball(s)
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    assert closest > touch + 0.02, closest
+    assert moved < 1e-3  # never touched
+    # Without the flag the ball is no obstacle: it drives straight at it and knocks it on.
+    s = session_of(workspace_factory, flags_play((2.0, 0.0), start=(-2.0, 0.0), ball=(0.0, 0.02),
+                                                 flag="avoid_ball", on=False), name="ws2")
+    closest, moved = closest_to_ball(s)
+    assert closest < touch + 0.005 and moved > 0.1, (closest, moved)
+
+
+def test_avoid_ball_holds_for_the_frame_it_is_said_in(workspace_factory) -> None:
+    s = session_of(workspace_factory, flags_play((2.0, 0.0), start=(-2.0, 0.0), ball=(0.0, 0.02),
+                                                 flag="avoid_ball", on=True))
+    s.step()
+    assert len(s.navigation.path((Team.OURS, 0))) == 3  # round the ball
+    assert s.destinations[0].avoid_ball is False  # the default is back once navigation read it
+
+
+def defense_intrusion(s: Session) -> float:
+    """Run to the end: the deepest the robot's centre got into a defense area grown by its radius."""
+    f, r = s.system.field, s.system.robot.radius_m
+    deepest = -math.inf
+    while s.outcome is None:
+        s.step()
+        me = s.robots[(Team.OURS, 0)]
+        for ours in (True, False):
+            if f.in_defense_area(me.x, me.y, ours=ours, margin_m=r):
+                front = abs(me.x) - (f.half_length_m - f.defense_area_depth_m - r)
+                deepest = max(deepest, min(front, f.defense_area_width_m / 2 + r - abs(me.y)))
+    return deepest
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])  # their defense area, ours
+def test_avoid_defense_areas_keeps_the_centre_out_of_the_grown_area_on_a_way_across_it(workspace_factory, side) -> None:
+    # From one side of a defense area (|x| 3.5..4.5, |y| <= 1) to the other, close to the goal line.
+    way = dict(start=(3.9 * side, -1.6), ball=(0.0, 2.5), flag="avoid_defense_areas")
+    s = session_of(workspace_factory, flags_play((3.9 * side, 1.6), on=True, **way))
+    assert defense_intrusion(s) == -math.inf
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    s = session_of(workspace_factory, flags_play((3.9 * side, 1.6), on=False, **way), name="ws2")
+    assert defense_intrusion(s) > 0.3  # straight through it
+    assert s.outcome is Outcome.SUCCESS, s.reason
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_avoid_defense_areas_moves_a_target_inside_the_area_out_of_it(workspace_factory, side) -> None:
+    target = (4.0 * side, 0.3)
+    way = dict(start=(2.0 * side, 0.3), ball=(0.0, 2.5), flag="avoid_defense_areas", timeout_s=3.0)
+    s = session_of(workspace_factory, flags_play(target, on=True, **way))
+    f, r = s.system.field, s.system.robot.radius_m
+    assert f.in_defense_area(*target, ours=side < 0)
+    assert defense_intrusion(s) == -math.inf
+    end = s.navigation.path((Team.OURS, 0))[-1]
+    me = s.robots[(Team.OURS, 0)]
+    assert not f.in_defense_area(end[0], end[1], ours=side < 0, margin_m=r)
+    assert math.hypot(me.x - end[0], me.y - end[1]) < 0.02  # it waits there, at the area's edge
+    assert abs(end[0]) == pytest.approx(f.half_length_m - f.defense_area_depth_m - r, abs=0.05)  # in front of it
+    # Without the flag it goes in, onto the target.
+    s = session_of(workspace_factory, flags_play(target, on=False, **way), name="ws2")
+    s.run_to_end()
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    me = s.robots[(Team.OURS, 0)]
+    assert math.hypot(me.x - target[0], me.y - target[1]) < 0.03
+
+
+def test_a_robot_inside_a_defense_area_leaves_it_without_cutting_through(workspace_factory) -> None:
+    # Pushed 4 cm into the grown area, its target beyond the far side: out and round, never deeper.
+    way = dict(start=(3.45, -0.9), ball=(0.0, 2.5), flag="avoid_defense_areas")
+    s = session_of(workspace_factory, flags_play((3.9, 1.6), on=True, **way))
+    f, r = s.system.field, s.system.robot.radius_m
+    start_depth = 3.45 - (f.half_length_m - f.defense_area_depth_m - r)
+    assert f.in_defense_area(3.45, -0.9, ours=False, margin_m=r)
+    assert defense_intrusion(s) < start_depth + 0.02
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    s = session_of(workspace_factory, flags_play((3.9, 1.6), on=False, **way), name="ws2")
+    assert defense_intrusion(s) > start_depth + 0.2  # straight through it

@@ -329,17 +329,22 @@ static void keep_out_of_defense(const NavLimits *n, double *x, double *y) {
 }
 
 /* Whether the segment a-b meets a grown defense area (Liang-Barsky on the two boxes
- * defense_x <= |x| <= box_x + 1, |y| <= defense_y); a start inside one leaves it freely. */
+ * defense_x <= |x| <= box_x + 1, |y| <= defense_y, each shrunk by a micrometre: a way that only
+ * touches an edge, as to a target keep_out_of_defense put on it, does not cross it). A start
+ * inside one leaves it freely but may not go deeper: its box is shrunk to the start's depth. */
 static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, double by) {
     for (int side = -1; side <= 1; side += 2) {
         double lo_x = side > 0 ? n->defense_x : -(n->box_x + 1.0);
         double hi_x = side > 0 ? n->box_x + 1.0 : -n->defense_x;
-        if (ax >= lo_x && ax <= hi_x && fabs(ay) <= n->defense_y) continue; /* leaving it */
         double dx = bx - ax, dy = by - ay, t0 = 0.0, t1 = 1.0;
         double p[4] = {-dx, dx, -dy, dy};
         double q[4] = {ax - lo_x, hi_x - ax, ay + n->defense_y, n->defense_y - ay};
+        double depth = q[0];
+        for (int k = 1; k < 4; k++) depth = q[k] < depth ? q[k] : depth;
+        double shrink = (depth > 0.0 ? depth : 0.0) + 1e-6;
         int hit = 1;
         for (int k = 0; k < 4 && hit; k++) {
+            q[k] -= shrink;
             if (p[k] == 0.0) {
                 if (q[k] < 0.0) hit = 0;
             } else {
