@@ -356,15 +356,14 @@ static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, 
     return -1;
 }
 
-/* The first obstacle robot i meets driving from a (at time t0) to b (at t1), or -1: every robot
- * (NAV_ROBOTS) and the ball (NAV_BALL, index count) predicted along its velocity up to the
- * horizon, tested in the obstacle's frame (the robot's motion relative to it is the segment
- * between the two relative positions). *first_t is where along the segment it is met. An
- * obstacle the robot starts inside of and moves away from is no obstacle; on the last leg
- * (last = 1) neither is one the destination is inside of (the skill wants to be there). */
 /* Where along the relative segment s -> e (0..1) it first comes within sqrt(r2) of the origin,
- * as the point of closest approach, or -1 when it never does. */
-static double closest_within(double sx, double sy, double ex, double ey, double r2) {
+ * as the point of closest approach, or -1 when it never does. Both ends beyond one side of
+ * the square of half-side r_out (a hair more than sqrt(r2), so that rounding cannot bring a
+ * point between them inside) is never: no division. */
+static inline double closest_within(double sx, double sy, double ex, double ey, double r2, double r_out) {
+    if (((sx > r_out) & (ex > r_out)) | ((sx < -r_out) & (ex < -r_out)) | ((sy > r_out) & (ey > r_out)) |
+        ((sy < -r_out) & (ey < -r_out)))
+        return -1.0;
     double dx = ex - sx, dy = ey - sy;
     double len2 = dx * dx + dy * dy;
     double t = len2 > 0.0 ? -(sx * dx + sy * dy) / len2 : 0.0;
@@ -373,69 +372,121 @@ static double closest_within(double sx, double sy, double ex, double ey, double 
     return cx * cx + cy * cy < r2 ? t : -1.0;
 }
 
+/* One leg of robot i's path: from a (at time t0) to b (at t1), split where the prediction
+ * horizon ends: before it an obstacle moves, after it the obstacle stays where it was predicted
+ * (f: the split, 0..1 along the leg, at m); last = 1 on the path's last leg. */
+typedef struct {
+    double ax, ay, bx, by, mx, my, h0, h1, f;
+    double lo_x, hi_x, lo_y, hi_y; /* the leg's box */
+    int last;
+} Leg;
+
+static Leg leg_of(const NavLimits *n, double ax, double ay, double bx, double by, double t0, double t1, int last) {
+    Leg g;
+    g.h0 = t0 < n->horizon ? t0 : n->horizon;
+    g.h1 = t1 < n->horizon ? t1 : n->horizon;
+    double f = t1 > n->horizon && t1 > t0 ? (g.h1 - t0) / (t1 - t0) : 1.0;
+    if (f < 0.0) f = 0.0;
+    g.f = f;
+    g.ax = ax, g.ay = ay, g.bx = bx, g.by = by;
+    g.mx = ax + (bx - ax) * f, g.my = ay + (by - ay) * f;
+    g.lo_x = ax < bx ? ax : bx, g.hi_x = ax > bx ? ax : bx;
+    g.lo_y = ay < by ? ay : by, g.hi_y = ay > by ? ay : by;
+    g.last = last;
+    return g;
+}
+
+/* Where along the leg (0..1) robot i first meets obstacle j, or -1: robot j (NAV_ROBOTS) or,
+ * for j = count, the ball (NAV_BALL), predicted along its velocity up to the horizon, tested in
+ * the obstacle's frame (the robot's motion relative to it is the segment between the two
+ * relative positions). An obstacle the robot starts inside of and moves away from is no
+ * obstacle; on the last leg neither is one the destination is inside of (the skill wants to
+ * be there). */
+static inline double meets(const NavLimits *n, const Leg *g, int i, int j, int count, const double *motion,
+                           const double *nav, const double *ball, int flags) {
+    double px, py, vx, vy, reach;
+    if (j == count) {
+        if (!(flags & NAV_BALL)) return -1.0;
+        px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
+    } else {
+        if (j == i || !(flags & NAV_ROBOTS)) return -1.0;
+        px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
+        reach = n->robot_reach;
+    }
+    { /* far from the leg's box, whatever it does within the horizon: not in the way */
+        double reach_out = reach + (fabs(vx) + fabs(vy)) * g->h1;
+        if ((px + reach_out < g->lo_x) | (px - reach_out > g->hi_x) | (py + reach_out < g->lo_y) |
+            (py - reach_out > g->hi_y))
+            return -1.0;
+    }
+    /* Where it will be, along its velocity but never through the field's box (the wall). */
+    double h0 = g->h0, h1 = g->h1, f = g->f;
+    double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
+    double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
+    if (j < count) { /* a robot already beyond the box stays where it is */
+        if (fabs(px) > n->box_x) qx0 = qx1 = px;
+        if (fabs(py) > n->box_y) qy0 = qy1 = py;
+    }
+    double sx = g->ax - qx0, sy = g->ay - qy0; /* relative: at the start, at the split, at the end */
+    double kx = g->mx - qx1, ky = g->my - qy1;
+    double ex = g->bx - qx1, ey = g->by - qy1;
+    double r2 = reach * reach;
+    double r_out = reach + 1e-9;
+    if (sx * sx + sy * sy < r2) { /* inside its reach: free to move away */
+        double dx = (f > 0.0 ? kx : ex) - sx, dy = (f > 0.0 ? ky : ey) - sy;
+        if (sx * dx + sy * dy >= 0.0) return -1.0;
+    }
+    if (g->last && ex * ex + ey * ey < r2) return -1.0; /* the skill goes there */
+    double t = f > 0.0 ? closest_within(sx, sy, kx, ky, r2, r_out) : -1.0;
+    if (t >= 0.0) {
+        t *= f;
+    } else if (f < 1.0) {
+        t = closest_within(kx, ky, ex, ey, r2, r_out);
+        if (t >= 0.0) t = f + (1.0 - f) * t;
+    }
+    return t;
+}
+
+/* The first obstacle robot i meets on the leg a -> b (meets: robots, then the ball), or, when
+ * none, a defense area it crosses (NAV_DEFENSE_AREAS: -2 theirs, -3 ours), or -1;
+ * *first_t is where along the leg it is met. */
 static int first_obstacle(const NavLimits *n, int i, int count, const double *motion, const double *nav,
                           const double *ball, int flags, double ax, double ay, double bx, double by, double t0,
                           double t1, int last, double *first_t) {
-    /* The leg is split where the prediction horizon ends: before it the obstacle moves, after
-     * it the obstacle stays where it was predicted (f: the split, 0..1 along the leg). */
-    double h0 = t0 < n->horizon ? t0 : n->horizon;
-    double h1 = t1 < n->horizon ? t1 : n->horizon;
-    double f = t1 > n->horizon && t1 > t0 ? (h1 - t0) / (t1 - t0) : 1.0;
-    if (f < 0.0) f = 0.0;
-    double mx = ax + (bx - ax) * f, my = ay + (by - ay) * f;
+    Leg g = leg_of(n, ax, ay, bx, by, t0, t1, last);
     int found = -1;
     double best = 2.0;
     for (int j = 0; j <= count; j++) {
-        double px, py, vx, vy, reach;
-        if (j == count) {
-            if (!(flags & NAV_BALL)) break;
-            px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
-        } else {
-            if (j == i || !(flags & NAV_ROBOTS)) continue;
-            px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
-            reach = n->robot_reach;
-        }
-        { /* far from the leg's box, whatever it does within the horizon: not in the way */
-            double reach_out = reach + (fabs(vx) + fabs(vy)) * h1;
-            if (px + reach_out < (ax < bx ? ax : bx) || px - reach_out > (ax > bx ? ax : bx) ||
-                py + reach_out < (ay < by ? ay : by) || py - reach_out > (ay > by ? ay : by))
-                continue;
-        }
-        /* Where it will be, along its velocity but never through the field's box (the wall). */
-        double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
-        double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
-        if (j < count) { /* a robot already beyond the box stays where it is */
-            if (fabs(px) > n->box_x) qx0 = qx1 = px;
-            if (fabs(py) > n->box_y) qy0 = qy1 = py;
-        }
-        double sx = ax - qx0, sy = ay - qy0; /* relative: at the start, at the split, at the end */
-        double kx = mx - qx1, ky = my - qy1;
-        double ex = bx - qx1, ey = by - qy1;
-        double r2 = reach * reach;
-        if (sx * sx + sy * sy < r2) { /* inside its reach: free to move away */
-            double dx = (f > 0.0 ? kx : ex) - sx, dy = (f > 0.0 ? ky : ey) - sy;
-            if (sx * dx + sy * dy >= 0.0) continue;
-        }
-        if (last && ex * ex + ey * ey < r2) continue; /* the skill goes there */
-        double t = f > 0.0 ? closest_within(sx, sy, kx, ky, r2) : -1.0;
-        if (t >= 0.0) {
-            t *= f;
-        } else if (f < 1.0) {
-            t = closest_within(kx, ky, ex, ey, r2);
-            if (t >= 0.0) t = f + (1.0 - f) * t;
-        }
+        double t = meets(n, &g, i, j, count, motion, nav, ball, flags);
         if (t >= 0.0 && t < best) {
             best = t;
             found = j;
-            if (first_t == 0) return found; /* any obstacle will do: no need for the first */
         }
     }
     if (found < 0 && (flags & NAV_DEFENSE_AREAS)) {
         found = crosses_defense(n, ax, ay, bx, by);
         best = 0.5;
     }
-    if (first_t != 0) *first_t = best;
+    *first_t = best;
     return found;
+}
+
+/* Whether the leg a -> b is blocked (first_obstacle would not say -1), asking first the
+ * obstacle that blocked the last leg tried (*hint, updated; -1: none): a blocked candidate is
+ * told so after one test instead of a scan of every robot. Which obstacle blocks does not
+ * matter here, only whether one does. */
+static int blocked(const NavLimits *n, int i, int count, const double *motion, const double *nav, const double *ball,
+                   int flags, double ax, double ay, double bx, double by, double t0, double t1, int last, int *hint) {
+    Leg g = leg_of(n, ax, ay, bx, by, t0, t1, last);
+    int h = *hint;
+    if (h >= 0 && meets(n, &g, i, h, count, motion, nav, ball, flags) >= 0.0) return 1;
+    for (int j = 0; j <= count; j++) {
+        if (j != h && meets(n, &g, i, j, count, motion, nav, ball, flags) >= 0.0) {
+            *hint = j;
+            return 1;
+        }
+    }
+    return (flags & NAV_DEFENSE_AREAS) && crosses_defense(n, ax, ay, bx, by) != -1;
 }
 
 /* Candidate intermediate points a blocked robot tries, around what blocks it. */
@@ -517,6 +568,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         double hit_t;
         int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
         if (blocker == -1) return; /* the straight way is free */
+        int hint = blocker >= 0 ? blocker : -1; /* the obstacle asked first by blocked() */
         if (d < 2.0 * n->robot_reach && blocker >= 0 && blocker < count) {
             /* A target a body or two away behind a robot (a scrum at the ball): no detour
              * helps; a team-mate is waited for, an opponent driven at (contact decides). */
@@ -582,8 +634,8 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
             if (l1 >= 0.02 && l1 + l2 < d + 2.0 &&
-                first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) == -1 &&
-                first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1) {
+                !blocked(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint) &&
+                !blocked(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &hint)) {
                 v[2] = 1.0;
                 r[3] = sx + (cx - sx) / l1 * (l1 + l2);
                 r[4] = sy + (cy - sy) / l1 * (l1 + l2);
@@ -623,8 +675,8 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
-            if (first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, 0) != -1) continue;
-            int second_free = first_obstacle(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, 0) == -1;
+            if (blocked(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint)) continue;
+            int second_free = !blocked(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &hint);
             double c_cost = cost[c] + (second_free ? 0.0 : 5.0);
             if (c_cost < best_cost) {
                 best_cost = c_cost;

@@ -16,8 +16,10 @@ from typing import Any
 HERE = Path(__file__).resolve().parent
 SOURCES = (HERE / "native.h", HERE / "native.c")
 # Every operation rounds as written, in the order written: no fused multiply-add, no fast-math
-# (a build never changes a seeded run: bench/fingerprint.py). -O2 comes after Python's own flags.
-CFLAGS = ["-O2", "-ffp-contract=off", "-fno-fast-math"]
+# (a build never changes a seeded run: bench/fingerprint.py). -O3 (after Python's own flags)
+# only adds optimizations that keep IEEE results (no reassociation without fast-math): a
+# quarter less time in navigate than -O2.
+CFLAGS = ["-O3", "-ffp-contract=off", "-fno-fast-math"]
 
 
 def source_hash() -> str | None:
