@@ -299,6 +299,7 @@ class Session:
             (offsets[i], nav_offsets[i], i, (Team.THEIRS, rid), rid, opponent.decide, opponent.needs_holds_ball)
             for i, rid, opponent in theirs
         ]
+        self._their_indices = [their[2] for their in self._their_inputs]  # the opponents' robot indices
         # Every robot is one of ours or an opponent: each has a Destination to pack every frame.
         assert len(self._our_inputs) + len(self._their_inputs) == len(self._robot_keys)
 
@@ -396,10 +397,19 @@ class Session:
                 dest.kick_speed_mps = 0.0
                 dest.chip = False
         if self._their_inputs:
-            sim, ball, robots, seen = self.sim, self.ball, self.robots, frame.theirs
-            for offset, nav_offset, index, key, robot_id, decide, needs_holds_ball in self._their_inputs:
+            sim, ball, seen = self.sim, self.ball, frame.theirs
+            # Each opponent decides from its own true state: only theirs are built, unless every
+            # robot's already was this frame.
+            if self._robots is None and self._robot_list is None:
+                states = sim.robots_from(self._robot_values, self._their_indices)
+            else:
+                robots = self.robots
+                states = [robots[their[3]] for their in self._their_inputs]
+            for (offset, nav_offset, index, key, robot_id, decide, needs_holds_ball), me in zip(
+                self._their_inputs, states, strict=True
+            ):
                 holds_ball = needs_holds_ball and sim.ball_in_mouth(key)
-                dest = decide(robots[key], ball, holds_ball=holds_ball, time_s=time_s)
+                dest = decide(me, ball, holds_ball=holds_ball, time_s=time_s)
                 o = seen[robot_id]
                 pack(inputs, offset, o.x, o.y, o.heading, dest.x, dest.y, dest.rotation, dest.max_speed_mps)
                 nav_pack(nav_inputs, nav_offset, o.vx, o.vy, 0)

@@ -55,11 +55,15 @@ class Budget:
 
     def disarm(self) -> None:
         """Stop the clock (after the hooks); a SkillOverrun fired but not yet delivered is taken back."""
-        with self._lock:
+        lock = self._lock
+        lock.acquire()  # not ``with``: a third of the cost, once a frame
+        try:
             self._deadline = 0.0
             if self._fired:
                 _set_async_exc(self._thread_id, None)
                 self._fired = False
+        finally:
+            lock.release()
 
     def _expire(self, now: float) -> None:
         with self._lock:

@@ -379,12 +379,11 @@ class Simulator:
         _lib.robots_read(*self._read_args)
         return _ffi.unpack(self._states, self._state_count)
 
-    def robots_from(self, v: list[float]) -> list[RobotState]:
-        """The :meth:`robots` of values read earlier by :meth:`robot_values`."""
-        return [
-            RobotState(t, i, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5])
-            for (t, i), k in self._robot_offsets
-        ]
+    def robots_from(self, v: list[float], indices: Sequence[int] | None = None) -> list[RobotState]:
+        """The :meth:`robots` of values read earlier by :meth:`robot_values` (only the robots at
+        ``indices``, in the order added, when given)."""
+        offsets = self._robot_offsets if indices is None else [self._robot_offsets[i] for i in indices]
+        return [RobotState(t, i, v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4], v[k + 5]) for (t, i), k in offsets]
 
     def robot(self, key: RobotKey) -> RobotState:
         """One robot's true state."""
