@@ -84,7 +84,7 @@ class NavigationBatch:
 
     Each frame, for robot ``i`` (in the motion batch's ``keys`` order), :meth:`pack` its
     velocity and flags (:func:`flags_of`; 0 for an opponent: not planned, an obstacle only) into
-    ``inputs`` at ``offsets[i]`` and set the ball with :meth:`set_ball`; :meth:`run` then
+    ``inputs`` at ``offsets[i]``; :meth:`run`, given the ball, then
     rewrites each planned robot's destination in ``motion_inputs`` (the packed inputs of
     :class:`~workbench.runtime.motion.MotionBatch`, already holding its pose and Destination)
     to the point motion control should drive at. :meth:`path` is the planned path of a robot.
@@ -124,19 +124,15 @@ class NavigationBatch:
         self.inputs = ffi.buffer(self._inputs)
         self.offsets = [self._INPUT.size * i for i in range(n)]
         self.pack = self._INPUT.pack_into  # pack(inputs, offsets[i], vx, vy, flags)
-        self._ball = ffi.new("double[4]")
         self._via = ffi.new("double[]", 5 * n)
         self._motion_view = ffi.from_buffer(motion_inputs)  # kept: the pointer below lives on it
         self._motion = ffi.cast("double *", self._motion_view)
-        self._args = (self._limits, n, self._motion, self._inputs, self._ball, self._via)
+        self._args = (self._limits, n, self._motion, self._inputs)
 
-    def set_ball(self, x: float, y: float, vx: float, vy: float) -> None:
-        b = self._ball
-        b[0], b[1], b[2], b[3] = x, y, vx, vy
-
-    def run(self) -> None:
-        """Plan every robot from the packed inputs: rewrite the motion inputs' destinations."""
-        lib.navigate(*self._args)
+    def run(self, ball_x: float, ball_y: float, ball_vx: float, ball_vy: float) -> None:
+        """Plan every robot from the packed inputs and the ball (as seen): rewrite the motion
+        inputs' destinations."""
+        lib.navigate(*self._args, ball_x, ball_y, ball_vx, ball_vy, self._via)
 
     def path(self, key: object) -> list[tuple[float, float]]:
         """The robot's planned path as last run: from where it was seen, through the

@@ -420,8 +420,7 @@ class Session:
             if len(actions) > 1:
                 actions.sort()
         b = frame.ball
-        navigation.set_ball(b.x, b.y, b.vx, b.vy)
-        navigation.run()
+        navigation.run(b.x, b.y, b.vx, b.vy)
         motion.run()
         if self.external is not None:
             self.external.push(self, actions)

@@ -512,7 +512,9 @@ static void brake_at_box(const NavLimits *n, double *r, double vx, double vy, in
 static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
                      double *via, int wide);
 
-void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via) {
+void navigate(const NavLimits *n, int count, double *motion, const double *nav, double ball_x, double ball_y,
+              double ball_vx, double ball_vy, double *via) {
+    const double ball[4] = {ball_x, ball_y, ball_vx, ball_vy};
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
         /* Into the run-off only for a target at the ball (a robot reaching a ball by the wall). */

@@ -86,8 +86,9 @@ enum { NAV_PLAN = 1, NAV_ROBOTS = 2, NAV_BALL = 4, NAV_DEFENSE_AREAS = 8 };
 
 /* Every robot's path, one call a frame, before motion_control: motion[7 i ...] as motion_control
  * reads it (its destination x, y rewritten to the point to drive at), nav[3 i ...] = vx, vy,
- * flags (NAV_* bits), ball[4] = x, y, vx, vy; via[5 i ...] = the intermediate point, 1 when
+ * flags (NAV_* bits), the ball's x, y, vx, vy; via[5 i ...] = the intermediate point, 1 when
  * the path goes through it (read as last frame's, written), and the target kept in the field. */
-void navigate(const NavLimits *n, int count, double *motion, const double *nav, const double *ball, double *via);
+void navigate(const NavLimits *n, int count, double *motion, const double *nav, double ball_x, double ball_y,
+              double ball_vx, double ball_vy, double *via);
 
 #endif
