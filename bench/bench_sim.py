@@ -1,6 +1,6 @@
 """Headless simulation speed: simulated seconds per wall second (real-time factor), one core.
 
-    python bench/bench_sim.py [--seconds 20] [--json]
+    python bench/bench_sim.py [--seconds 20] [--json] [--no-scaling]
 
 Measures, at 60 Hz frames with perfect vision:
 - a one-skill play: one robot running intercept_ball, the ball, one opponent (target >= 200x);
@@ -119,6 +119,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=10.0, help="wall time per case")
     parser.add_argument("--json", action="store_true", help="JSON lines only")
+    parser.add_argument("--no-scaling", action="store_true", help="only the four cases, not the robot-count sweep")
     args = parser.parse_args()
     ws = Workspace(REPO)
     cases = [
@@ -138,7 +139,7 @@ def main() -> None:
     rows.append(game)
     print(json.dumps(game), flush=True)
     scaling = []
-    for n in (1, 2, 4, 8, 12, 22):
+    for n in () if args.no_scaling else (1, 2, 4, 8, 12, 22):
         result = measure(ws, n, 0, "A" if n > 12 else "B", args.seconds / 2) | {"case": f"scaling {n} robots"}
         scaling.append(result)
         print(json.dumps(result), flush=True)
@@ -153,6 +154,8 @@ def main() -> None:
             f"| {r['case']} | {r['robots']} | {r['real_time_factor']}x | {r['real_time_factor_cpu']}x"
             f" | {r['target_rtf']}x |"
         )
+    if not scaling:
+        return
     print("\n| robots | division | real-time factor (wall) | (CPU time) | RTF x robots (CPU) |")
     print("|---|---|---|---|---|")
     for r in scaling:
