@@ -105,11 +105,7 @@ validations:
 def test_a_pass_to_where_a_running_opponent_will_be_is_blocked(workspace_factory) -> None:
     # The ball rolls along y = 0 toward x = -2.2; the opponent runs down its lane toward that point,
     # 0.9 m off the ball's path now: a pass to where it is going, not to where it is.
-    files = {"plays/runner.yaml": RUNNER_PLAY}
-    for name in ("mark", "simple_screen"):
-        files[f"skills/{name}.py"] = (REPO / "skills" / f"{name}.py").read_text()
-        files[f"params/{name}.yaml"] = (REPO / "params" / f"{name}.yaml").read_text()
-    ws = workspace_factory(files)
+    ws = _runner_workspace(workspace_factory, RUNNER_PLAY)
     session = Session(ws, load_play(ws.play_file("runner")), seed=6)
     skill = session.assigned_skill(0)
     states = []
