@@ -63,7 +63,7 @@ VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless
 WALL_GAP_M = 0.005  # a robot's surface keeps this far from the wall
 PLAY_MARGIN_M = 0.05  # how far beyond the field lines a robot goes when its target is not at the ball
 BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (the ball by the wall),
-ROBOT_ZONE_M = 0.5  # for a robot this close to the ball (validation robots_in_field's ball_zone_m)
+ROBOT_ZONE_M = 0.5  # for a robot this close to the ball (robots_in_field's default ball_zone_m)
 
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 
