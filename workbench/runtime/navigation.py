@@ -30,7 +30,8 @@ screen, a ball by a robot), so contact is decided by physics.
 
 The field boundary is said here, once: every one of our robots' targets is kept within the
 field lines plus ``PLAY_MARGIN_M``, or, for a target at the ball (within ``BALL_ZONE_M``) of a
-robot near the ball or the target (within ``ROBOT_ZONE_M``: the others come through the field),
+robot near the ball (within ``ROBOT_ZONE_M``) or stopped at the field's edge where that target
+was kept to (a ball deep in a corner; the others come through the field),
 plus ``run_off_m`` (the run-off to the wall: what a robot needs to reach a ball lying there);
 out of the goals;
 two of ours that want one spot do not both aim at it (the one further away takes the place
@@ -64,7 +65,7 @@ VIA_BONUS_M = 0.05  # last frame's intermediate point wins over a new one unless
 WALL_GAP_M = 0.005  # a robot's surface keeps this far from the wall
 PLAY_MARGIN_M = 0.05  # how far beyond the field lines a robot goes when its target is not at the ball
 BALL_ZONE_M = 0.35  # a target this close to the ball may lie in the run-off (the ball by the wall),
-ROBOT_ZONE_M = 0.5  # for a robot this close to the ball or the target (robots_in_field's default ball_zone_m)
+ROBOT_ZONE_M = 0.5  # for a robot this close to the ball (robots_in_field's default ball_zone_m)
 
 PLAN, ROBOTS, BALL, DEFENSE_AREAS = lib.NAV_PLAN, lib.NAV_ROBOTS, lib.NAV_BALL, lib.NAV_DEFENSE_AREAS
 

@@ -534,15 +534,18 @@ void navigate(const NavLimits *n, int count, double *motion, const double *nav, 
     int wide[NAV_MAX_ROBOTS];
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
-        /* Into the run-off only for a target at the ball, and a robot near the ball or that
-         * target (a robot reaching a ball by the wall, or at the field's edge nearest a ball
-         * deep in a corner; the others come through the field and keep out of its way). */
+        /* Into the run-off only for a target at the ball, and a robot near the ball or at the
+         * field's edge where that target was kept to (a robot reaching a ball by the wall, or
+         * one stopped at the edge nearest a ball deep in a corner; the others come through
+         * the field and keep out of its way). */
         double *r = motion + 7 * i, *v = via + 5 * i;
         double bx = r[3] - ball[0], by = r[4] - ball[1];
         double rx = r[0] - ball[0], ry = r[1] - ball[1];
-        double tx = r[0] - r[3], ty = r[1] - r[4], zone = n->robot_zone * n->robot_zone;
+        double ex = r[3], ey = r[4];
+        keep_in_field(n, &ex, &ey, 0);
+        ex -= r[0], ey -= r[1];
         wide[i] = bx * bx + by * by <= n->ball_zone * n->ball_zone &&
-                  (rx * rx + ry * ry <= zone || tx * tx + ty * ty <= zone);
+                  (rx * rx + ry * ry <= n->robot_zone * n->robot_zone || ex * ex + ey * ey <= 0.05 * 0.05);
         v[3] = r[3], v[4] = r[4];
         if ((int)nav[3 * i + 2] & NAV_DEFENSE_AREAS) keep_out_of_defense(n, &v[3], &v[4]);
         keep_in_field(n, &v[3], &v[4], wide[i]);
