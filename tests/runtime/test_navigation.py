@@ -16,7 +16,7 @@ import pytest
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
-from workbench.runtime.navigation import PLAY_MARGIN_M, ROBOT_CLEARANCE_M, run_off_m
+from workbench.runtime.navigation import PLAY_MARGIN_M, ROBOT_CLEARANCE_M, ROBOT_ZONE_M, run_off_m
 from workbench.runtime.runner import Outcome, Session
 
 # A skill that drives to a configured point; it opts out of avoiding robots when told to, and
@@ -207,6 +207,52 @@ def test_a_target_at_a_ball_by_the_wall_may_use_the_run_off(workspace_factory) -
     assert s.outcome is Outcome.SUCCESS, s.reason
     assert end == pytest.approx((2.3, 3.2))  # near the ball: beyond PLAY_MARGIN_M, short of the wall
     assert f.half_width_m + run_off > 3.2
+
+
+def test_a_robot_far_from_a_ball_by_the_wall_comes_through_the_field(workspace_factory) -> None:
+    # The same target at the ball by the wall, from 3.3 m along it: the run-off opens only near the ball.
+    text = goto_play((2.3, 3.2), start=(-1.0, 2.9), timeout_s=5.0).replace("[0.0, 2.5]", "[2.0, 3.25]")
+    s = session_of(workspace_factory, text)
+    f = s.system.field
+    went_out = False
+    while s.outcome is None:
+        s.step()
+        me, b = s.robots[(Team.OURS, 0)], s.ball
+        if not f.in_field(me.x, me.y, PLAY_MARGIN_M + 0.02):
+            went_out = True
+            assert math.hypot(me.x - b.x, me.y - b.y) <= ROBOT_ZONE_M + 0.05, (s.time_s, me)
+    assert s.outcome is Outcome.SUCCESS, s.reason
+    assert went_out  # it did use the run-off, once near the ball
+
+
+def test_two_robots_sent_to_one_spot_do_not_both_aim_at_it(workspace_factory) -> None:
+    text = goto_play((1.0, 0.0), start=(-1.0, 0.5), timeout_s=4.0).replace(
+        "validations:",
+        "  - {id: 1, position: [-1.0, -0.5], heading_deg: 0, skill: goto, args: {point: [1.0, 0.0]}}\nvalidations:",
+    )
+    s = session_of(workspace_factory, text)
+    reach = 2 * s.system.robot.radius_m + ROBOT_CLEARANCE_M
+    for _ in range(240):
+        s.step()
+    a, b = s.robots[(Team.OURS, 0)], s.robots[(Team.OURS, 1)]
+    ends = [s.navigation.path((Team.OURS, i))[-1] for i in (0, 1)]
+    assert math.dist(*ends) >= reach - 1e-9  # one has the spot, the other the place beside it
+    # One is at the spot (within a radius: each target also keeps off the other's body).
+    assert min(math.dist(ends[0], (1.0, 0.0)), math.dist(ends[1], (1.0, 0.0))) < s.system.robot.radius_m
+    assert math.hypot(a.x - b.x, a.y - b.y) >= reach - 0.02  # and they stand apart, not shoving
+
+
+def test_a_robot_out_in_the_run_off_comes_straight_back_in_first(workspace_factory) -> None:
+    # Left in the run-off by the touch line, its target in the field 2 m along: it comes in, then goes.
+    text = goto_play((2.0, 2.0), start=(0.0, 3.2), timeout_s=4.0).replace("[0.0, 2.5]", "[-3.0, 0.0]")
+    s = session_of(workspace_factory, text)
+    f = s.system.field
+    while s.outcome is None:
+        s.step()
+        me = s.robots[(Team.OURS, 0)]
+        if abs(me.y) > f.half_width_m + PLAY_MARGIN_M + 0.03:
+            assert abs(me.x) < 0.1, (s.time_s, me)  # straight in, not along the run-off
+    assert s.outcome is Outcome.SUCCESS, s.reason
 
 
 def test_run_json_carries_every_skill_error(workspace_factory, tmp_path: Path) -> None:
