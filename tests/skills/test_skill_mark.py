@@ -124,27 +124,13 @@ def _runner_workspace(workspace_factory, play: str):
     return workspace_factory(files)
 
 
-TURNING_RUNNER_PLAY = """\
-skill: mark
-timeout_s: 30
-ball:
-  position: [0.5, -2.5]
-ours:
-  - id: 0
-    position: [-1.6, 0.0]
-    heading_deg: 0
-    skill: mark
-    args: {opponent_id: 1}
-theirs:
-  - id: 1
-    position: [-2.2, 0.0]
-    behaviour: path
-    path: [[-2.2, -1.2], [-2.2, 1.2]]
-    speed_mps: 1.5
-validations:
-  - eventually: ball_in_goal
-    goal: theirs
-"""
+# A still ball, the marker and the runner on y = 0, the runner's lane 1.2 m each way.
+TURNING_RUNNER_PLAY = (
+    RUNNER_PLAY.replace("position: [-0.3, 0.0]\n  speed_mps: 3.0\n  direction_deg: 180\n", "position: [0.5, -2.5]\n")
+    .replace("[-1.6, 0.9]", "[-1.6, 0.0]")
+    .replace("[-2.2, 0.9]", "[-2.2, 0.0]")
+    .replace("[[-2.2, -1.5], [-2.2, 1.5]]", "[[-2.2, -1.2], [-2.2, 1.2]]")
+)
 
 
 def test_a_pass_to_the_lane_of_a_runner_that_is_turning_is_read_at_once(workspace_factory) -> None:
