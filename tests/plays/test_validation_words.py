@@ -3,6 +3,7 @@ on), not reached when the run ends without it; a failed run names the validation
 
 from __future__ import annotations
 
+import pytest
 from test_play import BASE, STILL
 
 from workbench.plays.play import load_play
@@ -64,3 +65,22 @@ def test_an_always_within_its_grace_is_lapsed_not_failing(workspace_factory) -> 
     s.run_to_end()
     assert s.outcome is Outcome.FAILURE and standings(s) == [Standing.FAILS]
     assert failure_words(s.play.validations, s.validation_status, s).startswith("`robot_near_point`")
+
+
+def test_validations_judge_a_frame_value_that_holds_only_what_they_read(workspace_factory) -> None:
+    from workbench.model.world import BallState, Team
+    from workbench.plays.validation import Facts, SkillFacts
+
+    s = session_of(workspace_factory, "  - {eventually: ball_in_goal, goal: theirs}\n"
+                                      "  - {always: skill_finished, robot: 0}\n")
+    s.step()
+    facts = s.facts()
+    assert facts.robots == {} and facts.possession is None  # nothing of the play reads them
+    assert facts.skills[0].finished == {0.0: s.assigned_skill(0).is_finished(0.0)}
+    with pytest.raises(AttributeError):
+        facts.goal = Team.THEIRS  # a value: not to be changed
+    # A kind judges any Facts, built by hand as well as by a Session.
+    ball = BallState(4.6, 0.0, 0.0, 0.0)
+    judged = Facts(1.0, s.system, ball, goal=Team.THEIRS, skills={0: SkillFacts(finished={0.0: True})})
+    assert [v.holds(judged) for v in s.play.validations] == [True, True]
+    assert [v.holds(judged._replace(goal=None, skills={})) for v in s.play.validations] == [False, False]

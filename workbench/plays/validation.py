@@ -1,7 +1,10 @@
 """Validations: what must hold *eventually* or *always* in a skill play, and their standing in words.
 
-Each kind is a predicate on the true world (and the skills' own flags), with declared
-arguments so that a play file is checked before it runs. A play succeeds in the first frame
+Each kind is a predicate on one frame's :class:`Facts`: a frozen value the Session builds after
+the frame's physics (the true world, who holds the ball, whether a goal was scored, the assigned
+skills' answers), holding only what the play's validations read (each kind declares it), so a
+validation never reaches into the live Session or the simulator. Kinds declare their arguments
+too, so that a play file is checked before it runs. A play succeeds in the first frame
 in which every ``eventually`` validation holds (each for its ``hold_s``); it fails in the
 first frame an ``always`` validation has not held for longer than its ``grace_s`` (0: the first
 frame it does not hold; a grace lets a rule lapse while the world puts it right, as a robot that
@@ -14,19 +17,50 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
-from workbench.model.world import Team
-
-if TYPE_CHECKING:
-    from workbench.runtime.runner import Session
+from workbench.model.system import SystemParams
+from workbench.model.world import BallState, RobotKey, RobotState, Team
 
 __all__ = [
-    "KINDS", "Mode", "Standing", "Validation", "ValidationKind", "failed_validation", "failure_words", "standing",
-    "subject",
+    "KINDS", "Facts", "Mode", "SkillFacts", "Standing", "Validation", "ValidationKind", "failed_validation",
+    "failure_words", "standing", "subject",
 ]
+
+
+_NOTHING: Mapping[Any, Any] = MappingProxyType({})
+
+
+class SkillFacts(NamedTuple):
+    """What an assigned skill said in a frame, as far as a play's validations ask it."""
+
+    valid: bool | None = None  # is_valid(), if asked
+    finished: Mapping[float, bool] = _NOTHING  # is_finished(tolerance) by tolerance asked
+    frustrated_for_s: float = 0.0
+
+
+class Facts(NamedTuple):
+    """One frame as the play's validations judge it (after the frame's physics, at ``time_s``).
+
+    An immutable value (a named tuple: built every frame of every trial, it must be cheap).
+    ``robots`` holds every robot's true state when a validation reads robots (else it is
+    empty); ``skills`` the assigned skill of each robot a skill validation names (a robot with
+    no assigned skill is missing). What no validation of the play reads keeps its default.
+    """
+
+    time_s: float
+    system: SystemParams
+    ball: BallState
+    robots: Mapping[RobotKey, RobotState] = _NOTHING
+    possession: RobotKey | None = None  # whose dribbler or mouth holds the ball
+    goal: Team | None = None  # whose goal the ball is in
+    ball_out_of_field: bool = False
+    opponent_kicked: bool = False  # an opponent has kicked the ball (a shot or a pass)
+    skills: Mapping[int, SkillFacts] = _NOTHING
+    errors: int = 0  # skill errors so far in the run
 
 
 class Mode(enum.Enum):
@@ -38,114 +72,148 @@ class Mode(enum.Enum):
 ARG_TYPES = {"robot": "robot id", "point": "[x, y]", "float": "number", "goal": "'ours' or 'theirs'"}
 
 
+# What a kind may read of a frame beyond ``time_s``, ``system`` and ``ball`` (Facts' other fields).
+READS = frozenset({"robots", "possession", "goal", "ball_out_of_field", "opponent_kicked", "skills", "errors"})
+
+
 @dataclass(frozen=True, slots=True)
 class ValidationKind:
     doc: str
-    check: Callable[[Session, dict[str, Any]], bool]
+    check: Callable[[Facts, dict[str, Any]], bool]
     args: dict[str, str]  # name -> one of ARG_TYPES
     optional: dict[str, Any] = field(default_factory=dict)  # name -> default
+    reads: frozenset[str] = frozenset()  # of READS: what the Session puts in the frame's Facts for it
+
+    def __post_init__(self) -> None:
+        assert self.reads <= READS, self.reads - READS
 
 
-def _robot(s: Session, a: dict[str, Any]):
+def _robot(s: Facts, a: dict[str, Any]):
     return s.robots[(Team.OURS, a["robot"])]
 
 
-def _has_ball(s: Session, a: dict[str, Any]) -> bool:
-    return s.sim.possession() == (Team.OURS, a["robot"])
+def _has_ball(s: Facts, a: dict[str, Any]) -> bool:
+    return s.possession == (Team.OURS, a["robot"])
 
 
-def _near_point(s: Session, a: dict[str, Any]) -> bool:
+def _near_point(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return math.hypot(r.x - a["point"][0], r.y - a["point"][1]) <= a["distance_m"]
 
 
-def _near_ball(s: Session, a: dict[str, Any]) -> bool:
+def _near_ball(s: Facts, a: dict[str, Any]) -> bool:
     r, b = _robot(s, a), s.ball
     return math.hypot(r.x - b.x, r.y - b.y) <= a["distance_m"]
 
 
-def _ball_near_point(s: Session, a: dict[str, Any]) -> bool:
+def _ball_near_point(s: Facts, a: dict[str, Any]) -> bool:
     b = s.ball
     return math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
 
 
-def _ball_speed_below(s: Session, a: dict[str, Any]) -> bool:
+def _ball_speed_below(s: Facts, a: dict[str, Any]) -> bool:
     b = s.ball
     return math.hypot(b.vx, b.vy) < a["speed_mps"]
 
 
-def _ball_in_goal(s: Session, a: dict[str, Any]) -> bool:
-    return s.sim.goal_scored() is (Team.OURS if a["goal"] == "ours" else Team.THEIRS)
+def _ball_in_goal(s: Facts, a: dict[str, Any]) -> bool:
+    return s.goal is (Team.OURS if a["goal"] == "ours" else Team.THEIRS)
 
 
-def _faces_point(s: Session, a: dict[str, Any]) -> bool:
+def _faces_point(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     want = math.atan2(a["point"][1] - r.y, a["point"][0] - r.x)
     return abs(math.remainder(want - r.heading, math.tau)) <= math.radians(a["tolerance_deg"])
 
 
-def _skill_finished(s: Session, a: dict[str, Any]) -> bool:
-    skill = s.assigned_skill(a["robot"])
-    return skill is not None and skill.is_finished(a["tolerance"])
+def _skill_finished(s: Facts, a: dict[str, Any]) -> bool:
+    skill = s.skills.get(a["robot"])
+    return skill is not None and skill.finished[a["tolerance"]]
 
 
-def _not_frustrated(s: Session, a: dict[str, Any]) -> bool:
-    skill = s.assigned_skill(a["robot"])
+def _not_frustrated(s: Facts, a: dict[str, Any]) -> bool:
+    skill = s.skills.get(a["robot"])
     return skill is None or skill.frustrated_for_s <= a["seconds"]
 
 
-def _robot_in_field(s: Session, a: dict[str, Any]) -> bool:
+def _robot_in_field(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return s.system.field.in_field(r.x, r.y, a["margin_m"])
 
 
-def _ball_in_field(s: Session, a: dict[str, Any]) -> bool:
-    return not s.sim.ball_out_of_field()
+def _ball_in_field(s: Facts, a: dict[str, Any]) -> bool:
+    return not s.ball_out_of_field
 
 
-def _robot_outside_defense_area(s: Session, a: dict[str, Any]) -> bool:
+def _robot_outside_defense_area(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     f = s.system.field
     return not (f.in_defense_area(r.x, r.y, ours=True) or f.in_defense_area(r.x, r.y, ours=False))
 
 
 KINDS: dict[str, ValidationKind] = {
-    "robot_has_ball": ValidationKind("our robot holds the ball in its mouth", _has_ball, {"robot": "robot"}),
+    "robot_has_ball": ValidationKind(
+        "our robot holds the ball in its mouth", _has_ball, {"robot": "robot"}, reads=frozenset({"possession"})
+    ),
     "robot_near_point": ValidationKind(
-        "our robot within distance_m of point", _near_point, {"robot": "robot", "point": "point", "distance_m": "float"}
+        "our robot within distance_m of point",
+        _near_point,
+        {"robot": "robot", "point": "point", "distance_m": "float"},
+        reads=frozenset({"robots"}),
     ),
     "robot_near_ball": ValidationKind(
-        "our robot's centre within distance_m of the ball", _near_ball, {"robot": "robot", "distance_m": "float"}
+        "our robot's centre within distance_m of the ball",
+        _near_ball,
+        {"robot": "robot", "distance_m": "float"},
+        reads=frozenset({"robots"}),
     ),
     "robot_faces_point": ValidationKind(
         "our robot's heading points at point within tolerance_deg",
         _faces_point,
         {"robot": "robot", "point": "point", "tolerance_deg": "float"},
+        reads=frozenset({"robots"}),
     ),
     "ball_near_point": ValidationKind(
         "the ball within distance_m of point", _ball_near_point, {"point": "point", "distance_m": "float"}
     ),
     "ball_speed_below": ValidationKind("the ball slower than speed_mps", _ball_speed_below, {"speed_mps": "float"}),
     "ball_in_goal": ValidationKind(
-        "the ball inside a goal ('theirs' = the one we attack)", _ball_in_goal, {"goal": "goal"}
+        "the ball inside a goal ('theirs' = the one we attack)",
+        _ball_in_goal,
+        {"goal": "goal"},
+        reads=frozenset({"goal"}),
     ),
     "ball_not_in_goal": ValidationKind(
-        "the ball not inside a goal", lambda s, a: not _ball_in_goal(s, a), {"goal": "goal"}
+        "the ball not inside a goal", lambda s, a: not _ball_in_goal(s, a), {"goal": "goal"}, reads=frozenset({"goal"})
     ),
-    "ball_in_field": ValidationKind("the ball inside the field lines", _ball_in_field, {}),
+    "ball_in_field": ValidationKind(
+        "the ball inside the field lines", _ball_in_field, {}, reads=frozenset({"ball_out_of_field"})
+    ),
     "skill_finished": ValidationKind(
-        "the robot's assigned skill says it is finished", _skill_finished, {"robot": "robot"}, {"tolerance": 0.0}
+        "the robot's assigned skill says it is finished",
+        _skill_finished,
+        {"robot": "robot"},
+        {"tolerance": 0.0},
+        reads=frozenset({"skills"}),
     ),
     "not_frustrated_longer_than": ValidationKind(
         "the robot's assigned skill is never frustrated for longer than seconds",
         _not_frustrated,
         {"robot": "robot", "seconds": "float"},
+        reads=frozenset({"skills"}),
     ),
     "robot_in_field": ValidationKind(
-        "our robot inside the field lines, grown by margin_m", _robot_in_field, {"robot": "robot"}, {"margin_m": 0.1}
+        "our robot inside the field lines, grown by margin_m",
+        _robot_in_field,
+        {"robot": "robot"},
+        {"margin_m": 0.1},
+        reads=frozenset({"robots"}),
     ),
     "robot_outside_defense_areas": ValidationKind(
-        "our robot's centre outside both defense areas", _robot_outside_defense_area, {"robot": "robot"}
+        "our robot's centre outside both defense areas",
+        _robot_outside_defense_area,
+        {"robot": "robot"},
+        reads=frozenset({"robots"}),
     ),
 }
 
@@ -153,31 +221,33 @@ KINDS: dict[str, ValidationKind] = {
 # ----- defense kinds (shot_block, dive, cut_goal, simple_screen, mark) ------------------------
 
 
-def _opponent_kicked(s: Session, a: dict[str, Any]) -> bool:
-    return any(o.kicked for o in s.opponents.values())
+def _opponent_kicked(s: Facts, a: dict[str, Any]) -> bool:
+    return s.opponent_kicked
 
 
-def _ball_cleared(s: Session, a: dict[str, Any]) -> bool:
-    b, f = s.sim.ball(), s.system.field
+def _ball_cleared(s: Facts, a: dict[str, Any]) -> bool:
+    b, f = s.ball, s.system.field
     gx = -f.half_length_m if a["goal"] == "ours" else f.half_length_m
     away = (b.x - gx) * b.vx + b.y * b.vy > 0.0
     return math.hypot(b.vx, b.vy) < a["speed_mps"] or away
 
 
-def _ball_away_from_opponent(s: Session, a: dict[str, Any]) -> bool:
+def _ball_away_from_opponent(s: Facts, a: dict[str, Any]) -> bool:
     key = (Team.THEIRS, int(a["opponent"]))
-    if key not in s.sim.robot_keys():
+    if key not in s.robots:
         return True
-    r, b = s.sim.robot(key), s.sim.ball()
+    r, b = s.robots[key], s.ball
     return math.hypot(r.x - b.x, r.y - b.y) > a["distance_m"]
 
 
-def _robot_in_our_defense_area(s: Session, a: dict[str, Any]) -> bool:
+def _robot_in_our_defense_area(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return s.system.field.in_defense_area(r.x, r.y, ours=True, margin_m=a["margin_m"])
 
 
-KINDS["opponent_kicked"] = ValidationKind("an opponent has kicked the ball (a shot or a pass)", _opponent_kicked, {})
+KINDS["opponent_kicked"] = ValidationKind(
+    "an opponent has kicked the ball (a shot or a pass)", _opponent_kicked, {}, reads=frozenset({"opponent_kicked"})
+)
 KINDS["ball_cleared"] = ValidationKind(
     "the ball slower than speed_mps, or moving away from a goal", _ball_cleared, {"goal": "goal"}, {"speed_mps": 0.3}
 )
@@ -185,19 +255,21 @@ KINDS["ball_away_from_opponent"] = ValidationKind(
     "the ball farther than distance_m from their robot with id opponent",
     _ball_away_from_opponent,
     {"opponent": "float", "distance_m": "float"},
+    reads=frozenset({"robots"}),
 )
 KINDS["robot_in_our_defense_area"] = ValidationKind(
     "our robot's centre inside our defense area, grown by margin_m",
     _robot_in_our_defense_area,
     {"robot": "robot"},
     {"margin_m": 0.0},
+    reads=frozenset({"robots"}),
 )
 
 # ----- ball handling kinds (rotate_around_ball) ------------------------------------------------
 
 
-def _robot_away_from_ball(s: Session, a: dict[str, Any]) -> bool:
-    r, b = _robot(s, a), s.sim.ball()
+def _robot_away_from_ball(s: Facts, a: dict[str, Any]) -> bool:
+    r, b = _robot(s, a), s.ball
     return math.hypot(r.x - b.x, r.y - b.y) >= a["distance_m"]
 
 
@@ -205,21 +277,22 @@ KINDS["robot_away_from_ball"] = ValidationKind(
     "our robot's centre at least distance_m from the ball (it never touches it)",
     _robot_away_from_ball,
     {"robot": "robot", "distance_m": "float"},
+    reads=frozenset({"robots"}),
 )
 
 # ----- chip kicks (chip_kick) -------------------------------------------------------------------
 
 
-def _ball_clear_of_opponents(s: Session, a: dict[str, Any]) -> bool:
-    b, rc = s.sim.ball(), s.system.robot
+def _ball_clear_of_opponents(s: Facts, a: dict[str, Any]) -> bool:
+    b, rc = s.ball, s.system.robot
     if b.z > rc.height_m:
         return True  # above every robot
     reach = rc.radius_m + s.system.ball.radius_m + a["margin_m"]
-    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.sim.robots() if r.team is Team.THEIRS)
+    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.robots.values() if r.team is Team.THEIRS)
 
 
-def _ball_low_near_point(s: Session, a: dict[str, Any]) -> bool:
-    b = s.sim.ball()
+def _ball_low_near_point(s: Facts, a: dict[str, Any]) -> bool:
+    b = s.ball
     return b.z <= a["height_m"] and math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
 
 
@@ -228,6 +301,7 @@ KINDS["ball_clear_of_opponents"] = ValidationKind(
     _ball_clear_of_opponents,
     {},
     {"margin_m": 0.005},
+    reads=frozenset({"robots"}),
 )
 KINDS["ball_low_near_point"] = ValidationKind(
     "the ball within distance_m of point and no higher than height_m (come down there, not flying over)",
@@ -239,12 +313,12 @@ KINDS["ball_low_near_point"] = ValidationKind(
 # ----- the edges of a skill's domain (issue 13: a skill says when a situation is not its job) --
 
 
-def _skill_not_valid(s: Session, a: dict[str, Any]) -> bool:
-    skill = s.assigned_skill(a["robot"])
-    return skill is not None and not skill.is_valid()
+def _skill_not_valid(s: Facts, a: dict[str, Any]) -> bool:
+    skill = s.skills.get(a["robot"])
+    return skill is not None and skill.valid is False
 
 
-def _robot_speed_below(s: Session, a: dict[str, Any]) -> bool:
+def _robot_speed_below(s: Facts, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return math.hypot(r.vx, r.vy) < a["speed_mps"]
 
@@ -253,16 +327,20 @@ KINDS["skill_not_valid"] = ValidationKind(
     "the robot's assigned skill says the situation is outside its job (is_valid is false)",
     _skill_not_valid,
     {"robot": "robot"},
+    reads=frozenset({"skills"}),
 )
 KINDS["robot_speed_below"] = ValidationKind(
-    "our robot slower than speed_mps (it has stopped)", _robot_speed_below, {"robot": "robot", "speed_mps": "float"}
+    "our robot slower than speed_mps (it has stopped)",
+    _robot_speed_below,
+    {"robot": "robot", "speed_mps": "float"},
+    reads=frozenset({"robots"}),
 )
 
 
 # ----- crowds (every robot running a skill) -----------------------------------------------------
 
 
-def _robots_in_field(s: Session, a: dict[str, Any]) -> bool:
+def _robots_in_field(s: Facts, a: dict[str, Any]) -> bool:
     f, margin, zone, b = s.system.field, a["margin_m"], a["ball_zone_m"], s.ball
     # Near the ball a robot may use the run-off, to the wall (where it must, for a ball there;
     # a robot pressed against the wall sinks into it by a fraction of a millimetre).
@@ -271,13 +349,13 @@ def _robots_in_field(s: Session, a: dict[str, Any]) -> bool:
     return all(
         f.in_field(r.x, r.y, margin)
         or (math.hypot(r.x - b.x, r.y - b.y) <= zone and abs(r.x) <= wall_x and abs(r.y) <= wall_y)
-        for r in s.robot_list
+        for r in s.robots.values()
         if r.team is Team.OURS
     )
 
 
-def _no_skill_error(s: Session, a: dict[str, Any]) -> bool:
-    return not s.errors
+def _no_skill_error(s: Facts, a: dict[str, Any]) -> bool:
+    return s.errors == 0
 
 
 KINDS["robots_in_field"] = ValidationKind(
@@ -286,8 +364,11 @@ KINDS["robots_in_field"] = ValidationKind(
     _robots_in_field,
     {},
     {"margin_m": 0.1, "ball_zone_m": 0.5},
+    reads=frozenset({"robots"}),
 )
-KINDS["no_skill_error"] = ValidationKind("no skill of any robot has raised", _no_skill_error, {})
+KINDS["no_skill_error"] = ValidationKind(
+    "no skill of any robot has raised", _no_skill_error, {}, reads=frozenset({"errors"})
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -307,9 +388,14 @@ class Validation:
         grace = f" (grace {self.grace_s:g} s)" if self.grace_s else ""
         return f"{self.mode.value} {self.kind}({shown}){hold}{grace}"
 
-    def holds(self, session: Session) -> bool:
-        """Does it hold in ``session``'s current frame? Always a plain ``bool`` (what the frame declares)."""
-        return bool(KINDS[self.kind].check(session, self.args))
+    def holds(self, facts: Facts) -> bool:
+        """Does it hold in the frame of ``facts``? Always a plain ``bool`` (what the frame declares)."""
+        return bool(KINDS[self.kind].check(facts, self.args))
+
+    @property
+    def reads(self) -> frozenset[str]:
+        """What of a frame it judges (its kind's ``reads``)."""
+        return KINDS[self.kind].reads
 
 
 # ----- what a validation's status says, in words (the panel and the field use these) --------

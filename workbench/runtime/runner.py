@@ -25,7 +25,7 @@ from workbench.model.destination import Destination
 from workbench.model.world import BallState, RobotKey, RobotState, Team
 from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup, placement_problems
-from workbench.plays.validation import Mode
+from workbench.plays.validation import Facts, Mode, SkillFacts
 from workbench.runtime.motion import MotionBatch
 from workbench.runtime.navigation import NavigationBatch, flags_of
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
@@ -287,6 +287,8 @@ class Session:
         self.reason = ""
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
         self._judged = list(zip(self.play.validations, self.validation_status, strict=True))
+        self._reads = frozenset().union(*(v.reads for v in self.play.validations))
+        self._skill_validations = [v for v in self.play.validations if "skills" in v.reads]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
         # The frame loop's per-robot work, looked up once: (input offset, robot index, id,
         # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
@@ -586,11 +588,43 @@ class Session:
         me = self.vision.current.ours[robot_id]
         self.destinations[robot_id].hold(me.x, me.y, me.heading)
 
+    def facts(self) -> Facts:
+        """This frame as the play's validations judge it: a frozen value holding what they read
+        (each kind's ``reads``), asked of the simulator and the assigned skills in the order of
+        the play's validations."""
+        reads = self._reads
+        sim = self.sim
+        skills: dict[int, SkillFacts] = {}
+        for v in self._skill_validations:  # each one's question, in the play's order
+            rid = v.args["robot"]
+            if (skill := self.assigned_skill(rid)) is None:
+                continue
+            have = skills.get(rid) or SkillFacts(frustrated_for_s=skill.frustrated_for_s)
+            if v.kind == "skill_not_valid" and have.valid is None:
+                have = have._replace(valid=bool(skill.is_valid()))
+            elif v.kind == "skill_finished" and v.args["tolerance"] not in have.finished:
+                finished = {**have.finished, v.args["tolerance"]: bool(skill.is_finished(v.args["tolerance"]))}
+                have = have._replace(finished=finished)
+            skills[rid] = have
+        return Facts(
+            self.time_s,
+            self.system,
+            self.ball,
+            robots=self.robots if "robots" in reads else Facts._field_defaults["robots"],
+            possession=sim.possession() if "possession" in reads else None,
+            goal=sim.goal_scored() if "goal" in reads else None,
+            ball_out_of_field=sim.ball_out_of_field() if "ball_out_of_field" in reads else False,
+            opponent_kicked="opponent_kicked" in reads and any(o.kicked for o in self.opponents.values()),
+            skills=skills,
+            errors=len(self.errors),
+        )
+
     def _judge(self) -> None:
         t = self.frame_number * self._frame_dt_s
         all_done = True
+        facts = self.facts()
         for v, status in self._judged:
-            ok = v.holds(self)
+            ok = v.holds(facts)
             status.holds = ok
             if v.mode is Mode.ALWAYS:
                 if ok:
