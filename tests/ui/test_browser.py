@@ -409,9 +409,10 @@ def test_timeline_rewind_shows_an_earlier_timer(page) -> None:
     # Leave the slider before clicking: its blur sends the slider's value once more, and if that
     # came after the click it would move the cursor back to the first frame.
     slider.blur()
-    wait_until(lambda: scrubbed_frame(page) is not None, CLICK_S, "scrubbing the first recorded frame")
-    first = scrubbed_frame(page)
-    assert first is not None
+    # The page may still say the frame it showed before the Home key reached the server: wait
+    # for the first recorded frame itself (a step from a later one would never pass it).
+    first = int(slider.get_attribute("aria-valuemin"))
+    wait_until(lambda: scrubbed_frame(page) == first, CLICK_S, "scrubbing the first recorded frame")
     for attempt in range(3):  # a click the slider's own late event undid is clicked again
         page.get_by_role("button", name="frame ▶").click()
         try:
