@@ -26,8 +26,8 @@ from workbench.model.system import SystemParams
 from workbench.model.world import BallState, RobotKey, RobotState, Team
 
 __all__ = [
-    "KINDS", "Facts", "Mode", "SkillFacts", "Standing", "Validation", "ValidationKind", "failed_validation",
-    "failure_words", "standing", "subject",
+    "KINDS", "SKILL_READS", "Facts", "Mode", "SkillFacts", "Standing", "Validation", "ValidationKind",
+    "failed_validation", "failure_words", "standing", "subject",
 ]
 
 
@@ -73,7 +73,10 @@ ARG_TYPES = {"robot": "robot id", "point": "[x, y]", "float": "number", "goal": 
 
 
 # What a kind may read of a frame beyond ``time_s``, ``system`` and ``ball`` (Facts' other fields).
-READS = frozenset({"robots", "possession", "goal", "ball_out_of_field", "opponent_kicked", "skills", "errors"})
+# ``skill_valid``, ``skill_finished``, ``skill_frustration``: the question put to the assigned skill
+# of the validation's robot (is_valid(), is_finished(tolerance), how long it has been frustrated).
+SKILL_READS = frozenset({"skill_valid", "skill_finished", "skill_frustration"})
+READS = frozenset({"robots", "possession", "goal", "ball_out_of_field", "opponent_kicked", "errors"}) | SKILL_READS
 
 
 @dataclass(frozen=True, slots=True)
@@ -194,13 +197,13 @@ KINDS: dict[str, ValidationKind] = {
         _skill_finished,
         {"robot": "robot"},
         {"tolerance": 0.0},
-        reads=frozenset({"skills"}),
+        reads=frozenset({"skill_finished"}),
     ),
     "not_frustrated_longer_than": ValidationKind(
         "the robot's assigned skill is never frustrated for longer than seconds",
         _not_frustrated,
         {"robot": "robot", "seconds": "float"},
-        reads=frozenset({"skills"}),
+        reads=frozenset({"skill_frustration"}),
     ),
     "robot_in_field": ValidationKind(
         "our robot inside the field lines, grown by margin_m",
@@ -327,7 +330,7 @@ KINDS["skill_not_valid"] = ValidationKind(
     "the robot's assigned skill says the situation is outside its job (is_valid is false)",
     _skill_not_valid,
     {"robot": "robot"},
-    reads=frozenset({"skills"}),
+    reads=frozenset({"skill_valid"}),
 )
 KINDS["robot_speed_below"] = ValidationKind(
     "our robot slower than speed_mps (it has stopped)",

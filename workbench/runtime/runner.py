@@ -25,7 +25,7 @@ from workbench.model.destination import Destination
 from workbench.model.world import BallState, RobotKey, RobotState, Team
 from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup, placement_problems
-from workbench.plays.validation import Facts, Mode, SkillFacts
+from workbench.plays.validation import SKILL_READS, Facts, Mode, SkillFacts
 from workbench.runtime.motion import MotionBatch
 from workbench.runtime.navigation import NavigationBatch, flags_of
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
@@ -288,7 +288,7 @@ class Session:
         self.validation_status = [ValidationStatus() for _ in self.play.validations]
         self._judged = list(zip(self.play.validations, self.validation_status, strict=True))
         self._reads = frozenset().union(*(v.reads for v in self.play.validations))
-        self._skill_validations = [v for v in self.play.validations if "skills" in v.reads]
+        self._skill_validations = [v for v in self.play.validations if v.reads & SKILL_READS]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
         # The frame loop's per-robot work, looked up once: (input offset, robot index, id,
         # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
@@ -600,9 +600,9 @@ class Session:
             if (skill := self.assigned_skill(rid)) is None:
                 continue
             have = skills.get(rid) or SkillFacts(frustrated_for_s=skill.frustrated_for_s)
-            if v.kind == "skill_not_valid" and have.valid is None:
+            if "skill_valid" in v.reads and have.valid is None:
                 have = have._replace(valid=bool(skill.is_valid()))
-            elif v.kind == "skill_finished" and v.args["tolerance"] not in have.finished:
+            if "skill_finished" in v.reads and v.args["tolerance"] not in have.finished:
                 finished = {**have.finished, v.args["tolerance"]: bool(skill.is_finished(v.args["tolerance"]))}
                 have = have._replace(finished=finished)
             skills[rid] = have
