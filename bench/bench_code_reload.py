@@ -169,7 +169,7 @@ def run(saves: int, *, with_browser: bool, seed: int = 1) -> dict[str, Any]:
                 assert session.assignments[0].skill.get_name() == PROBE
                 assert len(session.skill_sets) == 12
                 probe.wrap(app)
-                session.add_frame_listener(probe.on_frame)
+                session.add_frame_listener(lambda _frame, s=session: probe.on_frame(s))
                 app.command(Start())
                 wait_for(lambda: session.frame_number > 60, "running")
                 load0 = load_average()

@@ -182,7 +182,7 @@ class ViewTimer:
             "panel part 0 (status, validations, timeline)": [],
             "panel part 1 (skill state table, sent)": [],
             "panel part 2 (plot, from the live history)": [],
-            "live_frame": [],  # the live FrameRecord, built once a pass for the scene and panels
+            "live_frame": [],  # the live Frame, built once a pass for the scene and panels
         }
         self._depth = 0  # a timed call inside another (live_frame inside panels) counts once a frame
         self.frame_times: list[float] = []
@@ -249,7 +249,7 @@ class ViewTimer:
             w, c = self.calls[kind][-1]
             self.calls[kind][-1] = (w + wall_s, c + cpu_s)
 
-    def on_frame(self, _session: Any) -> None:
+    def on_frame(self, _frame: Any) -> None:
         if self.on:
             self.frame_times.append(time.perf_counter())
             self.frame_cpu.append(time.thread_time())  # the loop thread's: was a long gap work or waiting?

@@ -7,11 +7,13 @@ simple_kick, dribble_point in turn, so the skill panel, Destinations and debug d
 busy), and a 6 v 6 play (6 of ours running skills, 6 opponents), for ``--seconds`` of simulated
 time at 60 Hz, with perfect and with realistic vision. For each it measures:
 
-- the recorder's cost per frame (its frame listener alone, timed by listeners on either side
-  of it; target <= 0.2 ms with 12 robots): thread CPU time (mean, 99th percentile; other
-  processes do not count) and wall time (median), plus the garbage collector's time during
-  the run (per frame, and its longest pause), which the recorder's kept frames can cause, and
-  the two together (``record_plus_gc_ms_per_frame``: what recording costs the frame loop);
+- what recording costs the frame loop (``record_cpu_ms_per_frame_mean``; target <= 0.2 ms with
+  12 robots): the thread CPU time of a recorded session's step less that of the same play and
+  seed unrecorded, stepped alternately frame by frame (the same work but for the recording:
+  the frame's every part, the panel's skill rows among them, and the recorder keeping it),
+  garbage collection included; the recorder's frame listener alone (``listener_*``, timed by
+  listeners on either side of it: mean, 99th percentile, wall median) and the garbage
+  collector's time during the run (per frame, and its longest pause);
 - the MCAP file of the whole run (target: a minute of 12 robots in a few MB) and the time to
   save and to load it;
 - the memory the recorder keeps, scaled to its 120 s ring buffer.
@@ -62,11 +64,11 @@ def measure(ws: Workspace, ours: int, theirs: int, vision: VisionPreset, seconds
     started = [0, 0]
     wall, cpu = time.perf_counter_ns, time.thread_time_ns
 
-    def before(_s: Session) -> None:
+    def before(_frame: object) -> None:
         started[0] = wall()
         started[1] = cpu()
 
-    def after(_s: Session) -> None:
+    def after(_frame: object) -> None:
         cpu_ns.append(cpu() - started[1])
         costs_ns.append(wall() - started[0])
 
@@ -85,8 +87,16 @@ def measure(ws: Workspace, ours: int, theirs: int, vision: VisionPreset, seconds
     gc.collect()
     gc.callbacks.append(on_gc)
     t0 = time.perf_counter()
+    plain = make_session(ws, ours, theirs, vision, tmp)  # the same run, not recorded
+    plain_cpu_ns: list[int] = []
+    step_cpu_ns: list[int] = []
     for _ in range(frames):
+        c = cpu()
+        plain.step()
+        c2 = cpu()
         session.step()
+        step_cpu_ns.append(cpu() - c2)
+        plain_cpu_ns.append(c2 - c)
     step_s = time.perf_counter() - t0
     gc.callbacks.remove(on_gc)
     # The empty listener pair alone, to subtract its own cost.
@@ -117,14 +127,13 @@ def measure(ws: Workspace, ours: int, theirs: int, vision: VisionPreset, seconds
         "robots": ours + theirs,
         "vision": vision.value,
         "frames": frames,
-        "record_ms_per_frame_mean": round(statistics.fmean(ms), 4),
-        "record_ms_per_frame_median": round(ms[len(ms) // 2], 4),
-        "record_ms_per_frame_p99": round(ms[int(len(ms) * 0.99)], 4),
-        "record_cpu_ms_per_frame_mean": round(statistics.fmean(cpu_ms), 4),
-        "record_cpu_ms_per_frame_median": round(cpu_ms[len(cpu_ms) // 2], 4),
-        "record_cpu_ms_per_frame_p99": round(cpu_ms[int(len(cpu_ms) * 0.99)], 4),
+        "record_cpu_ms_per_frame_mean": round(
+            (statistics.fmean(step_cpu_ns) - statistics.fmean(plain_cpu_ns)) / 1e6, 4),
+        "step_cpu_ms_per_frame_unrecorded": round(statistics.fmean(plain_cpu_ns) / 1e6, 4),
+        "listener_ms_per_frame_median": round(ms[len(ms) // 2], 4),
+        "listener_cpu_ms_per_frame_mean": round(statistics.fmean(cpu_ms), 4),
+        "listener_cpu_ms_per_frame_p99": round(cpu_ms[int(len(cpu_ms) * 0.99)], 4),
         "gc_ms_per_frame": round(sum(pauses) * 1000 / frames, 4),
-        "record_plus_gc_ms_per_frame": round(statistics.fmean(cpu_ms) + sum(pauses) * 1000 / frames, 4),
         "gc_max_pause_ms": round(max(pauses, default=0.0) * 1000, 2),
         "step_ms_per_frame": round(step_s * 1000 / frames, 4),
         "file_mb": round(size_mb, 3),
@@ -180,16 +189,16 @@ def main() -> None:
         return
     print()
     head = (
-        f"{'case':34s} {'vision':9s} {'cpu ms/frame':>12s} {'p99':>7s} {'wall med':>8s} {'gc ms/fr':>8s} "
-        f"{'+gc':>7s} {'gc max':>7s} {'MB/min':>7s} {'save s':>7s} {'load s':>7s}"
+        f"{'case':34s} {'vision':9s} {'record ms/fr':>12s} {'step ms':>7s} {'listener':>8s} {'p99':>7s} "
+        f"{'gc ms/fr':>8s} {'gc max':>7s} {'MB/min':>7s} {'save s':>7s} {'load s':>7s}"
     )
     print(head)
     print("-" * len(head))
     for r in rows:
         print(
             f"{r['case']:34s} {r['vision']:9s} {r['record_cpu_ms_per_frame_mean']:12.4f} "
-            f"{r['record_cpu_ms_per_frame_p99']:7.4f} {r['record_ms_per_frame_median']:8.4f} "
-            f"{r['gc_ms_per_frame']:8.4f} {r['record_plus_gc_ms_per_frame']:7.4f} {r['gc_max_pause_ms']:7.2f} "
+            f"{r['step_cpu_ms_per_frame_unrecorded']:7.4f} {r['listener_cpu_ms_per_frame_mean']:8.4f} "
+            f"{r['listener_cpu_ms_per_frame_p99']:7.4f} {r['gc_ms_per_frame']:8.4f} {r['gc_max_pause_ms']:7.2f} "
             f"{r['file_mb_per_minute']:7.2f} {r['save_s']:7.2f} {r['load_s']:7.2f}"
         )
     calibration = timeit.timeit("sum(range(1000))", number=2000) / 2000 * 1e6

@@ -170,7 +170,7 @@ def run(edits: int, *, with_browser: bool, seed: int = 1) -> dict[str, Any]:
                 assert session.assignments[0].skill.get_name() == PROBE
                 probe.wrap_step(session)
                 probe.wrap_watcher(app.watcher)
-                session.add_frame_listener(probe.on_frame)
+                session.add_frame_listener(lambda _frame, s=session: probe.on_frame(s))
                 app.command(Start())
                 wait_for(lambda: session.frame_number > 60, "running")
                 load0 = load_average()

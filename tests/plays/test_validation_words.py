@@ -67,20 +67,25 @@ def test_an_always_within_its_grace_is_lapsed_not_failing(workspace_factory) -> 
     assert failure_words(s.play.validations, s.validation_status, s).startswith("`robot_near_point`")
 
 
-def test_validations_judge_a_frame_value_that_holds_only_what_they_read(workspace_factory) -> None:
+def test_validations_judge_the_frame_the_step_returns_holding_only_what_they_read(workspace_factory) -> None:
     from workbench.model.world import BallState, Team
-    from workbench.plays.validation import Facts, SkillFacts
+    from workbench.runtime.frame import Frame, SkillAnswers
 
     s = session_of(workspace_factory, "  - {eventually: ball_in_goal, goal: theirs}\n"
                                       "  - {always: skill_finished, robot: 0}\n")
-    s.step()
-    facts = s.facts()
-    assert facts.robots == {} and facts.possession is None  # nothing of the play reads them
-    assert facts.skills[0].finished == {0.0: s.assigned_skill(0).is_finished(0.0)}
+    frame = s.step()
+    assert frame is not None and frame.frame_number == s.frame_number and frame.time_s == s.time_s
+    assert frame.robot_list == () and frame.possession is None  # nothing of the play reads them
+    assert frame.skills == {} and frame.destinations == {}  # nor the panel's parts, headless
+    assert frame.answers[0].finished == ((0.0, s.assigned_skill(0).is_finished(0.0)),)
+    assert frame.validation_status == s.validation_status and frame.outcome is s.outcome
     with pytest.raises(AttributeError):
-        facts.goal = Team.THEIRS  # a value: not to be changed
-    # A kind judges any Facts, built by hand as well as by a Session.
+        frame.goal = Team.THEIRS  # a value: not to be changed
+    whole = s.frame()  # every part, as a recorder or the browser asks
+    assert len(whole.robot_list) == 1 and 0 in whole.skills and 0 in whole.destinations
+    # A kind judges any Frame, built by hand as well as by a Session.
     ball = BallState(4.6, 0.0, 0.0, 0.0)
-    judged = Facts(1.0, s.system, ball, goal=Team.THEIRS, skills={0: SkillFacts(finished={0.0: True})})
+    judged = Frame(0, 1, 1.0, ball, frame.vision, system=s.system, goal=Team.THEIRS,
+                   answers={0: SkillAnswers(finished=((0.0, True),))})
     assert [v.holds(judged) for v in s.play.validations] == [True, True]
-    assert [v.holds(judged._replace(goal=None, skills={})) for v in s.play.validations] == [False, False]
+    assert [v.holds(judged._replace(goal=None, answers={})) for v in s.play.validations] == [False, False]

@@ -143,7 +143,8 @@ def test_a_saved_recording_equals_the_original_frame_for_frame(ws, tmp_path: Pat
     recorder = Recorder().attach(session)
     live = []
 
-    def snapshot(s: Session) -> None:  # what the session itself held at the end of each frame
+    def snapshot(_frame: object) -> None:  # what the session itself held at the end of each frame
+        s = session
         probe = s.assigned_skill(0)
         live.append(
             (
@@ -323,21 +324,23 @@ def _schema_objects(schema: dict):
 
 
 def test_each_topic_schema_names_every_field_of_its_declaration() -> None:
-    """The schemas are generated from the declaration: every field of FrameRecord is on a topic,
+    """The schemas are generated from the declaration: every field of Frame is on a topic,
     each topic's schema names the frame's head and its fields, and every dataclass inside names
     all of its own fields (with the docstring as description)."""
     import dataclasses as dc
     import typing
 
     from workbench.recording.codec import declared_fields
-    from workbench.recording.frame import FrameRecord, Marker, SkillRecord
+    from workbench.recording.frame import Marker
     from workbench.recording.mcap import MARKERS, TOPICS
+    from workbench.runtime.frame import Frame, SkillRecord
 
-    frame_fields = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
+    frame_fields = [f for f in declared_fields(Frame) if f.metadata.get("recorded", True)]
     head = {f.name for f in frame_fields if "topic" not in f.metadata}
     assert head == {"frame_number", "time_s"}
     on_topics = {f.name for f in frame_fields if "topic" in f.metadata}
-    assert on_topics | head == {f.name for f in dc.fields(FrameRecord)} - {"index"}
+    assert on_topics | head == set(Frame._fields) - {"index", "system"}  # not recorded: index, system
+    assert {f.name for f in declared_fields(Frame) if not f.metadata.get("recorded", True)} == {"index", "system"}
     for f in frame_fields:
         if "topic" in f.metadata:
             schema = TOPICS[f.metadata["topic"]].schema
@@ -361,7 +364,7 @@ def test_each_topic_schema_names_every_field_of_its_declaration() -> None:
     for f in frame_fields:
         classes(f.type, declared)
     assert {"RobotState", "VisionFrame", "RobotObservation", "SkillRecord", "DebugRecord", "DebugLine",
-            "Event", "ParamChange", "ValidationStatus", "Destination"} <= {c.__name__ for c in declared}
+            "Event", "ParamChange", "ValidationStatus", "Destination", "SkillAnswers"} <= {c.__name__ for c in declared}
     found = {}
     for topic in TOPICS.values():
         for obj in _schema_objects(topic.schema):
@@ -538,7 +541,7 @@ def test_a_path_holds_what_follows_the_seen_position(ws) -> None:
     for _ in range(10):
         session.step()
     frame = recorder.frame(-1)
-    assert frame == dataclasses.replace(live_frame(session), index=frame.index)
+    assert frame == live_frame(session)._replace(index=frame.index)
     seen = frame.vision.ours[0]
     route = session.navigation.path((Team.OURS, 0))
     assert close(route[0][0], seen.x) and close(route[0][1], seen.y)
@@ -716,13 +719,47 @@ def test_a_truncated_file_is_reported_not_crashed_on(saved: Path, tmp_path: Path
 
 
 def test_a_damaged_chunk_is_reported(saved: Path, tmp_path: Path) -> None:
+    from mcap.records import Chunk
+    from mcap.stream_reader import StreamReader
+
     data = bytearray(saved.read_bytes())
-    middle = len(data) // 2
+    with saved.open("rb") as f:  # the middle of the first chunk's compressed frames
+        reader = StreamReader(f, emit_chunks=True)
+        end = next(f.tell() for record in reader.records if isinstance(record, Chunk))
+    middle = end - 2000
     data[middle : middle + 64] = bytes(64)
     bad = tmp_path / "damaged.mcap"
     bad.write_bytes(bytes(data))
     with pytest.raises(RecordingError, match="damaged|truncated"):
         load_recording(bad)
+
+
+def test_a_file_written_before_the_judged_fields_reads_them_as_their_defaults(workspace_factory, tmp_path) -> None:
+    """Files from before the frame held what the validations judged (possession, goal, ball out,
+    an opponent's kick, the skills' answers, the error count) still read, those fields empty."""
+    from mcap.reader import make_reader
+
+    from workbench.recording import mcap
+    from workbench.recording.history import unpack_frame
+
+    asks = PROBE_PLAY + "  - always: not_frustrated_longer_than\n    robot: 0\n    seconds: 60\n"
+    _, recorder = recorded_run(workspace_factory({**FILES, "plays/probe.yaml": asks}))
+    saved = recorder.save(tmp_path / "asks.mcap")
+
+    judged = {"possession", "goal", "ball_out_of_field", "opponent_kicked", "answers", "errors"}
+    with saved.open("rb") as f:
+        messages = [(channel.topic, message.data) for _, channel, message in make_reader(f).iter_messages()]
+
+    def before(data: bytes) -> bytes:
+        return json.dumps({k: v for k, v in json.loads(data).items() if k not in judged}).encode()
+
+    now, _ = mcap._read_frames(messages)
+    old, _ = mcap._read_frames([(topic, before(data)) for topic, data in messages])
+    assert len(old) == len(now) > 0
+    last_now, last_old = unpack_frame(now[-1], 0), unpack_frame(old[-1], 0)
+    assert last_now.answers[0].frustrated_for_s == 0.0 and last_now.robot_list  # the play asks its skill
+    assert (last_old.possession, last_old.goal, last_old.answers, last_old.errors) == (None, None, {}, 0)
+    assert last_old._replace(**{k: getattr(last_now, k) for k in judged}) == last_now
 
 
 def test_a_foreign_file_is_reported(tmp_path: Path) -> None:

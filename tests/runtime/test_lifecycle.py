@@ -13,6 +13,7 @@ from __future__ import annotations
 import pytest
 
 from workbench.plays.play import load_play
+from workbench.runtime.frame import Frame
 from workbench.runtime.runner import Session
 
 HOOKS = """
@@ -80,11 +81,11 @@ def test_the_hooks_of_a_frame_run_in_the_seeds_order(session: Session) -> None:
         skill.log = log  # type: ignore[attr-defined]
     after: list[tuple[int, dict[str, bool], dict[str, bool], tuple[str, ...]]] = []
 
-    def end_of_frame(s: Session) -> None:  # after physics and reset_skills
+    def end_of_frame(frame: Frame) -> None:  # after physics and reset_skills
         skills = skill_set.skills
         after.append(
             (
-                s.frame_number - 1,
+                frame.frame_number - 1,
                 {n: k.has_been_run for n, k in skills.items()},
                 {n: k.initialized for n, k in skills.items()},
                 skill_set.last_ran,

@@ -1,6 +1,6 @@
 """Plays from recorded frames: one moment of a run (live or a saved recording) as a skill play.
 
-:func:`play_text` turns a :class:`~workbench.recording.frame.FrameRecord` and its recording's
+:func:`play_text` turns a :class:`~workbench.runtime.frame.Frame` and its recording's
 :class:`~workbench.recording.frame.RecordingMeta` into the text of ``plays/<name>.yaml``: the
 ball where it was with its velocity (and height, if in flight), our robots' poses and
 velocities with the skill each was assigned and its args, the opponents' poses with a
@@ -38,7 +38,7 @@ from typing import Any
 from workbench.config.params import ParamsError, atomic_write_text
 from workbench.model.world import Team
 from workbench.plays.play import load_play, placement_problems
-from workbench.recording import FrameRecord, History, MarkerKind, RecordingError, RecordingMeta, load_recording
+from workbench.recording import Frame, History, MarkerKind, RecordingError, RecordingMeta, load_recording
 from workbench.workspace import SkillCatalog, Workspace
 
 __all__ = [
@@ -133,7 +133,7 @@ def _comment(text: str) -> list[str]:
 
 
 def play_text(
-    frame: FrameRecord,
+    frame: Frame,
     meta: RecordingMeta,
     *,
     wall_x_m: float,

@@ -1,9 +1,10 @@
 """Validations: what must hold *eventually* or *always* in a skill play, and their standing in words.
 
-Each kind is a predicate on one frame's :class:`Facts`: a frozen value the Session builds after
-the frame's physics (the true world, who holds the ball, whether a goal was scored, the assigned
-skills' answers), holding only what the play's validations read (each kind declares it), so a
-validation never reaches into the live Session or the simulator. Kinds declare their arguments
+Each kind is a predicate on one :class:`~workbench.runtime.frame.Frame`, the value a Session's
+step makes of the frame (the true world after its physics, who holds the ball, whether a goal
+was scored, the assigned skills' answers); a headless Session fills only the parts the play's
+validations read (each kind declares its ``reads``), so a validation never reaches into the
+live Session or the simulator. Kinds declare their arguments
 too, so that a play file is checked before it runs. A play succeeds in the first frame
 in which every ``eventually`` validation holds (each for its ``hold_s``); it fails in the
 first frame an ``always`` validation has not held for longer than its ``grace_s`` (0: the first
@@ -17,50 +18,17 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from types import MappingProxyType
-from typing import Any, NamedTuple
+from typing import Any
 
-from workbench.model.system import SystemParams
-from workbench.model.world import BallState, RobotKey, RobotState, Team
+from workbench.model.world import RobotState, Team
+from workbench.runtime.frame import Frame
 
 __all__ = [
-    "KINDS", "SKILL_READS", "Facts", "Mode", "SkillFacts", "Standing", "Validation", "ValidationKind",
+    "KINDS", "SKILL_READS", "Mode", "Standing", "Validation", "ValidationKind",
     "failed_validation", "failure_words", "standing", "subject",
 ]
-
-
-_NOTHING: Mapping[Any, Any] = MappingProxyType({})
-
-
-class SkillFacts(NamedTuple):
-    """What an assigned skill said in a frame, as far as a play's validations ask it."""
-
-    valid: bool | None = None  # is_valid(), if asked
-    finished: Mapping[float, bool] = _NOTHING  # is_finished(tolerance) by tolerance asked
-    frustrated_for_s: float = 0.0
-
-
-class Facts(NamedTuple):
-    """One frame as the play's validations judge it (after the frame's physics, at ``time_s``).
-
-    An immutable value (a named tuple: built every frame of every trial, it must be cheap).
-    ``robots`` holds every robot's true state when a validation reads robots (else it is
-    empty); ``skills`` the assigned skill of each robot a skill validation names (a robot with
-    no assigned skill is missing). What no validation of the play reads keeps its default.
-    """
-
-    time_s: float
-    system: SystemParams
-    ball: BallState
-    robots: Mapping[RobotKey, RobotState] = _NOTHING
-    possession: RobotKey | None = None  # whose dribbler or mouth holds the ball
-    goal: Team | None = None  # whose goal the ball is in
-    ball_out_of_field: bool = False
-    opponent_kicked: bool = False  # an opponent has kicked the ball (a shot or a pass)
-    skills: Mapping[int, SkillFacts] = _NOTHING
-    errors: int = 0  # skill errors so far in the run
 
 
 class Mode(enum.Enum):
@@ -72,7 +40,8 @@ class Mode(enum.Enum):
 ARG_TYPES = {"robot": "robot id", "point": "[x, y]", "float": "number", "goal": "'ours' or 'theirs'"}
 
 
-# What a kind may read of a frame beyond ``time_s``, ``system`` and ``ball`` (Facts' other fields).
+# What a kind may read of a frame beyond ``time_s``, ``system`` and ``ball`` (Frame's fields;
+# robots: ``robot_list``, skill_*: ``answers``).
 # ``skill_valid``, ``skill_finished``, ``skill_frustration``: the question put to the assigned skill
 # of the validation's robot (is_valid(), is_finished(tolerance), how long it has been frustrated).
 SKILL_READS = frozenset({"skill_valid", "skill_finished", "skill_frustration"})
@@ -82,73 +51,73 @@ READS = frozenset({"robots", "possession", "goal", "ball_out_of_field", "opponen
 @dataclass(frozen=True, slots=True)
 class ValidationKind:
     doc: str
-    check: Callable[[Facts, dict[str, Any]], bool]
+    check: Callable[[Frame, dict[str, Any]], bool]
     args: dict[str, str]  # name -> one of ARG_TYPES
     optional: dict[str, Any] = field(default_factory=dict)  # name -> default
-    reads: frozenset[str] = frozenset()  # of READS: what the Session puts in the frame's Facts for it
+    reads: frozenset[str] = frozenset()  # of READS: what the Session puts in a headless frame for it
 
     def __post_init__(self) -> None:
         assert self.reads <= READS, self.reads - READS
 
 
-def _robot(s: Facts, a: dict[str, Any]):
-    return s.robots[(Team.OURS, a["robot"])]
+def _robot(s: Frame, a: dict[str, Any]) -> RobotState:
+    return s.robot(Team.OURS, a["robot"])
 
 
-def _has_ball(s: Facts, a: dict[str, Any]) -> bool:
+def _has_ball(s: Frame, a: dict[str, Any]) -> bool:
     return s.possession == (Team.OURS, a["robot"])
 
 
-def _near_point(s: Facts, a: dict[str, Any]) -> bool:
+def _near_point(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return math.hypot(r.x - a["point"][0], r.y - a["point"][1]) <= a["distance_m"]
 
 
-def _near_ball(s: Facts, a: dict[str, Any]) -> bool:
+def _near_ball(s: Frame, a: dict[str, Any]) -> bool:
     r, b = _robot(s, a), s.ball
     return math.hypot(r.x - b.x, r.y - b.y) <= a["distance_m"]
 
 
-def _ball_near_point(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_near_point(s: Frame, a: dict[str, Any]) -> bool:
     b = s.ball
     return math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
 
 
-def _ball_speed_below(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_speed_below(s: Frame, a: dict[str, Any]) -> bool:
     b = s.ball
     return math.hypot(b.vx, b.vy) < a["speed_mps"]
 
 
-def _ball_in_goal(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_in_goal(s: Frame, a: dict[str, Any]) -> bool:
     return s.goal is (Team.OURS if a["goal"] == "ours" else Team.THEIRS)
 
 
-def _faces_point(s: Facts, a: dict[str, Any]) -> bool:
+def _faces_point(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     want = math.atan2(a["point"][1] - r.y, a["point"][0] - r.x)
     return abs(math.remainder(want - r.heading, math.tau)) <= math.radians(a["tolerance_deg"])
 
 
-def _skill_finished(s: Facts, a: dict[str, Any]) -> bool:
-    skill = s.skills.get(a["robot"])
-    return skill is not None and skill.finished[a["tolerance"]]
+def _skill_finished(s: Frame, a: dict[str, Any]) -> bool:
+    skill = s.answers.get(a["robot"])
+    return skill is not None and (a["tolerance"], True) in skill.finished
 
 
-def _not_frustrated(s: Facts, a: dict[str, Any]) -> bool:
-    skill = s.skills.get(a["robot"])
+def _not_frustrated(s: Frame, a: dict[str, Any]) -> bool:
+    skill = s.answers.get(a["robot"])
     return skill is None or skill.frustrated_for_s <= a["seconds"]
 
 
-def _robot_in_field(s: Facts, a: dict[str, Any]) -> bool:
+def _robot_in_field(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return s.system.field.in_field(r.x, r.y, a["margin_m"])
 
 
-def _ball_in_field(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_in_field(s: Frame, a: dict[str, Any]) -> bool:
     return not s.ball_out_of_field
 
 
-def _robot_outside_defense_area(s: Facts, a: dict[str, Any]) -> bool:
+def _robot_outside_defense_area(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     f = s.system.field
     return not (f.in_defense_area(r.x, r.y, ours=True) or f.in_defense_area(r.x, r.y, ours=False))
@@ -224,26 +193,26 @@ KINDS: dict[str, ValidationKind] = {
 # ----- defense kinds (shot_block, dive, cut_goal, simple_screen, mark) ------------------------
 
 
-def _opponent_kicked(s: Facts, a: dict[str, Any]) -> bool:
+def _opponent_kicked(s: Frame, a: dict[str, Any]) -> bool:
     return s.opponent_kicked
 
 
-def _ball_cleared(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_cleared(s: Frame, a: dict[str, Any]) -> bool:
     b, f = s.ball, s.system.field
     gx = -f.half_length_m if a["goal"] == "ours" else f.half_length_m
     away = (b.x - gx) * b.vx + b.y * b.vy > 0.0
     return math.hypot(b.vx, b.vy) < a["speed_mps"] or away
 
 
-def _ball_away_from_opponent(s: Facts, a: dict[str, Any]) -> bool:
-    key = (Team.THEIRS, int(a["opponent"]))
-    if key not in s.robots:
+def _ball_away_from_opponent(s: Frame, a: dict[str, Any]) -> bool:
+    try:
+        r, b = s.robot(Team.THEIRS, int(a["opponent"])), s.ball
+    except KeyError:
         return True
-    r, b = s.robots[key], s.ball
     return math.hypot(r.x - b.x, r.y - b.y) > a["distance_m"]
 
 
-def _robot_in_our_defense_area(s: Facts, a: dict[str, Any]) -> bool:
+def _robot_in_our_defense_area(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return s.system.field.in_defense_area(r.x, r.y, ours=True, margin_m=a["margin_m"])
 
@@ -271,7 +240,7 @@ KINDS["robot_in_our_defense_area"] = ValidationKind(
 # ----- ball handling kinds (rotate_around_ball) ------------------------------------------------
 
 
-def _robot_away_from_ball(s: Facts, a: dict[str, Any]) -> bool:
+def _robot_away_from_ball(s: Frame, a: dict[str, Any]) -> bool:
     r, b = _robot(s, a), s.ball
     return math.hypot(r.x - b.x, r.y - b.y) >= a["distance_m"]
 
@@ -286,15 +255,15 @@ KINDS["robot_away_from_ball"] = ValidationKind(
 # ----- chip kicks (chip_kick) -------------------------------------------------------------------
 
 
-def _ball_clear_of_opponents(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_clear_of_opponents(s: Frame, a: dict[str, Any]) -> bool:
     b, rc = s.ball, s.system.robot
     if b.z > rc.height_m:
         return True  # above every robot
     reach = rc.radius_m + s.system.ball.radius_m + a["margin_m"]
-    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.robots.values() if r.team is Team.THEIRS)
+    return all(math.hypot(r.x - b.x, r.y - b.y) > reach for r in s.robot_list if r.team is Team.THEIRS)
 
 
-def _ball_low_near_point(s: Facts, a: dict[str, Any]) -> bool:
+def _ball_low_near_point(s: Frame, a: dict[str, Any]) -> bool:
     b = s.ball
     return b.z <= a["height_m"] and math.hypot(b.x - a["point"][0], b.y - a["point"][1]) <= a["distance_m"]
 
@@ -316,12 +285,12 @@ KINDS["ball_low_near_point"] = ValidationKind(
 # ----- the edges of a skill's domain (issue 13: a skill says when a situation is not its job) --
 
 
-def _skill_not_valid(s: Facts, a: dict[str, Any]) -> bool:
-    skill = s.skills.get(a["robot"])
+def _skill_not_valid(s: Frame, a: dict[str, Any]) -> bool:
+    skill = s.answers.get(a["robot"])
     return skill is not None and skill.valid is False
 
 
-def _robot_speed_below(s: Facts, a: dict[str, Any]) -> bool:
+def _robot_speed_below(s: Frame, a: dict[str, Any]) -> bool:
     r = _robot(s, a)
     return math.hypot(r.vx, r.vy) < a["speed_mps"]
 
@@ -343,7 +312,7 @@ KINDS["robot_speed_below"] = ValidationKind(
 # ----- crowds (every robot running a skill) -----------------------------------------------------
 
 
-def _robots_in_field(s: Facts, a: dict[str, Any]) -> bool:
+def _robots_in_field(s: Frame, a: dict[str, Any]) -> bool:
     f, margin, zone, b = s.system.field, a["margin_m"], a["ball_zone_m"], s.ball
     # Near the ball a robot may use the run-off, to the wall (where it must, for a ball there;
     # a robot pressed against the wall sinks into it by a fraction of a millimetre).
@@ -352,12 +321,12 @@ def _robots_in_field(s: Facts, a: dict[str, Any]) -> bool:
     return all(
         f.in_field(r.x, r.y, margin)
         or (math.hypot(r.x - b.x, r.y - b.y) <= zone and abs(r.x) <= wall_x and abs(r.y) <= wall_y)
-        for r in s.robots.values()
+        for r in s.robot_list
         if r.team is Team.OURS
     )
 
 
-def _no_skill_error(s: Facts, a: dict[str, Any]) -> bool:
+def _no_skill_error(s: Frame, a: dict[str, Any]) -> bool:
     return s.errors == 0
 
 
@@ -391,7 +360,7 @@ class Validation:
         grace = f" (grace {self.grace_s:g} s)" if self.grace_s else ""
         return f"{self.mode.value} {self.kind}({shown}){hold}{grace}"
 
-    def holds(self, facts: Facts) -> bool:
+    def holds(self, facts: Frame) -> bool:
         """Does it hold in the frame of ``facts``? Always a plain ``bool`` (what the frame declares)."""
         return bool(KINDS[self.kind].check(facts, self.args))
 

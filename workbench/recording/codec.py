@@ -42,7 +42,7 @@ import typing
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
-from operator import attrgetter
+from operator import attrgetter, itemgetter
 from typing import Any
 
 import numpy as np
@@ -98,12 +98,18 @@ def declared_fields(cls: type) -> tuple[FieldInfo, ...]:
             )
             for f in dataclasses.fields(cls)
         )
-    if _is_namedtuple(cls):
+    if _is_namedtuple(cls):  # metadata in ``Annotated[type, {...}]``
         defaults = getattr(cls, "_field_defaults", {})
-        return tuple(
-            FieldInfo(n, hints[n], {}, defaults.get(n, dataclasses.MISSING))
-            for n in cls._fields  # type: ignore[attr-defined]
-        )
+        extras = typing.get_type_hints(cls, include_extras=True)
+        out = []
+        for n in cls._fields:  # type: ignore[attr-defined]
+            hint = extras[n]
+            metadata: dict[str, Any] = {}
+            if typing.get_origin(hint) is typing.Annotated:
+                for extra in hint.__metadata__:
+                    metadata.update(extra)
+            out.append(FieldInfo(n, hints[n], types.MappingProxyType(metadata), defaults.get(n, dataclasses.MISSING)))
+        return tuple(out)
     raise TypeError(f"{cls!r} is neither a dataclass nor a NamedTuple")
 
 
@@ -664,16 +670,21 @@ def _record_codec(cls: type) -> Codec:
     getters = [(f.name, wire, c.to_json) for (f, c), wire in zip(fields, wires, strict=True)]
     readers = [(f.name, wire, c.from_json, f.default) for (f, c), wire in zip(fields, wires, strict=True)]
     # The compact form leaves out the held fields (its history keeps them where they change).
-    json_fields, fields = fields, [(f, c) for f, c in fields if not f.metadata.get("held")]
+    fields = [(f, c) for f, c in fields if not f.metadata.get("held")]
     names = [f.name for f, _ in fields]
 
     positional = _is_namedtuple(cls)  # a NamedTuple packs plain tuples too (a DebugDraw's points)
-    get_all: Callable[[Any], Any] = tuple if positional else attrgetter(*names)
-    single = len(names) == 1 and not positional
+    every = tuple(cls._fields) if positional else ()  # type: ignore[attr-defined]
+    whole = positional and tuple(names) == every  # a NamedTuple kept whole (else its kept fields, by position)
+    get_all: Callable[[Any], Any] = (
+        tuple if whole else itemgetter(*map(every.index, names)) if positional else attrgetter(*names)
+    )
+    single = len(names) == 1 and not whole
+    places = [every.index(n) for n, _, _ in getters] if positional else []
 
     def check(v: Any) -> bool:
         if positional:
-            return isinstance(v, tuple) and len(v) == len(json_fields)
+            return isinstance(v, tuple) and len(v) == len(every)
         return all(hasattr(v, n) for n in names)
 
     def to_json(v: Any) -> dict[str, Any]:
@@ -683,7 +694,7 @@ def _record_codec(cls: type) -> Codec:
         out = {}
         for i, (n, wire, enc) in enumerate(getters):
             try:
-                out[wire] = enc(got[i] if got is not None else getattr(v, n))
+                out[wire] = enc(got[places[i]] if got is not None else getattr(v, n))
             except AttributeError:
                 raise DeclarationError(n, f"{type(v).__name__} has no {n} (declared in {cls.__name__})") from None
             except DeclarationError as exc:
@@ -712,7 +723,7 @@ def _record_codec(cls: type) -> Codec:
     if all(c.floaty for _, c in fields):
         # All numbers: kept as a tuple of them (the ball), or columns in a sequence (robots); a
         # NamedTuple (a path's point) as the tuple it is.
-        codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
+        codec.pack = _identity if whole else (lambda v: (get_all(v),)) if single else get_all
         codec.unpack = _record_unpacker(cls, names, [bool if c.name == "bool" else c.unpack for _, c in fields],
                                         positional)
     else:
@@ -730,7 +741,7 @@ def _record_codec(cls: type) -> Codec:
 
         # A NamedTuple of atoms is kept as it is (a live one, a DebugDraw's point, is a plain tuple).
         if not packing:  # the attribute getter alone (no Python frame in the hot path)
-            codec.pack = _identity if positional else (lambda v: (get_all(v),)) if single else get_all
+            codec.pack = _identity if whole else (lambda v: (get_all(v),)) if single else get_all
         else:
             codec.pack = pack
         codec.unpack = _record_unpacker(cls, names, unpacks2, positional)
@@ -758,8 +769,15 @@ def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable
                 and not hasattr(cls, "__post_init__")
                 and all(f.name in names or f.default is not dataclasses.MISSING
                         or f.default_factory is not dataclasses.MISSING for f in dataclasses.fields(cls)))
-    if positional:
-        source = f"    return new(cls, ({', '.join(values)},))\n"
+    if positional:  # every field in its place: a kept one from ``c``, the others their defaults
+        given = dict(zip(names, values, strict=True))
+        defaults = cls._field_defaults  # type: ignore[attr-defined]
+        placed = []
+        for i, n in enumerate(cls._fields):  # type: ignore[attr-defined]
+            if n not in given:
+                scope[f"d{i}"] = defaults[n]
+            placed.append(given.get(n, f"d{i}"))
+        source = f"    return new(cls, ({', '.join(placed)},))\n"
     elif fillable:
         lines = ["    o = make(cls)"]
         given = dict(zip(names, values, strict=True))

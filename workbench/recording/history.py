@@ -2,12 +2,12 @@
 (a finished one) and :class:`Recorder` (keeps a Session's frames as they happen), with markers.
 
 A frame is kept in the compact form :mod:`workbench.recording.codec` derives from
-:class:`~workbench.recording.frame.FrameRecord`'s declaration: its head (``frame_number``,
+:class:`~workbench.runtime.frame.Frame`'s declaration: its head (``frame_number``,
 ``time_s``), one bytes object, the other fields' packed values pickled in declared order
 (floats of the world, vision and Destinations packed by column), and the skill rows' held
 fields (their code version, ``held`` in the declaration): a table shared by every frame it
 holds for, made anew only when a skill's code changes. Frames never change once stored, so a
-snapshot shares them. Objects (:class:`FrameRecord`) are built only when a frame
+snapshot shares them. Objects (:class:`Frame`) are built only when a frame
 is read; measured values are read to 6 decimals, exactly what the file holds.
 """
 
@@ -31,21 +31,13 @@ from workbench.model.world import Team
 from workbench.plays.play import behaviour_keys
 from workbench.recording.codec import declared_fields, field_codec
 from workbench.recording.errors import RecordingError, workbench_version
-from workbench.recording.frame import (
-    FrameRecord,
-    Marker,
-    MarkerKind,
-    ParamChange,
-    RecordingMeta,
-    SkillRecord,
-    ValidationInfo,
-)
+from workbench.recording.frame import Marker, MarkerKind, RecordingMeta, ValidationInfo
+from workbench.runtime.frame import Frame, ParamChange, SkillRecord
 from workbench.runtime.runner import Session
-from workbench.runtime.skill import Event, EventKind, Skill
-from workbench.workspace import code_version
+from workbench.runtime.skill import Event, EventKind
 
 __all__ = [
-    "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "frame_values", "held_values", "live_frame",
+    "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "held_values", "live_frame",
     "pack_frame", "unpack_fields", "unpack_frame",
 ]
 
@@ -60,7 +52,7 @@ DEFAULT_MAX_DURATION_S = 120.0
 # has seen every level: a frame's take several), so a full 120 s buffer does not slow its full
 # collections; and they take half the memory.
 
-_RECORDED = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
+_RECORDED = [f for f in declared_fields(Frame) if f.metadata.get("recorded", True)]
 _HEAD = tuple(f.name for f in _RECORDED if "topic" not in f.metadata)
 _BODY = tuple((f.name, field_codec(f)) for f in _RECORDED if "topic" in f.metadata)
 _BODY_NAMES = tuple(name for name, _ in _BODY)
@@ -75,13 +67,12 @@ _EVENTS = _BODY_NAMES.index("events")
 # A skill row's held fields (its code version): not in the rows of the blob, but in a table per
 # robot and skill name that a frame refers to, one table object shared by every frame it holds for.
 HELD = tuple(f.name for f in declared_fields(SkillRecord) if f.metadata.get("held"))
-_set_field = object.__setattr__  # a row's held fields, set as it is built (a frozen dataclass)
 
 Held = dict[int, dict[str, tuple[Any, ...]]]  # robot id -> skill name -> the held fields' values
 
 
 def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
-    """The held fields' values of skill rows (SkillRecords or ``_Shown``), per robot and skill name."""
+    """The held fields' values of skill rows (SkillRecords), per robot and skill name."""
     return {rid: {row.name: tuple(getattr(row, n) for n in HELD) for row in rows} for rid, rows in skills.items()}
 
 
@@ -135,20 +126,18 @@ def unpack_fields(packed: tuple[Any, ...], names: Iterable[str] = _BODY_NAMES) -
     out = {name: un(body[i]) for name in names for i, un in [_BODY_BY_NAME[name]]}
     held = packed[_BLOB + 1]
     if held and "skills" in out:
-        for rid, rows in out["skills"].items():
+        skills = out["skills"]
+        for rid, rows in skills.items():
             mine = held.get(rid)
             if mine:
-                for row in rows:
-                    values = mine.get(row.name)
-                    if values is not None:
-                        for name, value in zip(HELD, values, strict=True):
-                            _set_field(row, name, value)
+                skills[rid] = tuple(row if (values := mine.get(row.name)) is None
+                                    else row._replace(**dict(zip(HELD, values, strict=True))) for row in rows)
     return out
 
 
-def unpack_frame(packed: tuple[Any, ...], index: int) -> FrameRecord:
-    """The FrameRecord of a compact frame (floats to 6 decimals, times exact)."""
-    return FrameRecord(index=index, **dict(zip(_HEAD, packed, strict=False)), **unpack_fields(packed))
+def unpack_frame(packed: tuple[Any, ...], index: int) -> Frame:
+    """The Frame of a compact frame (floats to 6 decimals, times exact; ``system`` is not kept)."""
+    return Frame(index=index, **dict(zip(_HEAD, packed, strict=False)), **unpack_fields(packed))
 
 
 # ----- the history API ---------------------------------------------------------------------
@@ -163,7 +152,7 @@ class History:
     """
 
     meta: RecordingMeta | None
-    _last_read: tuple[tuple[Any, ...], int, FrameRecord] | None = None  # (compact frame, index, its value)
+    _last_read: tuple[tuple[Any, ...], int, Frame] | None = None  # (compact frame, index, its value)
     _frames: Sequence[tuple[Any, ...]]
     _markers: Sequence[Marker]  # index: the frame's sequence number since the recording started
     _first_seq: int
@@ -178,7 +167,7 @@ class History:
 
     # ----- frames
 
-    def frame(self, index: int) -> FrameRecord:
+    def frame(self, index: int) -> Frame:
         """The frame at ``index`` (negative counts from the newest), as objects.
 
         The frame read last is kept: read again (the live frame, by the scene and then a
@@ -207,7 +196,7 @@ class History:
             return {name: getattr(last[2], name) for name in names}
         return unpack_fields(packed, names)
 
-    def frames(self) -> Iterator[FrameRecord]:
+    def frames(self) -> Iterator[Frame]:
         for i in range(len(self._frames)):
             yield self.frame(i)
 
@@ -363,82 +352,6 @@ class Recording(History):
 # ----- recording -------------------------------------------------------------------------
 
 
-def _raised(exc: Exception) -> str:
-    return f"raised {type(exc).__name__}"
-
-
-def _state_value(value: Any) -> Any:
-    return value if value is None or isinstance(value, str | int | float | bool) else str(value)
-
-
-# Enum members by id -> (name, value): an Enum's .name/.value are slow in the hot path.
-_STATES: dict[int, tuple[str, Any]] = {}
-
-
-class _Shown:
-    """A skill the live panel can show for a robot, and its row of this frame.
-
-    Its attributes after :meth:`read` are :class:`SkillRecord`'s fields (the slots are derived
-    from the declaration), so the SkillRecord codec packs it like a recorded row."""
-
-    __slots__ = ("skill", *(f.name for f in declared_fields(SkillRecord)))
-
-    def __init__(self, skill: Skill) -> None:
-        self.skill = skill
-        self.name = skill.get_name()
-        version = code_version(type(skill))  # a skill object runs one version of its file
-        self.code = version.label() if version is not None else None
-
-    def read(self, has_been_run: bool, vision_time_s: float) -> _Shown:
-        """This frame's row: the same queries the live panel makes (one that raises is shown so).
-
-        ``frustrated_for_s`` is computed as the Skill's property does, without its two lookups.
-        """
-        skill = self.skill
-        initialized = skill.initialized
-        try:
-            valid: Any = skill.is_valid()
-            if valid is not True and valid is not False:
-                valid = bool(valid)
-        except Exception as exc:
-            valid = _raised(exc)
-        finished: Any = None
-        if skill.params is not None:
-            try:
-                finished = skill.is_finished()
-                if finished is not True and finished is not False:
-                    finished = bool(finished)
-            except Exception as exc:
-                finished = _raised(exc)
-        try:
-            got = skill.exposed_values()
-            if type(got) is not dict:
-                got = dict(got) if isinstance(got, Mapping) else str(got)
-        except Exception as exc:
-            got = _raised(exc)
-        since = skill.frustrated_since_s
-        state = skill.state
-        if state is None:
-            name = value = None
-        else:
-            named = _STATES.get(id(state))
-            if named is None:
-                named = _STATES[id(state)] = (state.name, _state_value(state.value))
-            name, value = named
-        self.initialized = initialized
-        self.has_been_run = has_been_run
-        self.timer_s = skill.timer.elapsed_s() if initialized else None
-        self.is_valid = valid
-        self.last_evaluation = skill.last_evaluation
-        self.frustrated_for_s = None if not initialized else 0.0 if since is None else vision_time_s - since
-        self.is_finished = finished
-        self.state = name
-        self.state_value = value
-        self.exposed = got
-        self.last_error = skill.last_error
-        return self
-
-
 class Recorder(History):
     """Keeps every frame of a Session's current run (the last ``max_duration_s``).
 
@@ -451,8 +364,11 @@ class Recorder(History):
     the session is paused); from another thread, read a ``take()`` snapshot. ``take``,
     ``save`` and ``note_param_change`` may be called from any thread.
 
-    Recording calls the same skill queries the live panel calls (``is_valid``,
-    ``is_finished``, ``exposed_values``) once a frame, for the skills the panel shows.
+    It keeps each frame's value as the Session made it: attaching asks the session for every
+    part of its frames (the panel's skill rows, Destinations, paths, debug drawing), which
+    calls the skill queries the live panel shows (``is_valid``, ``is_finished``,
+    ``exposed_values``) once a frame. From the session itself it reads only the run's metadata
+    when a run starts, and the parameter values when they are reloaded.
     """
 
     def __init__(self, *, max_duration_s: float = DEFAULT_MAX_DURATION_S) -> None:
@@ -465,7 +381,6 @@ class Recorder(History):
         self._frames: deque[tuple[Any, ...]] = deque(maxlen=0)  # sized by the first frame
         self._markers: deque[Marker] = deque()
         self._first_seq = 0
-        self._pending_events: deque[Event] = deque()
         self._pending_changes: deque[tuple[str, str, Any, Any, bool]] = deque()  # (..., marked already)
         self._noted: dict[tuple[str, str], Any] = {}
         self._known_params: dict[str, dict[str, Any]] = {}
@@ -474,7 +389,6 @@ class Recorder(History):
         self._lock = threading.Lock()
         self._hooked: weakref.WeakSet[Session] = weakref.WeakSet()
         self._held: Held = {}  # the shown skills' held values (code versions), shared by the frames they hold for
-        self._held_stale = True
 
     @property
     def capacity(self) -> int:
@@ -492,9 +406,10 @@ class Recorder(History):
         if session is self._session:
             return self
         self._session = session
+        session.every_part = True
         if session not in self._hooked:  # a session keeps its listeners: hook each one once
             self._hooked.add(session)
-            session.add_frame_listener(self._on_frame)
+            session.add_frame_listener(lambda frame, s=session: self._on_frame(s, frame))
             session.add_listener(lambda event, s=session: self._on_event(s, event))
         self._last_frame_number = -2  # the next frame starts a new run
         return self
@@ -583,39 +498,24 @@ class Recorder(History):
         self._noted = {}
         self._outcome_seen = session.outcome is not None
         self._last_kick = session.sim.last_kick
-        self._follow_skills(session)
+        self._pending_changes.clear()  # changes made before this run began belong to the run before
 
-    def _follow_skills(self, session: Session) -> None:
-        """Read the robots' skill objects as they are now (at a run's start; after a code reload)."""
-        self._catalog_order = {name: i for i, name in enumerate(session.catalog.classes)}
-        # Per robot: the skills that can be shown (assigned, or ever run), in panel order.
-        self._sources: list[tuple[int, Any, Skill | None, list[_Shown], set[str]]] = []
-        for rid, skill_set in session.skill_sets.items():
-            assigned = session.assigned_skill(rid)
-            shown = [_Shown(assigned)] if assigned is not None else []
-            self._sources.append((rid, skill_set, assigned, shown, {e.name for e in shown}))
-        self._outcome_seen = session.outcome is not None
-        self._last_kick = session.sim.last_kick
-        self._held_stale = True  # new skill objects: their code versions may have changed
-        # Changes made before this run began belong to the run before (its meta holds their values).
-        self._pending_changes.clear()
-
-    def _on_frame(self, session: Session) -> None:
+    def _on_frame(self, session: Session, frame: Frame) -> None:
         if session is not self._session:
             return
         with self._lock:  # take() from another thread sees whole frames
-            self._record(session)
+            self._record(session, frame)
 
     def _mark(self, seq: int, kind: MarkerKind, fn: int, t: float, label: str,
               robot_id: int | None = None, skill: str | None = None) -> None:
         self._markers.append(Marker(seq, fn, t, kind, label, robot_id, skill))
 
-    def _record(self, session: Session) -> None:
-        fn = session.frame_number
+    def _record(self, session: Session, frame: Frame) -> None:
+        fn = frame.frame_number
         if fn != self._last_frame_number + 1 or session.seed != self._seed:
             self._restart(session)
         self._last_frame_number = fn
-        t = session.time_s
+        t = frame.time_s
         frames = self._frames
         if len(frames) == frames.maxlen:
             self._first_seq += 1
@@ -624,40 +524,15 @@ class Recorder(History):
                 markers.popleft()
         seq = self._first_seq + len(frames)
 
-        vf = session.vision.current
-        vt = vf.time_s
-        skills: dict[int, list[_Shown]] = {}
-        for rid, skill_set, assigned, shown, shown_names in self._sources:
-            ran = skill_set.last_ran
-            if ran:
-                for name in ran:
-                    if name not in shown_names:
-                        shown_names.add(name)
-                        self._add_shown(shown, assigned, skill_set.skills[name])
-            rows = []
-            for entry in shown:
-                name = entry.name
-                skill = entry.skill
-                has_run = name in ran
-                if has_run or skill is assigned or skill.initialized or skill.last_error:
-                    rows.append(entry.read(has_run, vt))
-                    since = skill.frustrated_since_s
-                    if has_run and since is not None and since == vt:
-                        self._mark(seq, MarkerKind.FRUSTRATED, fn, t, f"{name} frustrated (robot {rid})", rid, name)
-            if rows:
-                skills[rid] = rows
-        events: tuple[Event, ...] = ()
-        if self._pending_events:
-            got = []
-            while self._pending_events:
-                event = self._pending_events.popleft()
-                got.append(event)
-                kind = _EVENT_MARKERS.get(event.kind)
-                if kind is not None:
-                    label = f"{event.kind.value}: {event.message.splitlines()[0] if event.message else ''}"
-                    self._mark(seq, kind, fn, t, label, event.robot_id, event.skill)
-            events = tuple(got)
-        changes: tuple[ParamChange, ...] = ()
+        for rid, rows in frame.skills.items():
+            for row in rows:  # frustration onset: evaluate() turned False in this frame
+                if row.has_been_run and row.last_evaluation is False and row.frustrated_for_s == 0.0:
+                    self._mark(seq, MarkerKind.FRUSTRATED, fn, t, f"{row.name} frustrated (robot {rid})", rid, row.name)
+        for event in frame.events:
+            kind = _EVENT_MARKERS.get(event.kind)
+            if kind is not None:
+                label = f"{event.kind.value}: {event.message.splitlines()[0] if event.message else ''}"
+                self._mark(seq, kind, fn, t, label, event.robot_id, event.skill)
         if self._pending_changes:
             got_changes = []
             while self._pending_changes:
@@ -666,7 +541,7 @@ class Recorder(History):
                 got_changes.append(change)
                 if not marked:  # one made while paused is marked where it was made already
                     self._mark(seq, MarkerKind.PARAM_CHANGE, fn, t, _change_label(change), None, Path(file).stem)
-            changes = tuple(got_changes)
+            frame = frame._replace(param_changes=tuple(got_changes))
         kick = session.sim.last_kick
         if kick is not self._last_kick:
             self._last_kick = kick
@@ -675,31 +550,23 @@ class Recorder(History):
                 what = "chipped" if chip else "kicked"
                 label = f"{team.value} {rid} {what} at {speed:.2f} m/s"
                 self._mark(seq, MarkerKind.KICK, fn, t, label, rid if team is Team.OURS else None)
-        outcome = session.outcome
+        outcome = frame.outcome
         if outcome is not None and not self._outcome_seen:
             self._outcome_seen = True
-            self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {session.reason}")
+            self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {frame.reason}")
 
-        if self._held_stale:  # a skill shown for the first time, or a code reload: the table anew, if it changed
-            self._held_stale = False
-            held = held_values({rid: shown for rid, _, _, shown, _ in self._sources if shown})
-            if held != self._held:
-                self._held = held
-        frames.append(pack_frame(self._held, **frame_values(session, skills, events, changes)))
-
-    def _add_shown(self, shown: list[_Shown], assigned: Skill | None, skill: Skill) -> None:
-        """A skill ran for the first time: show it from now on, in the panel's order."""
-        shown.append(_Shown(skill))
-        self._held_stale = True
-        order = self._catalog_order
-        shown.sort(key=lambda e: (e.skill is not assigned, order.get(e.name, len(order))))
+        held = self._held
+        for rid, values in held_values(frame.skills).items():  # kept anew only where a code version changed
+            mine = held.get(rid)
+            if mine is None or any(mine.get(name) != v for name, v in values.items()):
+                self._held = held = {**held, rid: {**(mine or {}), **values}}
+        frames.append(pack_frame(held, **frame._asdict()))
 
     def _on_event(self, session: Session, event: Event) -> None:
         if session is not self._session:
             return
-        self._pending_events.append(event)
-        if event.kind is EventKind.CODE_RELOADED and self.meta is not None:
-            self._follow_skills(session)  # the robots run new skill objects from this frame on
+        if event.kind is EventKind.CODE_RELOADED:
+            self._pending_changes.clear()  # the new skill objects start with the values in force
         if event.kind is EventKind.PARAMS_LOADED and self.meta is not None:
             # A reload (the watcher, the browser, a test): record every value that changed and
             # was not noted already by whoever changed it.
@@ -715,56 +582,14 @@ class Recorder(History):
 
 
 
-def frame_values(session: Session, skills: Mapping[int, Sequence[Any]],
-                 events: tuple[Event, ...] = (), param_changes: tuple[ParamChange, ...] = ()) -> dict[str, Any]:
-    """The session's frame as it stands, by :class:`FrameRecord`'s field names (live objects:
-    pack them at once). ``skills`` are the panel's rows per robot (SkillRecords or ``_Shown``)."""
-    path = session.navigation.path
-    debug = {}
-    for rid, skill_set in session.skill_sets.items():
-        d = skill_set.debug
-        if d.points or d.lines or d.circles or d.texts:
-            debug[rid] = d
-    return {
-        "frame_number": session.frame_number,
-        "time_s": session.time_s,
-        "ball": session.ball,
-        "robot_list": session.robot_list,
-        "vision": session.vision.current,
-        "destinations": session.destinations,
-        "paths": {rid: path((Team.OURS, rid))[1:] for rid in session.destinations},  # its start: in vision
-        "skills": skills,
-        "stopped": [rid for rid, a in session.assignments.items() if a.stopped],
-        "validation_status": session.validation_status,
-        "debug": debug,
-        "outcome": session.outcome,
-        "reason": session.reason,
-        "events": events,
-        "param_changes": param_changes,
-    }
-
-
-def live_frame(session: Session) -> FrameRecord:
+def live_frame(session: Session) -> Frame:
     """The session's frame now, as the value a recording would hold (what the browser draws live).
 
-    Built on demand, through the same compact form a Recorder keeps (so a live frame and a
-    recorded one read alike, to the decimal), with the rows the panel shows: each robot's
-    assigned skill first, then the others that ran last frame, are initialized or raised, in
-    the catalog's order. Valid between frames (after ``reset``, a step, or a paused edit);
-    the headless loop never builds one.
+    Every part of ``session.frame()``, through the same compact form a Recorder keeps (so a
+    live frame and a recorded one read alike, to the decimal). Valid between frames (after
+    ``reset``, a step, or a paused edit); the headless loop never builds one.
     """
-    vt = session.vision.current.time_s
-    order = {name: i for i, name in enumerate(session.catalog.classes)}
-    skills: dict[int, list[_Shown]] = {}
-    for rid, skill_set in session.skill_sets.items():
-        assigned = session.assigned_skill(rid)
-        ran = skill_set.last_ran
-        shown = [s for name, s in skill_set.skills.items()
-                 if s is assigned or name in ran or s.initialized or s.last_error]
-        shown.sort(key=lambda s: (s is not assigned, order.get(s.get_name(), len(order))))
-        if shown:
-            skills[rid] = [_Shown(s).read(s.get_name() in ran, vt) for s in shown]
-    return unpack_frame(pack_frame(**frame_values(session, skills)), 0)
+    return unpack_frame(pack_frame(**session.frame()._asdict()), 0)
 
 _MISSING = object()
 _EVENT_MARKERS = {

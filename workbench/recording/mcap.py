@@ -2,7 +2,7 @@
 
 Files are MCAP (https://mcap.dev) with JSON messages and a JSON schema per channel, so
 Foxglove and PlotJuggler open them too; chunks are zstd-compressed. The topics are those the
-fields of :class:`~workbench.recording.frame.FrameRecord` name in their metadata, plus
+fields of :class:`~workbench.runtime.frame.Frame` name in their metadata, plus
 ``/markers``; each message holds the frame's ``frame_number`` and ``time_s`` and the topic's
 fields by name, and each schema is generated from the same declaration
 (:mod:`workbench.recording.codec`). The file's metadata record ``skill_workbench`` holds the
@@ -40,8 +40,9 @@ from workbench.recording.codec import (
     wire_name,
 )
 from workbench.recording.errors import RecordingError
-from workbench.recording.frame import FORMAT_VERSION, FrameRecord, Marker, RecordingMeta, SkillRecord
+from workbench.recording.frame import FORMAT_VERSION, Marker, RecordingMeta
 from workbench.recording.history import History, Recording, held_values, pack_frame, unpack_frame
+from workbench.runtime.frame import Frame, SkillRecord
 
 __all__ = ["METADATA_NAME", "TOPICS", "Topic", "load_recording", "save_recording"]
 
@@ -96,7 +97,7 @@ def _topic(topic: str, fields: list[Any], doc: str, *, head: int = 0) -> Topic:
 
 
 def _topics() -> dict[str, Topic]:
-    recorded = [f for f in declared_fields(FrameRecord) if f.metadata.get("recorded", True)]
+    recorded = [f for f in declared_fields(Frame) if f.metadata.get("recorded", True)]
     head = [f for f in recorded if "topic" not in f.metadata]
     grouped: dict[str, list[Any]] = {}
     for f in recorded:
@@ -116,7 +117,7 @@ _FRAME_TOPICS = tuple(t for name, t in TOPICS.items() if name != MARKERS)
 _MARKER_CODEC = codec_for(Marker)
 # The skill rows' held fields (their code version) are written where they change: in a robot's
 # first row of a skill and where the value differs from that robot's previous row of it.
-_SKILLS = next(f for f in declared_fields(FrameRecord) if f.name == "skills")
+_SKILLS = next(f for f in declared_fields(Frame) if f.name == "skills")
 _SKILLS_TOPIC, _SKILLS_WIRE = _SKILLS.metadata["topic"], wire_name(_SKILLS)
 _HELD_WIRES = tuple(wire_name(f) for f in declared_fields(SkillRecord) if f.metadata.get("held"))
 _NAME_WIRE = wire_name(next(f for f in declared_fields(SkillRecord) if f.name == "name"))
@@ -157,7 +158,7 @@ def _carry_held(skills: Any, last: dict[tuple[str, Any], dict[str, Any]]) -> Non
 # ----- saving ----------------------------------------------------------------------------
 
 
-def _frame_messages(frame: FrameRecord, written: dict[tuple[str, Any], tuple[Any, ...]]
+def _frame_messages(frame: Frame, written: dict[tuple[str, Any], tuple[Any, ...]]
                     ) -> Iterator[tuple[str, dict[str, Any]]]:
     """The messages of one frame, by topic (JSON-ready dicts); a topic whose fields are all
     empty this frame has none. ``written``: the skill rows' held values written so far (see
@@ -390,6 +391,8 @@ def _read_frames(messages: list[tuple[str, bytes]]) -> tuple[list[tuple[Any, ...
             if topic.topic == _SKILLS_TOPIC:
                 _carry_held(body.get(_SKILLS_WIRE), last_held)
             for name, wire, codec in topic.fields:
+                if wire not in body:  # a field declared after the file was written: its empty value
+                    continue
                 try:
                     values[name] = codec.from_json(body[wire])
                 except DeclarationError as exc:

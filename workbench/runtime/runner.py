@@ -2,14 +2,14 @@
 
 A :class:`Session` is the whole runtime of one play: simulator, vision, our robots' SkillSets,
 opponents, motion control, validations. Drivers (the command line, tests, the browser UI)
-call :meth:`Session.step` and read its state between frames; anything that changes the
-session from another thread goes through :meth:`Session.submit`, which runs it at the next
-frame boundary.
+call :meth:`Session.step`, which returns the frame's :class:`~workbench.runtime.frame.Frame`
+(the one value downstream reads: validations judge it, a Recorder keeps it, the browser draws
+it); anything that changes the session from another thread goes through
+:meth:`Session.submit`, which runs it at the next frame boundary.
 """
 
 from __future__ import annotations
 
-import enum
 import math
 import queue
 import traceback
@@ -25,25 +25,21 @@ from workbench.model.destination import Destination
 from workbench.model.world import BallState, RobotKey, RobotState, Team
 from workbench.plays.opponents import Opponent
 from workbench.plays.play import Play, RobotSetup, placement_problems
-from workbench.plays.validation import SKILL_READS, Facts, Mode, SkillFacts
+from workbench.plays.validation import SKILL_READS, Mode
+from workbench.runtime.frame import DebugRecord, Frame, Outcome, SkillAnswers, ValidationStatus
 from workbench.runtime.motion import MotionBatch
 from workbench.runtime.navigation import NavigationBatch, flags_of
 from workbench.runtime.skill import SKILL_FAILURES, Event, EventKind, Skill, Strategy
+from workbench.runtime.skill_rows import SkillRows
 from workbench.runtime.skill_set import ParamSource, SkillSet
 from workbench.runtime.vision import VisionFrame, VisionModule, VisionPreset
 from workbench.runtime.watchdog import Budget
 from workbench.sim.physics import Action, Simulator
 from workbench.workspace import SkillCatalog, Workspace
 
-__all__ = ["External", "Outcome", "Session", "SkillError", "TrialResult"]
+__all__ = ["External", "Frame", "Outcome", "Session", "SkillError", "TrialResult"]
 
 SKILL_BUDGET_S = 2.0
-
-
-class Outcome(enum.Enum):
-    SUCCESS = "success"
-    FAILURE = "failure"
-    TIMEOUT = "timeout"
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,13 +99,6 @@ class Assignment:
     robot_id: int
     skill: Skill
     stopped: bool = False
-
-
-@dataclass(slots=True)
-class ValidationStatus:
-    holds: bool = False
-    since_s: float | None = None  # eventually: when it started holding; always: when it stopped
-    satisfied: bool = False  # eventually: held for its hold_s; always: does not hold, within its grace
 
 
 @dataclass
@@ -197,7 +186,11 @@ class Session:
         # frame takes well under a millisecond; a skill past this never returns).
         self.skill_budget = Budget(SKILL_BUDGET_S)
         self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
-        self._frame_listeners: list[Callable[[Session], None]] = []
+        self._frame_listeners: list[Callable[[Frame], None]] = []
+        # Build every part of each frame (the panel's skill rows, Destinations, paths, debug
+        # drawing), not only the parts the validations read: a Recorder or the browser asks.
+        self.every_part = False
+        self._new_events: list[Event] = []  # reported since the last frame: the next frame's events
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
         self.seed = seed
         if misplaced := placement_problems(play, self.system):
@@ -285,9 +278,9 @@ class Session:
         self.frame_number = 0
         self.outcome: Outcome | None = None
         self.reason = ""
-        self.validation_status = [ValidationStatus() for _ in self.play.validations]
-        self._judged = list(zip(self.play.validations, self.validation_status, strict=True))
+        self.validation_status = tuple(ValidationStatus() for _ in self.play.validations)
         self._reads = frozenset().union(*(v.reads for v in self.play.validations))
+        self.follow_skills()
         self._skill_validations = [v for v in self.play.validations if v.reads & SKILL_READS]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
         # The frame loop's per-robot work, looked up once: (input offset, robot index, id,
@@ -337,21 +330,22 @@ class Session:
                 return
             change()
 
-    def step(self) -> None:
-        """One frame: vision -> skills -> evaluate/update -> motion control -> physics -> reset."""
+    def step(self) -> Frame | None:
+        """One frame: vision -> skills -> evaluate/update -> motion control -> physics -> reset,
+        then the frame's value, judged by the play's validations. None once the run has ended."""
         if not self._inbox.empty():
             self.apply_pending()
         if self.outcome is not None:
-            return
+            return None
         if self.external is not None:
             self.external.pull(self)
         frame_number = self.frame_number
         time_s = frame_number * self._frame_dt_s
         vision = self.vision
         if vision.perfect:  # no RobotState objects unless something asks for them
-            frame = vision.observe_values(frame_number, time_s, self.ball, self._robot_keys, self._robot_values)
+            seen = vision.observe_values(frame_number, time_s, self.ball, self._robot_keys, self._robot_values)
         else:
-            frame = vision.observe(frame_number, time_s, self.ball, self.robot_list)
+            seen = vision.observe(frame_number, time_s, self.ball, self.robot_list)
         for debug in self._debug_draws:
             debug.clear()
         budget = self.skill_budget
@@ -369,14 +363,19 @@ class Session:
                     self._stop(robot_id, failed[0], None)
         finally:
             budget.disarm()
-        self._drive(frame, time_s)
+        self._drive(seen, time_s)
         self._snapshot()
         for skill_set in self.skill_sets.values():
             skill_set.reset_skills()
         self.frame_number = frame_number + 1
-        self._judge()
+        frame = self.frame(every_part=self.every_part)
+        if self._new_events:
+            self._new_events = []
+        self._judge(frame)
+        frame = frame.judged(self.validation_status, self.outcome, self.reason)
         for listener in self._frame_listeners:
-            listener(self)
+            listener(frame)
+        return frame
 
     def _drive(self, frame: VisionFrame, time_s: float) -> None:
         """Navigation, motion control and physics of the frame: every robot's seen pose and
@@ -534,15 +533,15 @@ class Session:
         sim = self.sim
         self.ball = sim.ball()
         self._robot_values = sim.robot_values()
-        self._robot_list: list[RobotState] | None = None
+        self._robot_list: tuple[RobotState, ...] | None = None
         self._robots: dict[RobotKey, RobotState] | None = None
 
     @property
-    def robot_list(self) -> list[RobotState]:
+    def robot_list(self) -> tuple[RobotState, ...]:
         """The true robots after the last physics step, in the simulator's order."""
         robot_list = self._robot_list
         if robot_list is None:
-            robot_list = self._robot_list = self.sim.robots_from(self._robot_values)
+            robot_list = self._robot_list = tuple(self.sim.robots_from(self._robot_values))
         return robot_list
 
     def _report(self, event: Event) -> None:
@@ -555,6 +554,9 @@ class Session:
             if self.first_error is None:
                 self.first_error = error
         self.events.append(event)
+        self._new_events.append(event)
+        if event.kind is EventKind.CODE_RELOADED:
+            self.follow_skills()  # the robots run new skill objects from this frame on
         for listener in self._listeners:
             listener(event)
 
@@ -562,9 +564,9 @@ class Session:
         """Call ``listener`` with every Event the session reports."""
         self._listeners.append(listener)
 
-    def add_frame_listener(self, listener: Callable[[Session], None]) -> None:
-        """Call ``listener(session)`` at the end of every frame (after validations): a recorder's
-        hook. It runs on the stepping thread and must be quick."""
+    def add_frame_listener(self, listener: Callable[[Frame], None]) -> None:
+        """Call ``listener(frame)`` with every frame's value at the end of its step (after the
+        validations): a recorder's hook. It runs on the stepping thread and must be quick."""
         self._frame_listeners.append(listener)
 
     def _stop(self, robot_id: int, skill: Skill, hook: str | None) -> None:
@@ -588,63 +590,103 @@ class Session:
         me = self.vision.current.ours[robot_id]
         self.destinations[robot_id].hold(me.x, me.y, me.heading)
 
-    def facts(self) -> Facts:
-        """This frame as the play's validations judge it: a frozen value holding what they read
-        (each kind's ``reads``), asked of the simulator and the assigned skills in the order of
-        the play's validations."""
-        reads = self._reads
+    def follow_skills(self) -> None:
+        """Read the robots' skill objects anew for the panel's rows (at a reset; after a live-code
+        reload swapped some)."""
+        assigned = {rid: a.skill for rid, a in self.assignments.items()}
+        self._skill_rows = SkillRows(self.skill_sets, assigned, self.catalog.classes)
+
+    def frame(self, *, every_part: bool = True) -> Frame:
+        """This frame's value as it stands (after the last step, a reset or an edit while paused),
+        with the validations' standing of the last step. ``every_part`` False: only the parts the
+        play's validations read (the head, the ball, vision and events always), as a headless
+        step builds it; the skills are asked in the order of the play's validations."""
+        reads = self._reads if not every_part else None
         sim = self.sim
-        skills: dict[int, SkillFacts] = {}
+        answers: dict[int, SkillAnswers] = {}
         for v in self._skill_validations:  # each one's question, in the play's order
             rid = v.args["robot"]
             if (skill := self.assigned_skill(rid)) is None:
                 continue
-            have = skills.get(rid) or SkillFacts(frustrated_for_s=skill.frustrated_for_s)
+            have = answers.get(rid) or SkillAnswers(frustrated_for_s=skill.frustrated_for_s)
             if "skill_valid" in v.reads and have.valid is None:
                 have = have._replace(valid=bool(skill.is_valid()))
-            if "skill_finished" in v.reads and v.args["tolerance"] not in have.finished:
-                finished = {**have.finished, v.args["tolerance"]: bool(skill.is_finished(v.args["tolerance"]))}
-                have = have._replace(finished=finished)
-            skills[rid] = have
-        return Facts(
+            if "skill_finished" in v.reads and all(t != v.args["tolerance"] for t, _ in have.finished):
+                tolerance = v.args["tolerance"]
+                have = have._replace(finished=(*have.finished, (tolerance, bool(skill.is_finished(tolerance)))))
+            answers[rid] = have
+        vision = self.vision.current
+        frame = Frame(
+            0,
+            self.frame_number,
             self.time_s,
-            self.system,
             self.ball,
-            robots=self.robots if "robots" in reads else Facts._field_defaults["robots"],
-            possession=sim.possession() if "possession" in reads else None,
-            goal=sim.goal_scored() if "goal" in reads else None,
-            ball_out_of_field=sim.ball_out_of_field() if "ball_out_of_field" in reads else False,
-            opponent_kicked="opponent_kicked" in reads and any(o.kicked for o in self.opponents.values()),
-            skills=skills,
+            vision,
+            robot_list=self.robot_list if reads is None or "robots" in reads else (),
+            possession=sim.possession() if reads is None or "possession" in reads else None,
+            goal=sim.goal_scored() if reads is None or "goal" in reads else None,
+            ball_out_of_field=(reads is None or "ball_out_of_field" in reads) and sim.ball_out_of_field(),
+            opponent_kicked=(reads is None or "opponent_kicked" in reads)
+            and any(o.kicked for o in self.opponents.values()),
+            answers=answers,
             errors=len(self.errors),
+            events=tuple(self._new_events),
+            system=self.system,
+            validation_status=self.validation_status,
+            outcome=self.outcome,
+            reason=self.reason,
         )
+        if every_part:
+            frame = frame._replace(**self._panel_parts(vision.time_s))
+        return frame
 
-    def _judge(self) -> None:
-        t = self.frame_number * self._frame_dt_s
+    def _panel_parts(self, vision_time_s: float) -> dict[str, Any]:
+        """The parts of a frame only the browser and a recording show: Destinations and paths,
+        the panel's skill rows, the robots stopped, what the skills drew (fresh values)."""
+        path = self.navigation.path
+        debug = {}
+        for rid, skill_set in self.skill_sets.items():
+            d = skill_set.debug
+            if d.points or d.lines or d.circles or d.texts:
+                debug[rid] = DebugRecord(tuple(d.points), tuple(d.lines), tuple(d.circles), tuple(d.texts))
+        return {
+            "destinations": {rid: Destination(d.x, d.y, d.rotation, d.dribble, d.kick_speed_mps, d.chip,
+                                              d.max_speed_mps) for rid, d in self.destinations.items()},
+            "paths": {rid: path((Team.OURS, rid))[1:] for rid in self.destinations},  # its start: in vision
+            "skills": self._skill_rows.rows(vision_time_s),
+            "stopped": frozenset(rid for rid, a in self.assignments.items() if a.stopped),
+            "debug": debug,
+        }
+
+    def _judge(self, frame: Frame) -> None:
+        """The play's validations on ``frame``: each one's new status, and the run's outcome if
+        this frame decides it."""
+        t = frame.time_s
         all_done = True
-        facts = self.facts()
-        for v, status in self._judged:
-            ok = v.holds(facts)
-            status.holds = ok
-            if v.mode is Mode.ALWAYS:
-                if ok:
-                    status.since_s, status.satisfied = None, False
+        statuses = list(self.validation_status)
+        try:
+            for i, (v, before) in enumerate(zip(self.play.validations, self.validation_status, strict=True)):
+                ok = v.holds(frame)
+                if v.mode is Mode.ALWAYS:
+                    if ok:
+                        statuses[i] = ValidationStatus(True, None, False)
+                        continue
+                    since = t if before.since_s is None else before.since_s
+                    satisfied = t - since < v.grace_s - 1e-9
+                    statuses[i] = ValidationStatus(False, since, satisfied)
+                    if not satisfied:
+                        self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
+                        return
+                    all_done = False  # a run does not succeed while one of its rules is lapsed
                     continue
-                if status.since_s is None:
-                    status.since_s = t
-                status.satisfied = t - status.since_s < v.grace_s - 1e-9
-                if not status.satisfied:
-                    self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
-                    return
-                all_done = False  # a run does not succeed while one of its rules is lapsed
-                continue
-            if ok:
-                if status.since_s is None:
-                    status.since_s = t
-                status.satisfied = t - status.since_s >= v.hold_s - 1e-9
-            else:
-                status.since_s, status.satisfied = None, False
-            all_done = all_done and status.satisfied
+                if ok:
+                    since = t if before.since_s is None else before.since_s
+                    statuses[i] = ValidationStatus(True, since, t - since >= v.hold_s - 1e-9)
+                else:
+                    statuses[i] = ValidationStatus(False, None, False)
+                all_done = all_done and statuses[i].satisfied
+        finally:
+            self.validation_status = tuple(statuses)
         if all_done:
             self.outcome, self.reason = Outcome.SUCCESS, "all validations held"
             return
@@ -664,5 +706,3 @@ class Session:
                 if v.mode is Mode.EVENTUALLY and not s.satisfied
             ]
             self.outcome, self.reason = Outcome.TIMEOUT, "not reached: " + "; ".join(pending)
-
-

@@ -33,7 +33,7 @@ from workbench.config.params import ParamsError, ParamSpec, Problem, load_params
 from workbench.config.yaml_edit import YamlEditError
 from workbench.model.world import BallState, RobotState, Team
 from workbench.plays.validation import Standing, failure_words, standing
-from workbench.recording import FrameRecord, History, MarkerKind, SkillRecord
+from workbench.recording import Frame, History, MarkerKind, SkillRecord
 from workbench.runtime.skill import Event
 from workbench.runtime.vision import VisionPreset
 from workbench.ui.commands import Command, NewSeed, Pause, Reset, SelectPlay, SetSpeed, SetVision, Start, Step
@@ -191,7 +191,7 @@ class ControlsPanel:
     def update_status(self, text: str) -> None:
         set_markdown(self.status, text)
 
-    def show_outcome(self, frame: FrameRecord | None, validations: Sequence[Any] = ()) -> None:
+    def show_outcome(self, frame: Frame | None, validations: Sequence[Any] = ()) -> None:
         """The run's outcome as of ``frame`` (nothing while it runs); for a failure, which of the play's
         ``validations`` failed and where."""
         if frame is None or frame.outcome is None:
@@ -219,7 +219,7 @@ class ControlsPanel:
             f"| this session | {t.runs} | {t.successes} | {f'{median:.2f} s' if median is not None else '–'} |"
         )
 
-    def update_validations(self, validations: Sequence[Any], frame: FrameRecord | None) -> None:
+    def update_validations(self, validations: Sequence[Any], frame: Frame | None) -> None:
         """The play's validations (``label``s) with their status in ``frame``."""
         if frame is None:
             self.validations.content = ""
@@ -234,7 +234,7 @@ _STANDING_SHOWN = {  # how each standing reads in the validations table (bold: t
 }
 
 
-def validations_markdown(validations: Sequence[Any], frame: FrameRecord) -> str:
+def validations_markdown(validations: Sequence[Any], frame: Frame) -> str:
     """The play's validations with their standing in ``frame`` (live or recorded): an ``eventually``
     that has not held yet is pending, not failing."""
     ended = frame.outcome is not None
@@ -256,7 +256,7 @@ def validations_markdown(validations: Sequence[Any], frame: FrameRecord) -> str:
 _NO_SKILLS = "_no robot runs a skill in this play_"
 
 
-def skill_state_markdown(frame: FrameRecord) -> str:
+def skill_state_markdown(frame: Frame) -> str:
     """The skill state of a frame (live or recorded), one table per robot (skills as columns)."""
     parts: list[str] = []
     for robot_id in sorted(frame.skills):
@@ -303,7 +303,7 @@ class StatePanel:
         self._recorded: tuple[Any, list[Event]] | None = None  # scrubbing: (the history, its events)
         self._last = ""
 
-    def update(self, frame: FrameRecord | None) -> None:
+    def update(self, frame: Frame | None) -> None:
         """Show a frame's skill state (None: no session)."""
         self.show_text("_no session: see the Run tab_" if frame is None else skill_state_markdown(frame))
 
@@ -387,7 +387,7 @@ class PlotPanel:
         self._known = names
         self._known_keys = set(names)
 
-    def attach(self, frame: FrameRecord) -> None:
+    def attach(self, frame: Frame) -> None:
         """A new run: offer its series (those of its first frame) before it has a history."""
         self._run, self._rows, self._shown = None, {}, None
         self.known = sorted(frame_row(frame.ball, frame.robot_list, frame.skills))

@@ -36,7 +36,7 @@ from workbench.ui.viser_writes import set_position, set_scene_props
 
 if TYPE_CHECKING:
     from workbench.model.world import RobotState
-    from workbench.recording.frame import FrameRecord
+    from workbench.runtime.frame import Frame
 
 __all__ = ["ID_HEIGHT_FRAC", "LEGEND", "DrawOptions", "FieldScene", "Interaction", "legend_html", "parse_color"]
 
@@ -575,14 +575,14 @@ class FieldScene:
         if self.ids is not None:
             self._put(self.ids, "visible", False, False)
 
-    def update(self, frame: FrameRecord) -> None:
+    def update(self, frame: Frame) -> None:
         """Draw a frame: the live one or a recorded one alike (call inside ``server.atomic()``)."""
         try:
             self._draw(frame)
         finally:
             self._flush()
 
-    def _draw(self, frame: FrameRecord) -> None:
+    def _draw(self, frame: Frame) -> None:
         opts = self.options
         rob = self.system.robot
         ball = frame.ball
@@ -633,7 +633,7 @@ class FieldScene:
         self._update_debug(frame)
         self._update_validations(frame, robots)
 
-    def _update_destinations(self, frame: FrameRecord, robots: dict) -> None:
+    def _update_destinations(self, frame: Frame, robots: dict) -> None:
         ours = self._teams[Team.OURS].keys
         show = self.options.destinations and bool(ours)
         put = self._put
@@ -670,7 +670,7 @@ class FieldScene:
 
             put(self.dest_lines, "points", path.round(4).tobytes(), paths)
 
-    def _update_planned_paths(self, frame: FrameRecord) -> None:
+    def _update_planned_paths(self, frame: Frame) -> None:
         """Each of our robots' planned path (navigation): from where it was seen (the frame's
         vision), through its intermediate point if the straight way was blocked, to its target
         kept in the field."""
@@ -700,7 +700,7 @@ class FieldScene:
 
         self._put(self.planned_paths, "points", arr.round(4).tobytes(), points)
 
-    def _update_debug(self, frame: FrameRecord) -> None:
+    def _update_debug(self, frame: Frame) -> None:
         opts = self.options
         put = self._put
         points, lines, circles, texts = [], [], [], []
@@ -745,7 +745,7 @@ class FieldScene:
             else:
                 put(label, "visible", False, False)
 
-    def _update_validations(self, frame: FrameRecord, robots: dict) -> None:
+    def _update_validations(self, frame: Frame, robots: dict) -> None:
         validations = self._validations
         show = self.options.validations and bool(validations)
         put = self._put

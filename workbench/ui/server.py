@@ -41,7 +41,7 @@ from workbench.config.params import ParamsError
 from workbench.config.watcher import FileChange, Watcher
 from workbench.model.world import Team
 from workbench.plays.play import load_play
-from workbench.recording import FrameRecord, History, Recorder, Recording, RecordingError, live_frame, run_from_here
+from workbench.recording import Frame, History, Recorder, Recording, RecordingError, live_frame, run_from_here
 from workbench.runtime.code_reload import CodeChange, CodeReloader, apply_code_change
 from workbench.runtime.runner import External, Session
 from workbench.runtime.skill import Event, EventKind
@@ -163,7 +163,7 @@ class Workbench:
         self._recent_events: dict[str, float] = {}
         # Measured, shown in the status line.
         self.step_ms = 0.0
-        self._frame: FrameRecord | None = None  # the live frame, once built this pass (see _live)
+        self._frame: Frame | None = None  # the live frame, once built this pass (see _live)
         self._frame_of: Session | None = None
         self._scene_of: Session | Recording | None = None  # whose robots and validations the scene has
         self._changed_at: tuple[Session, int] | None = None  # the session and frame last changed between frames
@@ -681,7 +681,7 @@ class Workbench:
             elif (rec := self.recorder).session is s and len(rec) and rec.frame_number(-1) == s.frame_number:
                 self.plot.show(rec, len(rec) - 1)
 
-    def _attach_scene(self, source: Session | Recording, frame: FrameRecord) -> None:
+    def _attach_scene(self, source: Session | Recording, frame: Frame) -> None:
         """Give the scene the robots and validations of what it draws (the live run, or an opened
         file), when that changes."""
         if self._scene_of is source:
@@ -693,7 +693,7 @@ class Workbench:
             assert source.meta is not None
             self.scene.attach(self.scene.system, source.frame(0).robot_list, source.meta.validations)
 
-    def _live(self, s: Session) -> FrameRecord:
+    def _live(self, s: Session) -> Frame:
         """The live frame, once a pass for every part that draws it: the recorder's newest frame
         when it is the session's now (read back: a quarter of what building one costs), else
         (before the first frame, after a change between frames) built by ``live_frame``."""

@@ -2,7 +2,7 @@
 
 The panel only keeps the history snapshot and the index under the cursor; whoever owns it (the
 live loop, or the replay server's loop) calls :meth:`TimelinePanel.tick` 10-75 times a second
-and draws the frame it returns (a :class:`~workbench.recording.FrameRecord`, drawn by the scene
+and draws the frame it returns (a :class:`~workbench.recording.Frame`, drawn by the scene
 and the panels as they draw the live frame). Widget writes happen at most at the panel period (~10 Hz).
 """
 
@@ -20,7 +20,7 @@ from typing import Any
 
 import viser
 
-from workbench.recording import FrameRecord, History, MarkerKind, Recording, RecordingError, load_recording
+from workbench.recording import Frame, History, MarkerKind, Recording, RecordingError, load_recording
 from workbench.ui.panels import _fmt
 
 __all__ = ["TimelinePanel", "REPLAY_SPEEDS"]
@@ -322,7 +322,7 @@ class TimelinePanel:
         with self._lock:
             return self.history, self.index
 
-    def tick(self) -> tuple[FrameRecord | None, bool]:
+    def tick(self) -> tuple[Frame | None, bool]:
         """(the frame under the cursor or None, whether it changed since the last tick)."""
         with self._lock:
             h, i = self.history, self.index
