@@ -153,6 +153,11 @@ class External(Protocol):
     def push(self, session: Session, actions: list[Action]) -> None: ...
 
 
+# The statuses most frames give (values: a frame's status may be the one of the frame before).
+_HOLDS = ValidationStatus(True, None, False)  # an always that holds
+_NOT_HOLDING = ValidationStatus()  # an eventually that does not hold
+
+
 class Session:
     """One play's runtime. ``reset`` rebuilds the world from the play with a seed."""
 
@@ -669,7 +674,7 @@ class Session:
                 ok = v.holds(frame)
                 if v.mode is Mode.ALWAYS:
                     if ok:
-                        statuses[i] = ValidationStatus(True, None, False)
+                        statuses[i] = _HOLDS
                         continue
                     since = t if before.since_s is None else before.since_s
                     satisfied = t - since < v.grace_s - 1e-9
@@ -681,9 +686,11 @@ class Session:
                     continue
                 if ok:
                     since = t if before.since_s is None else before.since_s
-                    statuses[i] = ValidationStatus(True, since, t - since >= v.hold_s - 1e-9)
+                    done = t - since >= v.hold_s - 1e-9
+                    if not (before.holds and before.satisfied is done and before.since_s == since):
+                        statuses[i] = ValidationStatus(True, since, done)
                 else:
-                    statuses[i] = ValidationStatus(False, None, False)
+                    statuses[i] = _NOT_HOLDING
                 all_done = all_done and statuses[i].satisfied
         finally:
             self.validation_status = tuple(statuses)
