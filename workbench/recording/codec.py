@@ -739,7 +739,8 @@ def _record_codec(cls: type) -> Codec:
                 out[i] = p(out[i])
             return tuple(out)
 
-        # A NamedTuple of atoms is kept as it is (a live one, a DebugDraw's point, is a plain tuple).
+        # A NamedTuple whose fields keep as they are is kept as it is (pickled with its frame; a
+        # live one, a DebugDraw's point, is a plain tuple).
         if not packing:  # the attribute getter alone (no Python frame in the hot path)
             codec.pack = _identity if whole else (lambda v: (get_all(v),)) if single else get_all
         else:

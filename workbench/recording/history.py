@@ -67,13 +67,15 @@ _EVENTS = _BODY_NAMES.index("events")
 # A skill row's held fields (its code version): not in the rows of the blob, but in a table per
 # robot and skill name that a frame refers to, one table object shared by every frame it holds for.
 HELD = tuple(f.name for f in declared_fields(SkillRecord) if f.metadata.get("held"))
+_HELD_FROM = len(SkillRecord._fields) - len(HELD)  # a row's held fields are its last ones: row[_HELD_FROM:]
+assert SkillRecord._fields[_HELD_FROM:] == HELD, "SkillRecord's held fields must be declared last"
 
 Held = dict[int, dict[str, tuple[Any, ...]]]  # robot id -> skill name -> the held fields' values
 
 
 def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
     """The held fields' values of skill rows (SkillRecords), per robot and skill name."""
-    return {rid: {row.name: tuple(getattr(row, n) for n in HELD) for row in rows} for rid, rows in skills.items()}
+    return {rid: {row.name: row[_HELD_FROM:] for row in rows} for rid, rows in skills.items()}
 
 
 def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
@@ -556,10 +558,12 @@ class Recorder(History):
             self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {frame.reason}")
 
         held = self._held
-        for rid, values in held_values(frame.skills).items():  # kept anew only where a code version changed
-            mine = held.get(rid)
-            if mine is None or any(mine.get(name) != v for name, v in values.items()):
-                self._held = held = {**held, rid: {**(mine or {}), **values}}
+        for rid, rows in frame.skills.items():  # the table kept anew only where a code version changed
+            mine = held.get(rid, {})
+            for row in rows:
+                if mine.get(row.name) != row[_HELD_FROM:]:
+                    self._held = held = {**held, rid: {**mine, **held_values({rid: rows})[rid]}}
+                    break
         frames.append(pack_frame(held, **frame._asdict()))
 
     def _on_event(self, session: Session, event: Event) -> None:

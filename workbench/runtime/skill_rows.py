@@ -10,6 +10,7 @@ rows of the frames it builds whole (under a Recorder or the browser); headless t
 from __future__ import annotations
 
 import enum
+import functools
 from collections.abc import Mapping
 from typing import Any
 
@@ -29,6 +30,7 @@ def _state_value(value: Any) -> Any:
     return value if value is None or isinstance(value, str | int | float | bool) else str(value)
 
 
+@functools.cache  # an Enum member's name and value are slow to read, and never change
 def _state(state: enum.Enum | None) -> tuple[str | None, Any]:
     """The state Enum member's name and its value (None, None without a state)."""
     if state is None:
@@ -64,7 +66,9 @@ class _Shown:
                 finished = _raised(exc)
         try:
             got = skill.exposed_values()
-            exposed: dict[str, Any] | str = dict(got) if isinstance(got, Mapping) else str(got)
+            exposed: dict[str, Any] | str = (
+                got.copy() if type(got) is dict else dict(got) if isinstance(got, Mapping) else str(got)
+            )
         except Exception as exc:
             exposed = _raised(exc)
         since = skill.frustrated_since_s
@@ -110,11 +114,11 @@ class SkillRows:
                     names.add(name)
                     shown.append(_Shown(skill_set.skills[name]))
                     shown.sort(key=lambda s, a=assigned: (s.skill is not a, self._order.get(s.name, len(self._order))))
-            rows = tuple(
-                entry.row(entry.name in ran, vision_time_s)
-                for entry in shown
-                if entry.name in ran or entry.skill is assigned or entry.skill.initialized or entry.skill.last_error
-            )
+            rows = []
+            for entry in shown:
+                has_run = entry.name in ran
+                if has_run or entry.skill is assigned or entry.skill.initialized or entry.skill.last_error:
+                    rows.append(entry.row(has_run, vision_time_s))
             if rows:
-                out[rid] = rows
+                out[rid] = tuple(rows)
         return out
