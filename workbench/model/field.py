@@ -2,18 +2,25 @@
 
 Coordinates: metres, origin at the centre spot, +x towards *their* goal (the one we attack),
 +y to the left looking at it. Headings are radians from +x, counter-clockwise.
+
+The derived dimensions (``half_length_m``, ``wall_x_m``, the goals' centres...) are computed
+once per geometry, on first use, and then read like fields: skills ask for them many times a
+frame.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from workbench.config.params import param
 
 __all__ = ["FieldGeometry"]
 
 
-@dataclass(frozen=True, slots=True)
+# Not slots: the derived dimensions are cached_property values kept in the instance's __dict__
+# (computed once; a frozen dataclass's fields and equality are unchanged by them).
+@dataclass(frozen=True)
 class FieldGeometry:
     field_length_m: float = param(doc="between the goal lines", min=1.0, max=30.0)
     field_width_m: float = param(doc="between the touch lines", min=1.0, max=20.0)
@@ -28,29 +35,29 @@ class FieldGeometry:
     center_circle_radius_m: float = param(doc="centre circle radius", min=0.1, max=3.0)
     robots_per_team: int = param(doc="robots a team", min=1, max=16)
 
-    @property
+    @cached_property
     def half_length_m(self) -> float:
         return self.field_length_m / 2
 
-    @property
+    @cached_property
     def half_width_m(self) -> float:
         return self.field_width_m / 2
 
-    @property
+    @cached_property
     def their_goal(self) -> tuple[float, float]:
         """Centre of the goal we attack, on its goal line."""
         return (self.half_length_m, 0.0)
 
-    @property
+    @cached_property
     def our_goal(self) -> tuple[float, float]:
         return (-self.half_length_m, 0.0)
 
-    @property
+    @cached_property
     def wall_x_m(self) -> float:
         """x of the walls behind the goals."""
         return self.half_length_m + self.goal_boundary_width_m
 
-    @property
+    @cached_property
     def wall_y_m(self) -> float:
         """y of the walls along the touch lines."""
         return self.half_width_m + self.boundary_width_m

@@ -64,8 +64,14 @@ def angle_to(ax: float, ay: float, bx: float, by: float) -> float:
 
 
 def clamp(value: float, low: float, high: float) -> float:
-    """``value`` limited to [low, high] (``low <= high``)."""
-    return max(low, min(high, value))
+    """``value`` limited to [low, high] (``low <= high``): ``max(low, min(high, value))``.
+
+    Written as the comparisons those builtins make (``min`` keeps its first argument unless
+    the next is smaller, ``max`` unless the next is larger), so a NaN, a -0.0 and ties give
+    exactly what min/max give, at a fraction of their call cost.
+    """
+    below_high = value if value < high else high
+    return below_high if below_high > low else low
 
 
 def clamp_point(x: float, y: float, half_x_m: float, half_y_m: float) -> tuple[float, float]:
@@ -92,7 +98,7 @@ def point_segment_distance(px: float, py: float, ax: float, ay: float, bx: float
     """(metres from p to the segment ab, position 0..1 along ab of its point nearest p)."""
     dx, dy = bx - ax, by - ay
     length2 = dx * dx + dy * dy
-    t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / length2))
+    t = 0.0 if length2 == 0 else clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0)
     return math.hypot(px - (ax + t * dx), py - (ay + t * dy)), t
 
 

@@ -168,12 +168,11 @@ class VisionModule:
         assert self._perfect, "realistic vision observes states: use observe()"
         ours: dict[int, RobotObservation] = {}
         theirs: dict[int, RobotObservation] = {}
-        k = 0
-        for team, robot_id in keys:
+        v = iter(values)  # six values a robot: zip takes them in turn
+        for (team, robot_id), x, y, heading, vx, vy, omega in zip(keys, v, v, v, v, v, v, strict=True):
             (ours if team is Team.OURS else theirs)[robot_id] = RobotObservation(
-                team, robot_id, values[k], values[k + 1], values[k + 2], values[k + 3], values[k + 4], values[k + 5]
+                team, robot_id, x, y, heading, vx, vy, omega
             )
-            k += 6
         frame = self.current = VisionFrame(
             frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs
         )
