@@ -401,25 +401,31 @@ static Leg leg_of(const NavLimits *n, double ax, double ay, double bx, double by
     return g;
 }
 
-/* Where along the leg (0..1) robot i first meets obstacle j, or -1: robot j (NAV_ROBOTS) or,
- * for j = count, the ball (NAV_BALL), predicted along its velocity up to the horizon, tested in
+/* What a leg is tested against, read once a frame (navigate): robot j for j < count, the ball
+ * for j = count; where it is and its velocity (as seen), how far it reaches (the two bodies'
+ * reach), and |vx| + |vy| (how fast it can leave a box, for meets' quick test). */
+typedef struct {
+    double px, py, vx, vy, reach, spread;
+} Obstacle;
+
+/* The obstacles robot i's legs are tested against, by flags: j from *first to *last (both
+ * included), except i itself: the other robots (NAV_ROBOTS), then the ball (NAV_BALL, j = count). */
+static inline void obstacle_range(int count, int flags, int *first, int *last) {
+    *first = flags & NAV_ROBOTS ? 0 : count;
+    *last = flags & NAV_BALL ? count : count - 1;
+}
+
+/* Where along the leg (0..1) a robot first meets obstacle j (one obstacle_range names), or -1:
+ * a robot or, for j = count, the ball, predicted along its velocity up to the horizon, tested in
  * the obstacle's frame (the robot's motion relative to it is the segment between the two
  * relative positions). An obstacle the robot starts inside of and moves away from is no
  * obstacle; on the last leg neither is one the destination is inside of (the skill wants to
  * be there). */
-static inline double meets(const NavLimits *n, const Leg *g, int i, int j, int count, const double *motion,
-                           const double *nav, const double *ball, int flags) {
-    double px, py, vx, vy, reach;
-    if (j == count) {
-        if (!(flags & NAV_BALL)) return -1.0;
-        px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
-    } else {
-        if (j == i || !(flags & NAV_ROBOTS)) return -1.0;
-        px = motion[7 * j], py = motion[7 * j + 1], vx = nav[3 * j], vy = nav[3 * j + 1];
-        reach = n->robot_reach;
-    }
+static inline double meets(const NavLimits *n, const Leg *g, int j, int count, const Obstacle *obs) {
+    const Obstacle *o = obs + j;
+    double px = o->px, py = o->py, vx = o->vx, vy = o->vy, reach = o->reach;
     { /* far from the leg's box, whatever it does within the horizon: not in the way */
-        double reach_out = reach + (fabs(vx) + fabs(vy)) * g->h1;
+        double reach_out = reach + o->spread * g->h1;
         if ((px + reach_out < g->lo_x) | (px - reach_out > g->hi_x) | (py + reach_out < g->lo_y) |
             (py - reach_out > g->hi_y))
             return -1.0;
@@ -455,14 +461,15 @@ static inline double meets(const NavLimits *n, const Leg *g, int i, int j, int c
 /* The first obstacle robot i meets on the leg a -> b (meets: robots, then the ball), or, when
  * none, a defense area it crosses (NAV_DEFENSE_AREAS: -2 theirs, -3 ours), or -1;
  * *first_t is where along the leg it is met. */
-static int first_obstacle(const NavLimits *n, int i, int count, const double *motion, const double *nav,
-                          const double *ball, int flags, double ax, double ay, double bx, double by, double t0,
-                          double t1, int last, double *first_t) {
+static int first_obstacle(const NavLimits *n, int i, int count, const Obstacle *obs, int flags, double ax,
+                          double ay, double bx, double by, double t0, double t1, int last, double *first_t) {
     Leg g = leg_of(n, ax, ay, bx, by, t0, t1, last);
-    int found = -1;
+    int found = -1, first, final;
     double best = 2.0;
-    for (int j = 0; j <= count; j++) {
-        double t = meets(n, &g, i, j, count, motion, nav, ball, flags);
+    obstacle_range(count, flags, &first, &final);
+    for (int j = first; j <= final; j++) {
+        if (j == i) continue;
+        double t = meets(n, &g, j, count, obs);
         if (t >= 0.0 && t < best) {
             best = t;
             found = j;
@@ -480,13 +487,14 @@ static int first_obstacle(const NavLimits *n, int i, int count, const double *mo
  * obstacle that blocked the last leg tried (*hint, updated; -1: none): a blocked candidate is
  * told so after one test instead of a scan of every robot. Which obstacle blocks does not
  * matter here, only whether one does. */
-static int blocked(const NavLimits *n, int i, int count, const double *motion, const double *nav, const double *ball,
-                   int flags, double ax, double ay, double bx, double by, double t0, double t1, int last, int *hint) {
+static int blocked(const NavLimits *n, int i, int count, const Obstacle *obs, int flags, double ax, double ay,
+                   double bx, double by, double t0, double t1, int last, int *hint) {
     Leg g = leg_of(n, ax, ay, bx, by, t0, t1, last);
-    int h = *hint;
-    if (h >= 0 && meets(n, &g, i, h, count, motion, nav, ball, flags) >= 0.0) return 1;
-    for (int j = 0; j <= count; j++) {
-        if (j != h && meets(n, &g, i, j, count, motion, nav, ball, flags) >= 0.0) {
+    int h = *hint, first, final; /* h: an obstacle of the range (one blocked or first_obstacle found) */
+    if (h >= 0 && meets(n, &g, h, count, obs) >= 0.0) return 1;
+    obstacle_range(count, flags, &first, &final);
+    for (int j = first; j <= final; j++) {
+        if (j != h && j != i && meets(n, &g, j, count, obs) >= 0.0) {
             *hint = j;
             return 1;
         }
@@ -514,8 +522,8 @@ static void brake_at_box(const NavLimits *n, double *r, double vx, double vy, in
     }
 }
 
-static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via, int wide);
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav,
+                     const Obstacle *obs, double *via, int wide);
 
 /* A robot that waits for a team-mate does so where it is, or, out in the run-off when its
  * target is not at the ball by it, at the nearest point inside the field (a scrum by the wall
@@ -529,6 +537,19 @@ static void wait_in_field(const NavLimits *n, double *r, int wide) {
 void navigate(const NavLimits *n, int count, double *motion, const double *nav, double ball_x, double ball_y,
               double ball_vx, double ball_vy, double *via) {
     const double ball[4] = {ball_x, ball_y, ball_vx, ball_vy};
+    /* Every leg is tested against these: the robots where they were seen (plan_one moves only
+     * targets), then the ball. */
+    Obstacle obs[NAV_MAX_ROBOTS + 1];
+    for (int j = 0; j <= count; j++) {
+        Obstacle *o = obs + j;
+        if (j < count) {
+            o->px = motion[7 * j], o->py = motion[7 * j + 1], o->vx = nav[3 * j], o->vy = nav[3 * j + 1];
+            o->reach = n->robot_reach;
+        } else {
+            o->px = ball[0], o->py = ball[1], o->vx = ball[2], o->vy = ball[3], o->reach = n->ball_reach;
+        }
+        o->spread = fabs(o->vx) + fabs(o->vy);
+    }
     /* First every robot's target kept in the field (and out of the defense areas), in via[5 i
      * + 3, 4]: where each one wants to be, so that two of ours do not aim at one spot. */
     int wide[NAV_MAX_ROBOTS];
@@ -552,7 +573,7 @@ void navigate(const NavLimits *n, int count, double *motion, const double *nav, 
     }
     for (int i = 0; i < count; i++) {
         if (!((int)nav[3 * i + 2] & NAV_PLAN)) continue;
-        plan_one(n, i, count, motion, nav, ball, via, wide[i]);
+        plan_one(n, i, count, motion, nav, obs, via, wide[i]);
         brake_at_box(n, motion + 7 * i, nav[3 * i], nav[3 * i + 1], wide[i]);
     }
 }
@@ -572,8 +593,8 @@ static void move_off(const NavLimits *n, double *gx, double *gy, double px, doub
 
 /* One robot's path: the target kept in the field (and out of the defense areas), the straight
  * way tested, and, when it is blocked, the best intermediate point. */
-static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav, const double *ball,
-                     double *via, int wide) {
+static void plan_one(const NavLimits *n, int i, int count, double *motion, const double *nav,
+                     const Obstacle *obs, double *via, int wide) {
     static const double angles[6] = {1.5707963267948966, -1.5707963267948966, 0.9599310885968813,
                                      -0.9599310885968813, 2.181661564992912, -2.181661564992912};
     {
@@ -619,7 +640,7 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
         if (d < 1e-6) return;
         double t_all = rest_to_rest_s(d, v_max, n->a_max);
         double hit_t;
-        int blocker = first_obstacle(n, i, count, motion, nav, ball, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
+        int blocker = first_obstacle(n, i, count, obs, flags, sx, sy, gx, gy, 0.0, t_all, 1, &hit_t);
         if (blocker == -1) return; /* the straight way is free */
         int hint = blocker >= 0 ? blocker : -1; /* the obstacle asked first by blocked() */
         if (d < 2.0 * n->robot_reach && blocker >= 0 && blocker < count) {
@@ -640,13 +661,8 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             k++;
         }
         if (blocker >= 0) {
-            double px, py, vx, vy, reach;
-            if (blocker == count) {
-                px = ball[0], py = ball[1], vx = ball[2], vy = ball[3], reach = n->ball_reach;
-            } else {
-                px = motion[7 * blocker], py = motion[7 * blocker + 1];
-                vx = nav[3 * blocker], vy = nav[3 * blocker + 1], reach = n->robot_reach;
-            }
+            const Obstacle *o = obs + blocker;
+            double px = o->px, py = o->py, vx = o->vx, vy = o->vy, reach = o->reach;
             double when = hit_t * t_all < n->horizon ? hit_t * t_all : n->horizon;
             px += vx * when;
             py += vy * when;
@@ -684,8 +700,8 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
             if (l1 >= 0.02 && l1 + l2 < d + 2.0 &&
-                !blocked(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint) &&
-                !blocked(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &hint)) {
+                !blocked(n, i, count, obs, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint) &&
+                !blocked(n, i, count, obs, flags, cx, cy, gx, gy, t1, t2, 1, &hint)) {
                 v[2] = 1.0;
                 r[3] = sx + (cx - sx) / l1 * (l1 + l2);
                 r[4] = sy + (cy - sy) / l1 * (l1 + l2);
@@ -725,8 +741,8 @@ static void plan_one(const NavLimits *n, int i, int count, double *motion, const
             double l2 = sqrt((gx - cx) * (gx - cx) + (gy - cy) * (gy - cy));
             double t1 = l1 / v_max + v_max / (2.0 * n->a_max);
             double t2 = t1 + rest_to_rest_s(l2, v_max, n->a_max);
-            if (blocked(n, i, count, motion, nav, ball, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint)) continue;
-            int second_free = !blocked(n, i, count, motion, nav, ball, flags, cx, cy, gx, gy, t1, t2, 1, &hint);
+            if (blocked(n, i, count, obs, flags, sx, sy, cx, cy, 0.0, t1, 0, &hint)) continue;
+            int second_free = !blocked(n, i, count, obs, flags, cx, cy, gx, gy, t1, t2, 1, &hint);
             double c_cost = cost[c] + (second_free ? 0.0 : 5.0);
             if (c_cost < best_cost) {
                 best_cost = c_cost;
