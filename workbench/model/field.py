@@ -4,24 +4,35 @@ Coordinates: metres, origin at the centre spot, +x towards *their* goal (the one
 +y to the left looking at it. Headings are radians from +x, counter-clockwise.
 
 The derived dimensions (``half_length_m``, ``wall_x_m``, the goals' centres...) are computed
-once per geometry, on first use, and then read like fields: skills ask for them many times a
-frame.
+once, when a geometry is made, and then read like fields: skills ask for them many times a frame.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 from workbench.config.params import param
 
 __all__ = ["FieldGeometry"]
 
 
-# Not slots: the derived dimensions are cached_property values kept in the instance's __dict__
-# (computed once; a frozen dataclass's fields and equality are unchanged by them).
+class _Dimensions:
+    """What :class:`FieldGeometry` derives from its parameters: computed once, when it is made
+    (``__post_init__``), and then read like its fields (skills ask for them many times a frame;
+    a property would compute them again every time)."""
+
+    half_length_m: float
+    half_width_m: float
+    their_goal: tuple[float, float]  # centre of the goal we attack, on its goal line
+    our_goal: tuple[float, float]
+    wall_x_m: float  # x of the walls behind the goals
+    wall_y_m: float  # y of the walls along the touch lines
+
+
+# Not slots: the derived dimensions live in the instance's __dict__ beside the fields (a frozen
+# dataclass's fields, equality, hash and repr are the parameters alone).
 @dataclass(frozen=True)
-class FieldGeometry:
+class FieldGeometry(_Dimensions):
     field_length_m: float = param(doc="between the goal lines", min=1.0, max=30.0)
     field_width_m: float = param(doc="between the touch lines", min=1.0, max=20.0)
     boundary_width_m: float = param(doc="touch line to wall", min=0.0, max=2.0)
@@ -35,32 +46,18 @@ class FieldGeometry:
     center_circle_radius_m: float = param(doc="centre circle radius", min=0.1, max=3.0)
     robots_per_team: int = param(doc="robots a team", min=1, max=16)
 
-    @cached_property
-    def half_length_m(self) -> float:
-        return self.field_length_m / 2
-
-    @cached_property
-    def half_width_m(self) -> float:
-        return self.field_width_m / 2
-
-    @cached_property
-    def their_goal(self) -> tuple[float, float]:
-        """Centre of the goal we attack, on its goal line."""
-        return (self.half_length_m, 0.0)
-
-    @cached_property
-    def our_goal(self) -> tuple[float, float]:
-        return (-self.half_length_m, 0.0)
-
-    @cached_property
-    def wall_x_m(self) -> float:
-        """x of the walls behind the goals."""
-        return self.half_length_m + self.goal_boundary_width_m
-
-    @cached_property
-    def wall_y_m(self) -> float:
-        """y of the walls along the touch lines."""
-        return self.half_width_m + self.boundary_width_m
+    def __post_init__(self) -> None:
+        half_length_m, half_width_m = self.field_length_m / 2, self.field_width_m / 2
+        derived = {
+            "half_length_m": half_length_m,
+            "half_width_m": half_width_m,
+            "their_goal": (half_length_m, 0.0),
+            "our_goal": (-half_length_m, 0.0),
+            "wall_x_m": half_length_m + self.goal_boundary_width_m,
+            "wall_y_m": half_width_m + self.boundary_width_m,
+        }
+        for name, value in derived.items():
+            object.__setattr__(self, name, value)  # frozen: set once, here
 
     def in_field(self, x: float, y: float, margin_m: float = 0.0) -> bool:
         """True inside the field lines (lines belong to the field), grown by ``margin_m``."""

@@ -1,15 +1,12 @@
 """System parameters: the field, the robots, the ball and the loop, from ``params/system.yaml``.
 
-Every skill sees them as ``self.system`` (the seed's ``RoboCupParameters *params``). Their
-derived values (``mouth_half_width_m``, ``frame_dt_s``) are computed once per instance, on first
-use, like the field's (:mod:`workbench.model.field`).
+Every skill sees them as ``self.system`` (the seed's ``RoboCupParameters *params``).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -21,7 +18,7 @@ __all__ = ["BallConstants", "LoopConstants", "RobotConstants", "SystemParams", "
 SYSTEM_FILE = "system.yaml"
 
 
-@dataclass(frozen=True)  # not slots: mouth_half_width_m is a cached_property
+@dataclass(frozen=True, slots=True)
 class RobotConstants:
     radius_m: float = param(doc="robot radius", min=0.05, max=0.09)
     height_m: float = param(doc="robot height", min=0.05, max=0.15)
@@ -36,7 +33,7 @@ class RobotConstants:
     dribbler_hold_force_n: float = param(doc="most force the dribbler holds the ball with", min=0.0, max=10.0)
     mouth_catch_distance_m: float = param(doc="ball this close to the mouth is in it", min=0.0, max=0.05)
 
-    @cached_property
+    @property
     def mouth_half_width_m(self) -> float:
         """Half the width of the flat front, where it meets the circle."""
         return math.sqrt(max(self.radius_m**2 - self.front_distance_m**2, 0.0))
@@ -53,7 +50,7 @@ class BallConstants:
     bounce_restitution: float = param(doc="vertical bounce on landing", min=0.0, max=1.0)
 
 
-@dataclass(frozen=True)  # not slots: frame_dt_s is a cached_property
+@dataclass(frozen=True, slots=True)
 class LoopConstants:
     vision_rate_hz: float = param(doc="vision frames (and skill runs) a second", min=10.0, max=400.0)
     physics_substeps: int = param(doc="physics steps a frame (at least: a fast ball gets more)", min=1, max=50)
@@ -62,7 +59,7 @@ class LoopConstants:
     )
     solver_iterations: int = param(doc="contact and joint solver iterations a physics step", min=1, max=50)
 
-    @cached_property
+    @property
     def frame_dt_s(self) -> float:
         return 1.0 / self.vision_rate_hz
 
