@@ -60,6 +60,16 @@ def test_clamp_and_clamp_point() -> None:
     assert clamp_point(1.0, 2.0, 4.5, 3.0) == (1.0, 2.0)
 
 
+def test_clamp_returns_what_max_of_min_returns() -> None:
+    # The same object as max(low, min(high, value)) for every value, a NaN, a -0.0, an
+    # infinity, an int and every tie included: writing a skill's clamp with it changes nothing.
+    values = [0.0, -0.0, 1.0, -1.0, 0.5, math.nan, math.inf, -math.inf, 1, 0, -1, 2, 1e-300]
+    for value in values:
+        for low in values:
+            for high in values:
+                assert clamp(value, low, high) is max(low, min(high, value)), (value, low, high)
+
+
 def test_point_at_goes_along_the_heading_and_behind_for_a_negative_distance() -> None:
     x, y = point_at(1.0, 1.0, math.pi / 2, 2.0)
     assert (x, y) == pytest.approx((1.0, 3.0))
