@@ -256,7 +256,7 @@ class Frame(NamedTuple):
 
     def judged(self, statuses: tuple[ValidationStatus, ...], outcome: Outcome | None, reason: str) -> Frame:
         """This frame with the validations' judgement of it (its last three fields)."""
-        return Frame._make((*self[:-3], statuses, outcome, reason))
+        return Frame._make(self[:-3] + (statuses, outcome, reason))
 
     def skill(self, robot_id: int, name: str) -> SkillRecord | None:
         """The named skill's row for a robot, None if the panel did not show it this frame."""

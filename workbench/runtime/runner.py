@@ -621,7 +621,7 @@ class Session:
                 have = have._replace(finished=(*have.finished, (tolerance, bool(skill.is_finished(tolerance)))))
             answers[rid] = have
         vision = self.vision.current
-        frame = Frame(
+        return Frame(
             0,
             self.frame_number,
             self.time_s,
@@ -640,10 +640,8 @@ class Session:
             validation_status=self.validation_status,
             outcome=self.outcome,
             reason=self.reason,
+            **(self._panel_parts(vision.time_s) if every_part else {}),
         )
-        if every_part:
-            frame = frame._replace(**self._panel_parts(vision.time_s))
-        return frame
 
     def _panel_parts(self, vision_time_s: float) -> dict[str, Any]:
         """The parts of a frame only the browser and a recording show: Destinations and paths,
@@ -665,35 +663,38 @@ class Session:
 
     def _judge(self, frame: Frame) -> None:
         """The play's validations on ``frame``: each one's new status, and the run's outcome if
-        this frame decides it."""
+        this frame decides it (a failing ``always`` stops the judging: the rest keep their status)."""
         t = frame.time_s
         all_done = True
-        statuses = list(self.validation_status)
-        try:
-            for i, (v, before) in enumerate(zip(self.play.validations, self.validation_status, strict=True)):
-                ok = v.holds(frame)
-                if v.mode is Mode.ALWAYS:
-                    if ok:
-                        statuses[i] = _HOLDS
-                        continue
-                    since = t if before.since_s is None else before.since_s
-                    satisfied = t - since < v.grace_s - 1e-9
-                    statuses[i] = ValidationStatus(False, since, satisfied)
-                    if not satisfied:
-                        self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
-                        return
-                    all_done = False  # a run does not succeed while one of its rules is lapsed
-                    continue
+        statuses = []
+        for v, before in zip(self.play.validations, self.validation_status, strict=True):
+            if self.outcome is not None:
+                statuses.append(before)
+                continue
+            ok = v.holds(frame)
+            if v.mode is Mode.ALWAYS:
                 if ok:
-                    since = t if before.since_s is None else before.since_s
-                    done = t - since >= v.hold_s - 1e-9
-                    if not (before.holds and before.satisfied is done and before.since_s == since):
-                        statuses[i] = ValidationStatus(True, since, done)
-                else:
-                    statuses[i] = _NOT_HOLDING
-                all_done = all_done and statuses[i].satisfied
-        finally:
-            self.validation_status = tuple(statuses)
+                    statuses.append(_HOLDS)
+                    continue
+                since = t if before.since_s is None else before.since_s
+                satisfied = t - since < v.grace_s - 1e-9
+                statuses.append(ValidationStatus(False, since, satisfied))
+                if not satisfied:
+                    self.outcome, self.reason = Outcome.FAILURE, f"failed: {v.label}"
+                all_done = False  # a run does not succeed while one of its rules is lapsed
+                continue
+            if ok:
+                since = t if before.since_s is None else before.since_s
+                done = t - since >= v.hold_s - 1e-9
+                same = before.holds and before.satisfied is done and before.since_s == since
+                statuses.append(before if same else ValidationStatus(True, since, done))
+                all_done = all_done and done
+            else:
+                statuses.append(_NOT_HOLDING)
+                all_done = False
+        self.validation_status = tuple(statuses)
+        if self.outcome is not None:
+            return
         if all_done:
             self.outcome, self.reason = Outcome.SUCCESS, "all validations held"
             return
