@@ -9,7 +9,7 @@ keeps, the MCAP topics and their JSON schemas, the reader).
 A Frame is a named tuple (built every frame of every trial, it must be cheap) of immutable
 parts, fresh every frame. A Session fills the parts its consumers read: a headless trial the
 parts its validations read (each validation kind declares its ``reads``), a Recorder or the
-browser every part (``Session.record_every_part``); a part nobody reads keeps its default.
+browser every part (``Session.every_part``); a part nobody reads keeps its default.
 
 Field metadata, in ``Annotated[type, meta(...)]``, read by the codecs: ``topic`` (the MCAP topic
 the field is written on; the frame's ``frame_number`` and ``time_s`` have none and head every
