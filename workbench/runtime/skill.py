@@ -19,6 +19,7 @@ import math
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from operator import attrgetter
 from typing import TYPE_CHECKING, Any, ClassVar, final
 
 from workbench.config.params import ParamsError, Problem
@@ -271,10 +272,9 @@ class Skill:
             return exc.problems
         return []
 
-    @property
-    def frame(self) -> VisionFrame:
-        """The current vision frame (the seed's ``currentVisionData``)."""
-        return self.vision.current
+    # The current vision frame (the seed's ``currentVisionData``): ``self.vision.current``, read
+    # through a C getter (a skill reads it often, and a Python property call is slow to make).
+    frame: VisionFrame = property(attrgetter("vision.current"), doc="The current vision frame.")  # type: ignore[assignment]
 
     @property
     def me(self) -> RobotObservation:
