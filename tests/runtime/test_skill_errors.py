@@ -81,13 +81,40 @@ def test_a_skill_that_never_returns_is_stopped_and_the_run_goes_on(workspace_fac
     result = session.run_to_end()  # returns: the stuck skill is stopped, not the process
     assert result.outcome is Outcome.FAILURE and result.error is not None
     assert "SkillOverrun: " in result.error.exception and result.error.frame == 7
-    assert "wall-clock budget" in result.reason
+    assert "budget of CPU time" in result.reason
     # The budget is disarmed between frames: a later run of a fine play is not hit by it.
     session.reset(2)
     session.skill_budget.seconds = 0.3
     for _ in range(3):
         session.step()
     assert session.first_error is None
+
+
+def _stepped_with_budget(workspace_factory, what: str, seconds: float, frames: int) -> Session:
+    ws = workspace_factory({"skills/raiser.py": RAISER.format(what=what), "plays/raise.yaml": PLAY})
+    session = Session(ws, load_play(ws.play_file("raise"), skill_names=set(ws.skills().classes)), seed=1)
+    session.skill_budget.seconds = seconds
+    for _ in range(frames):
+        session.step()
+    return session
+
+
+def test_the_budget_is_cpu_time_so_a_skill_the_machine_keeps_waiting_is_not_stopped(workspace_factory) -> None:
+    # Frame 7 waits 0.5 s of wall clock (what a loaded machine does to a frame) using no CPU:
+    # past a 0.2 s budget on the wall clock, well within it in CPU time, short of the backstop.
+    slow = "import time; time.sleep(0.5) if self.frame.frame_number == 7 else None"
+    session = _stepped_with_budget(workspace_factory, slow, 0.2, 10)
+    assert session.first_error is None and session.frame_number == 10
+
+
+def test_a_skill_that_waits_forever_without_working_is_stopped_by_the_wall_clock_backstop(workspace_factory) -> None:
+    from workbench.runtime.watchdog import WALL_FACTOR
+
+    waits = "import time\n            while True: time.sleep(0.01)"
+    session = _stepped_with_budget(workspace_factory, waits, 0.05, 8)  # backstop: 0.05 s x WALL_FACTOR
+    assert WALL_FACTOR * 0.05 < 1.0
+    assert session.first_error is not None and "SkillOverrun" in session.first_error.exception
+    assert session.first_error.frame == 7
 
 
 @pytest.mark.parametrize(
