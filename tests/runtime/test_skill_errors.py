@@ -5,6 +5,7 @@ an error too, never the end of the process."""
 from __future__ import annotations
 
 import json
+import time
 
 import pytest
 
@@ -99,6 +100,7 @@ def _stepped_with_budget(workspace_factory, what: str, seconds: float, frames: i
     return session
 
 
+@pytest.mark.skipif(not hasattr(time, "pthread_getcpuclockid"), reason="no thread CPU clock: wall clock")
 def test_the_budget_is_cpu_time_so_a_skill_the_machine_keeps_waiting_is_not_stopped(workspace_factory) -> None:
     # Frame 7 waits 0.5 s of wall clock (what a loaded machine does to a frame) using no CPU:
     # past a 0.2 s budget on the wall clock, well within it in CPU time, short of the backstop.

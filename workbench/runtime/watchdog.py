@@ -11,7 +11,8 @@ on.
 
 The budget is the CPU time of the thread that armed it, so a machine under load, which slows the
 wall clock's frame but not the skills' own work, never stops a skill (a seeded run stays the same
-run). A skill that waits without working (on a lock, a socket) is stopped by a wall-clock
+run; where Python cannot read another thread's CPU clock, macOS, the budget is wall clock). A
+skill that waits without working (on a lock, a socket) is stopped by a wall-clock
 backstop, ``WALL_FACTOR`` times the budget. Arming and disarming cost a counter and a lock a frame
 (no clock is read); the watcher wakes ten times a second and starts a frame's clocks when it first
 sees it armed, so a budget may run up to one wake (0.1 s) longer.
@@ -29,6 +30,7 @@ import weakref
 __all__ = ["WALL_FACTOR", "Budget", "SkillOverrun"]
 
 _POLL_S = 0.1
+_thread_clock = getattr(time, "pthread_getcpuclockid", None)  # Linux and most Unixes; not macOS
 WALL_FACTOR = 10.0  # the wall-clock backstop: this many times the CPU budget
 
 
@@ -84,10 +86,13 @@ class Budget:
             armed = self._armed
             if not armed or self._fired:
                 return
-            try:
-                cpu = time.clock_gettime(time.pthread_getcpuclockid(self._thread_id))
-            except (OSError, ValueError):  # the thread is gone
-                return
+            if _thread_clock is None:  # no clock of another thread's CPU time here (macOS): the wall clock
+                cpu = wall
+            else:
+                try:
+                    cpu = time.clock_gettime(_thread_clock(self._thread_id))
+                except (OSError, ValueError):  # the thread is gone
+                    return
             if armed != self._seen:
                 self._seen, self._cpu_start, self._wall_start = armed, cpu, wall
                 return
