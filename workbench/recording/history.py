@@ -133,7 +133,7 @@ def unpack_fields(packed: tuple[Any, ...], names: Iterable[str] = _BODY_NAMES) -
             mine = held.get(rid)
             if mine:
                 skills[rid] = tuple(row if (values := mine.get(row.name)) is None
-                                    else row._replace(**dict(zip(HELD, values, strict=True))) for row in rows)
+                                    else SkillRecord._make(row[:_HELD_FROM] + values) for row in rows)
     return out
 
 
