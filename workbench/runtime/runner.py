@@ -161,6 +161,10 @@ _NOT_HOLDING = ValidationStatus()  # an eventually that does not hold
 class Session:
     """One play's runtime. ``reset`` rebuilds the world from the play with a seed."""
 
+    # The true robots of the last physics step, built when first asked for (see _snapshot).
+    _robot_list: tuple[RobotState, ...] | None
+    _robots: dict[RobotKey, RobotState] | None
+
     def __init__(
         self,
         workspace: Workspace,
@@ -538,8 +542,8 @@ class Session:
         sim = self.sim
         self.ball = sim.ball()
         self._robot_values = sim.robot_values()
-        self._robot_list: tuple[RobotState, ...] | None = None
-        self._robots: dict[RobotKey, RobotState] | None = None
+        self._robot_list = None
+        self._robots = None
 
     @property
     def robot_list(self) -> tuple[RobotState, ...]:

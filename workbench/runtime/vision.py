@@ -142,7 +142,7 @@ class VisionModule:
         self._tracks.clear()
         self._ball_track = Track()
 
-    def observe(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
+    def observe(self, frame_number: int, time_s: float, ball: BallState, robots: Sequence[RobotState]) -> VisionFrame:
         """Build (and keep as ``current``) the frame for this instant of the true world."""
         if self._perfect:  # the frame loop calls observe_values directly (no states built)
             keys = [(r.team, r.robot_id) for r in robots]
@@ -178,7 +178,9 @@ class VisionModule:
         )
         return frame
 
-    def _realistic(self, frame_number: int, time_s: float, ball: BallState, robots: list[RobotState]) -> VisionFrame:
+    def _realistic(
+        self, frame_number: int, time_s: float, ball: BallState, robots: Sequence[RobotState]
+    ) -> VisionFrame:
         cfg, rng, dt = self._realism, self._rng, self.frame_dt_s
         # Snapshot copies: the simulator's objects change under us.
         self._pending.append(
