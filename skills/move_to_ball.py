@@ -16,12 +16,15 @@ from workbench.api import (
     Skill,
     angle_diff,
     angle_to,
+    clamp,
     clamp_point,
     distance,
     in_frame,
     param,
     point_at,
     point_segment_distance,
+    rolled_position,
+    time_to_reach,
 )
 
 ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
@@ -42,6 +45,12 @@ class MoveToBallParams:
         doc="off-line error allowed in the final approach", min=0.01, max=0.2, step=0.005
     )
     ball_lookahead_s: float = param(doc="aims where a moving ball will be this much later", min=0.0, max=1.0, step=0.05)
+    max_lookahead_s: float = param(
+        doc="a rolling ball is met where it rolls to while the robot gets there, up to this far ahead",
+        min=0.0,
+        max=3.0,
+        step=0.05,
+    )
     patience_s: float = param(doc="frustrated after this long without getting 2 cm closer", min=0.2, max=10.0, step=0.1)
     widen_step_m: float = param(
         doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01
@@ -116,10 +125,23 @@ class MoveToBall(Skill):
         self.best_at_s = 0.0
         self.distance_m = math.inf
 
+    def ball_ahead(self) -> tuple[float, float]:
+        """Where to meet the ball: a rolling ball where it will be by the time the robot gets
+        there (at least ball_lookahead_s ahead, at most max_lookahead_s), so the robot does not
+        drive into a ball coming at it nor trail one going away."""
+        p, ball = self.params, self.frame.ball
+        decel = self.system.ball.rolling_deceleration_mps2
+        ahead_s = p.ball_lookahead_s
+        for _ in range(2):
+            bx, by = rolled_position(ball.x, ball.y, ball.vx, ball.vy, ahead_s, decel)
+            reach_s = time_to_reach(self.me, bx, by, self.system.robot, final_speed_mps=0.0)
+            ahead_s = clamp(reach_s, p.ball_lookahead_s, max(p.max_lookahead_s, p.ball_lookahead_s))
+        return rolled_position(ball.x, ball.y, ball.vx, ball.vy, ahead_s, decel)
+
     def execute(self) -> None:
-        p, me, ball = self.params, self.me, self.frame.ball
+        p, me = self.params, self.me
         rob = self.system.robot
-        bx, by = ball.x + ball.vx * p.ball_lookahead_s, ball.y + ball.vy * p.ball_lookahead_s
+        bx, by = self.ball_ahead()
         tx, ty = self.aim()
         facing = angle_to(bx, by, tx, ty)
         ux, uy = math.cos(facing), math.sin(facing)

@@ -101,6 +101,12 @@ class SimpleKick(Skill):
             frac = 0.5
         return a + (b - a) * frac, b - a
 
+    def kick_heading(self, speed_mps: float) -> float:
+        """Where a kick now would send the ball: the kicker adds the robot's own velocity, so a
+        robot still sliding sideways sends it off its heading."""
+        me = self.me
+        return math.atan2(me.vy + speed_mps * math.sin(me.heading), me.vx + speed_mps * math.cos(me.heading))
+
     def execute(self) -> None:
         p, ball, me = self.params, self.frame.ball, self.me
         if self.state is State.KICKED:
@@ -132,7 +138,7 @@ class SimpleKick(Skill):
         if self.holding_since_s is None:
             self.holding_since_s = self.frame.time_s
         self.command.dribble = True
-        error = abs(angle_diff(angle_to(me.x, me.y, self.aim_x, self.aim_y), me.heading))
+        error = abs(angle_diff(angle_to(me.x, me.y, self.aim_x, self.aim_y), self.kick_heading(p.kick_speed_mps)))
         if error <= math.radians(self.tolerance_deg()) and self.has_ball():
             self.command.kick(p.kick_speed_mps)
             self.command.dribble = False

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files, step_until
+from helpers import REPO, repo_skill_files, step_until
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
+from workbench.workspace import Workspace
 
 PLAY = """\
 skill: move_to_ball
@@ -68,3 +69,23 @@ def test_a_ball_near_the_wall_is_lined_up_closer_than_in_open_field(workspace_fa
     room = skill.room_behind(ball.x, ball.y, math.cos(h), math.sin(h))
     assert room < skill.params.behind_distance_m
     step_until(session, lambda: skill.is_finished(), seconds=8.0)  # (lining up 0.3 m back it never got there)
+
+
+def _toward_outcomes(max_lookahead_s: float | None) -> list[str]:
+    """plays/move_to_ball_edge_toward (a ball rolling at the robot at 1-2 m/s) on seeds where
+    aiming a fixed 0.15 s ahead of the ball drove the robot into it."""
+    ws = Workspace(REPO)
+    play = load_play(ws.play_file("move_to_ball_edge_toward"))
+    overrides = {} if max_lookahead_s is None else {"move_to_ball": {"max_lookahead_s": max_lookahead_s}}
+    outcomes = []
+    for seed in (2, 3, 18, 23):
+        session = Session(ws, play, seed=seed, overrides=overrides)
+        outcomes.append(session.run_to_end().outcome.value)
+    return outcomes
+
+
+def test_a_ball_rolling_at_the_robot_is_met_where_it_will_be_not_knocked_away() -> None:
+    # Aiming where the ball will be once the robot gets there, it takes every one of them ...
+    assert _toward_outcomes(None) == ["success"] * 4
+    # ... where a fixed short look-ahead (the old way) knocks the ball off and chases it out.
+    assert _toward_outcomes(0.0).count("success") <= 1

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from helpers import repo_skill_files, step_until
 
 from workbench.plays.play import load_play
@@ -41,3 +43,39 @@ def test_a_wall_ball_is_pulled_off_the_wall_first_then_shot_into_the_goal(worksp
     while s.outcome is None:
         s.step()
     assert s.outcome is Outcome.SUCCESS, s.reason
+
+
+SLIDING = """
+skill: simple_kick
+timeout_s: 4
+ball:
+  position: [2.096, 0.0]
+  speed_mps: 0.8
+  direction_deg: 90
+ours:
+  - id: 0
+    position: [2.0, 0.0]
+    heading_deg: 0
+    velocity_mps: [0.0, 0.8]
+    skill: simple_kick
+validations:
+  - eventually: ball_in_goal
+    goal: theirs
+"""
+
+
+def test_a_kick_taken_while_sliding_sideways_goes_where_it_aims(workspace_factory) -> None:
+    # The kicker adds the robot's own velocity to the ball's: a robot that kicks along its
+    # heading while still sliding sideways sends the ball off the aim (0.8 m/s across a 6 m/s
+    # kick is 7.6 degrees). The skill kicks only when the ball will leave along the aim.
+    files = repo_skill_files(*SKILLS)
+    files["plays/sliding.yaml"] = SLIDING
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("sliding")), seed=1)
+    skill = s.assigned_skill(0)
+    step_until(s, lambda: skill.state.value == "kicked", 3.0)
+    s.step()
+    ball = s.sim.ball()
+    aim = math.atan2(skill.aim_y - ball.y, skill.aim_x - ball.x)
+    sent = math.atan2(ball.vy, ball.vx)
+    assert abs(math.degrees(sent - aim)) <= skill.tolerance_deg() + 0.5
