@@ -5,6 +5,10 @@ spins about the ball with the dribbler on (its SpinAroundBall) until it faces th
 kicks once the aim is within a threshold. As in 2002, it watches where its kick went and adapts:
 a kick that went wide tightens the threshold and slows the turn; a ball dropped while turning
 slows the turn; aiming too long loosens the threshold.
+
+A ball against a wall or in a corner cannot be collected straight on (the robot does not fit
+behind it): it hands that one to pull_ball_off_wall (which hands a corner ball on to
+pull_ball_off_corner) until the ball is back in the field on the dribbler, then turns from there.
 """
 
 from __future__ import annotations
@@ -63,6 +67,7 @@ class TurnAndKickParams:
 
 class State(enum.Enum):
     GET_BALL = "get ball"
+    OFF_WALL = "off the wall"  # pull_ball_off_wall brings a wall or corner ball back into the field
     TURN = "turn"
     KICKED = "kicked"
 
@@ -143,6 +148,16 @@ class TurnAndKick(Skill):
         contact = self.system.robot.front_distance_m + self.system.ball.radius_m
         facing_target = angle_to(me.x, me.y, tx, ty)
         self.aim_error_deg = math.degrees(abs(angle_diff(facing_target, me.heading)))
+
+        off_wall = self.skill_set.get_skill("pull_ball_off_wall")
+        if self.state is State.GET_BALL and not self.has_ball(0.03) and off_wall.is_valid():
+            self.state = State.OFF_WALL
+        if self.state is State.OFF_WALL:
+            if off_wall.is_valid() and not off_wall.is_finished():
+                off_wall.run()
+                return
+            self.state = State.GET_BALL
+            self.approach_from = None
 
         if self.state is State.GET_BALL:
             self.holding_since_s = None

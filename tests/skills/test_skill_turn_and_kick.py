@@ -7,9 +7,9 @@ import math
 from helpers import repo_skill_files, step_until
 
 from workbench.plays.play import load_play
-from workbench.runtime.runner import Session
+from workbench.runtime.runner import Outcome, Session
 
-SKILLS = ("turn_and_kick", "move_to_ball", "intercept_ball")
+SKILLS = ("turn_and_kick", "move_to_ball", "intercept_ball", "pull_ball_off_wall", "pull_ball_off_corner")
 
 PLAY = """
 skill: turn_and_kick
@@ -64,3 +64,39 @@ def test_a_kick_that_goes_wide_tightens_the_aim_and_slows_the_turn(workspace_fac
     assert skill.tolerance_deg() < tolerance
     assert skill.turn_speed() < speed
     assert skill.kick_error_deg is not None and skill.kick_error_deg > skill.params.miss_angle_deg
+
+
+WALL = """
+skill: turn_and_kick
+timeout_s: 10
+ball:
+  position: [0.0, 3.25]
+ours:
+  - id: 0
+    position: [-1.5, 2.0]
+    heading_deg: 0
+    skill: turn_and_kick
+    args: {target: [-3.0, 0.0]}
+validations:
+  - eventually: ball_near_point
+    point: [-3.0, 0.0]
+    distance_m: 0.3
+"""
+
+
+def test_a_wall_ball_is_pulled_off_the_wall_first_then_turned_and_kicked(workspace_factory) -> None:
+    # Collected straight on, a ball against the wall would need the robot behind it, in the wall:
+    # move_to_ball says it does not fit and waits. The wall skill brings it back first.
+    files = repo_skill_files(*SKILLS)
+    files["plays/wall.yaml"] = WALL
+    ws = workspace_factory(files)
+    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    skill = s.assigned_skill(0)
+    s.step()
+    assert skill.state.value == "off the wall"
+    assert skill.skill_set.get_skill("pull_ball_off_wall").initialized
+    step_until(s, lambda: skill.state.value == "turn", 6.0)
+    assert s.sim.ball().y <= s.system.field.half_width_m  # back in the field, on the dribbler
+    while s.outcome is None:
+        s.step()
+    assert s.outcome is Outcome.SUCCESS, s.reason
