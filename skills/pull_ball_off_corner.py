@@ -18,7 +18,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from workbench.api import Skill, angle_diff, clamp, distance, param, passes_near, point_at, rolled_position
+from workbench.api import BALL_ZONE_M, Skill, angle_diff, clamp, distance, param, passes_near, point_at, rolled_position
 
 
 @dataclass(frozen=True)
@@ -30,10 +30,10 @@ class PullBallOffCornerParams:
         doc="the skill is for a ball slower than this", min=0.05, max=2.0, step=0.05
     )
     stand_off_m: float = param(
-        # Below navigation's 0.35 m: only a target that close to the ball may lie in the run-off.
+        # Inside navigation's ball zone: only a target that close to the ball may lie in the run-off.
         doc="lines up this far out from the ball (robot centre) before going in",
         min=0.15,
-        max=0.34,
+        max=BALL_ZONE_M - 0.01,
         step=0.01,
     )
     line_up_tolerance_m: float = param(doc="at the stand-off spot within this", min=0.01, max=0.2, step=0.005)

@@ -25,11 +25,13 @@ from workbench.model.geometry import (
 from workbench.model.system import BallConstants, RobotConstants, SystemParams
 from workbench.model.world import Team
 from workbench.runtime.motion import time_to_distance, time_to_reach
+from workbench.runtime.navigation import BALL_ZONE_M
 from workbench.runtime.skill import DebugDraw, Skill, Strategy, VisionTimer
 from workbench.runtime.skill_set import SkillSet
 from workbench.runtime.vision import BallObservation, RobotObservation, VisionFrame
 
 __all__ = [
+    "BALL_ZONE_M",
     "BallConstants",
     "BallObservation",
     "DebugDraw",
