@@ -8,5 +8,5 @@ threshold_step_mps: 0.1       # the fast-ball threshold drops this much after a 
 min_fast_ball_speed_mps: 0.2  # the adapted threshold stays above this
 sub_patience_s: 1.0           # frustrated once the running lower-level skill has been frustrated this long
 mode_timeout_s: 4.0           # frustrated after this long in one way of getting the ball without having it
-field_margin_m: -0.05         # never drives beyond the field lines by more than this (negative: stays inside); raise it to chase balls out
+field_margin_m: -0.05         # never drives beyond the field lines by more than this (negative: stays inside) after a ball in play; a slow ball lying out in the run-off is fetched; raise it to chase balls out
 switch_hold_s: 1.5            # after a frustration, the other way is forced for this long; 0 turns adaptation off

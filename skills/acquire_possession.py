@@ -135,8 +135,10 @@ class AcquirePossession(Skill):
         self.sub_frustrated_s = skill.frustrated_for_s
         if mode is State.OFF_WALL:
             return  # that one has to go beyond the field lines
-        # Whatever the lower-level skill wants, do not chase the ball off the field.
         f, cmd, margin = self.system.field, self.command, self.params.field_margin_m
+        if mode is State.APPROACH and not f.in_field(self.frame.ball.x, self.frame.ball.y):
+            return  # a slow ball lying in the run-off: fetch it (navigation lets us that far)
+        # Whatever the lower-level skill wants, do not chase the ball off the field.
         cmd.x, cmd.y = clamp_point(cmd.x, cmd.y, f.half_length_m + margin, f.half_width_m + margin)
 
     def evaluate(self) -> bool:

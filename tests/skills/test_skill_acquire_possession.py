@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files
+from helpers import REPO, repo_skill_files
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Outcome, Session
+from workbench.workspace import Workspace
 
 SKILLS = ("acquire_possession", "strip_ball", "move_to_ball", "intercept_ball")
 
@@ -89,3 +90,13 @@ def test_a_ball_that_keeps_getting_away_frustrates_it_and_it_switches_to_interce
     assert skill.exposed_values()["forced_mode"] == "intercept"
     # Left alone, it gets the ball all the same.
     assert s.run_to_end().outcome is Outcome.SUCCESS
+
+
+def test_a_still_ball_lying_in_the_run_off_is_fetched() -> None:
+    # Division A's 0.6 m behind the goal line: the ball is out there but not against the wall.
+    # Clamping the approach to the field lines (as for a ball in play) left the robot on the line.
+    ws = Workspace(REPO)
+    play = load_play(ws.play_file("acquire_possession_edge_division_a_run_off"))
+    for seed in (2, 3, 8):
+        session = Session(ws, play, seed=seed)
+        assert session.run_to_end().outcome is Outcome.SUCCESS, seed
