@@ -11,6 +11,7 @@ still make it (``keep_slack_s``), so it does not jump between a near point and t
 the path; the robot arrives standing, not sliding across the line; and it stays receiving
 until it is ``receive_exit_frac`` robot radii off the line, not at the first centimetre of
 drift. Every point it aims at is inside the field lines: a ball that leaves is not followed.
+A ball that comes to rest against a wall is not its job (``is_valid`` false): it waits beside it.
 """
 
 from __future__ import annotations
@@ -89,7 +90,14 @@ class InterceptBall(Skill):
         self.target = None if target is None else (float(target[0]), float(target[1]))
 
     def is_valid(self) -> bool:
-        return self.frame.ball.seen or self.frame.ball.speed > 0
+        """A ball to meet (seen, or still moving on its track), but not a slow ball against a wall
+        or in a corner: nothing gets behind that one to collect it (pull_ball_off_wall's job)."""
+        ball = self.frame.ball
+        if not (ball.seen or ball.speed > 0):
+            return False
+        aim = self.target if self.target is not None else self.system.field.their_goal
+        slow = ball.speed < self.params.slow_ball_speed_mps
+        return not slow or self.skill_set.get_skill("move_to_ball").fits_behind_ball(*aim)
 
     def initialize(self) -> None:
         self.state = State.INTERCEPT
