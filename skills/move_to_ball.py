@@ -1,5 +1,8 @@
 """Move to ball: arrive at the ball with the mouth on it, facing a target.
 
+A rolling ball is met where it will be by the time the robot gets there (up to
+``max_lookahead_s`` ahead), so a ball rolling at the robot is not driven into and knocked away.
+
 Its job ends at the walls: a ball so close to a wall that the robot's body cannot sit behind it
 on the line to the target (the run-off is 0.3 m, the robot 0.18 m across) is pull_ball_off_wall's.
 There ``is_valid`` is false and the robot waits beside the ball, clear of the wall, instead of
