@@ -1,5 +1,8 @@
 """Move to ball: arrive at the ball with the mouth on it, facing a target.
 
+A rolling ball is met where it will be by the time the robot gets there (up to
+``max_lookahead_s`` ahead), so a ball rolling at the robot is not driven into and knocked away.
+
 Its job ends at the walls: a ball so close to a wall that the robot's body cannot sit behind it
 on the line to the target (the run-off is 0.3 m, the robot 0.18 m across) is pull_ball_off_wall's.
 There ``is_valid`` is false and the robot waits beside the ball, clear of the wall, instead of
@@ -16,12 +19,15 @@ from workbench.api import (
     Skill,
     angle_diff,
     angle_to,
+    clamp,
     clamp_point,
     distance,
     in_frame,
     param,
     point_at,
     point_segment_distance,
+    rolled_position,
+    time_to_reach,
 )
 
 ORBIT_BELOW_RAD = math.radians(150)  # orbit unless the ball is within this of straight behind
@@ -42,6 +48,12 @@ class MoveToBallParams:
         doc="off-line error allowed in the final approach", min=0.01, max=0.2, step=0.005
     )
     ball_lookahead_s: float = param(doc="aims where a moving ball will be this much later", min=0.0, max=1.0, step=0.05)
+    max_lookahead_s: float = param(
+        doc="a rolling ball is met where it rolls to while the robot gets there, up to this far ahead",
+        min=0.0,
+        max=3.0,
+        step=0.05,
+    )
     patience_s: float = param(doc="frustrated after this long without getting 2 cm closer", min=0.2, max=10.0, step=0.1)
     widen_step_m: float = param(
         doc="how much wider it goes around the ball after a frustration", min=0.0, max=0.3, step=0.01
@@ -116,10 +128,23 @@ class MoveToBall(Skill):
         self.best_at_s = 0.0
         self.distance_m = math.inf
 
+    def ball_ahead(self) -> tuple[float, float]:
+        """Where to meet the ball: a rolling ball where it will be by the time the robot gets
+        there (at least ball_lookahead_s ahead, at most max_lookahead_s), so the robot does not
+        drive into a ball coming at it nor trail one going away."""
+        p, ball = self.params, self.frame.ball
+        decel = self.system.ball.rolling_deceleration_mps2
+        ahead_s = p.ball_lookahead_s
+        for _ in range(2):
+            bx, by = rolled_position(ball.x, ball.y, ball.vx, ball.vy, ahead_s, decel)
+            reach_s = time_to_reach(self.me, bx, by, self.system.robot, final_speed_mps=0.0)
+            ahead_s = clamp(reach_s, p.ball_lookahead_s, max(p.max_lookahead_s, p.ball_lookahead_s))
+        return rolled_position(ball.x, ball.y, ball.vx, ball.vy, ahead_s, decel)
+
     def execute(self) -> None:
-        p, me, ball = self.params, self.me, self.frame.ball
+        p, me = self.params, self.me
         rob = self.system.robot
-        bx, by = ball.x + ball.vx * p.ball_lookahead_s, ball.y + ball.vy * p.ball_lookahead_s
+        bx, by = self.ball_ahead()
         tx, ty = self.aim()
         facing = angle_to(bx, by, tx, ty)
         ux, uy = math.cos(facing), math.sin(facing)
