@@ -448,7 +448,10 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
     columns = _COLUMNS.get(item)
     if columns is not None:
         return columns(make)
-    if not item.packs:  # a list or tuple of atoms is kept as it is (pickled with its frame)
+    if not item.packs or item.pack is tuple:
+        # A list or tuple of atoms is kept as it is (pickled with its frame), and one of whole
+        # NamedTuples too (a DebugDraw's points are plain tuples; a per-item pack would cost a
+        # Python call a sequence, and its record's pack a Python frame more).
         if item.unpack is _identity:
             return _identity, make
         unpack_item = item.unpack
@@ -739,10 +742,11 @@ def _record_codec(cls: type) -> Codec:
                 out[i] = p(out[i])
             return tuple(out)
 
-        # A NamedTuple whose fields keep as they are is kept as it is (pickled with its frame; a
-        # live one, a DebugDraw's point, is a plain tuple).
+        # A NamedTuple whose fields keep as they are is kept as a plain tuple of them, ``tuple``
+        # (a C call: a NamedTuple pickles through its Python ``__getnewargs__``, a Python call
+        # each); in a sequence it is kept as it is (see _items_packer).
         if not packing:  # the attribute getter alone (no Python frame in the hot path)
-            codec.pack = _identity if whole else (lambda v: (get_all(v),)) if single else get_all
+            codec.pack = tuple if whole else (lambda v: (get_all(v),)) if single else get_all
         else:
             codec.pack = pack
         codec.unpack = _record_unpacker(cls, names, unpacks2, positional)

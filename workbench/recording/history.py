@@ -24,6 +24,7 @@ import threading
 import weakref
 from collections import deque
 from collections.abc import Iterable, Iterator, Mapping, Sequence
+from operator import itemgetter
 from pathlib import Path
 from typing import Any
 
@@ -38,7 +39,7 @@ from workbench.runtime.skill import Event, EventKind
 
 __all__ = [
     "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "held_values", "live_frame",
-    "pack_frame", "unpack_fields", "unpack_frame",
+    "pack_frame", "pack_frame_value", "unpack_fields", "unpack_frame",
 ]
 
 DEFAULT_MAX_DURATION_S = 120.0
@@ -71,6 +72,7 @@ _HELD_FROM = len(SkillRecord._fields) - len(HELD)  # a row's held fields are its
 assert SkillRecord._fields[_HELD_FROM:] == HELD, "SkillRecord's held fields must be declared last"
 
 Held = dict[int, dict[str, tuple[Any, ...]]]  # robot id -> skill name -> the held fields' values
+_NO_HELD: dict[str, tuple[Any, ...]] = {}  # a robot without any (never changed)
 
 
 def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
@@ -83,12 +85,26 @@ def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
 
     ``held``: the held fields' values in force (a Recorder passes the table it keeps, the same
     object from frame to frame until a skill's code changes); None reads them from the rows."""
-    body = [v if p is None else p(v) for p, v in zip(_BODY_PACKS, map(values.__getitem__, _BODY_NAMES), strict=True)]
+    return _packed(tuple(map(values.__getitem__, _HEAD)), map(values.__getitem__, _BODY_NAMES),
+                   held_values(values["skills"]) if held is None else held)
+
+
+_HEAD_OF = itemgetter(*(Frame._fields.index(name) for name in _HEAD))
+_BODY_OF = itemgetter(*(Frame._fields.index(name) for name in _BODY_NAMES))
+
+
+def pack_frame_value(frame: Frame, held: Held | None = None) -> tuple[Any, ...]:
+    """:func:`pack_frame` of a Frame (its fields read by position, not passed by name)."""
+    return _packed(_HEAD_OF(frame), _BODY_OF(frame), held_values(frame.skills) if held is None else held)
+
+
+def _packed(head: tuple[Any, ...], body_values: Iterable[Any], held: Held) -> tuple[Any, ...]:
+    body = [v if p is None else p(v) for p, v in zip(_BODY_PACKS, body_values, strict=True)]
     try:
         blob = pickle.dumps(body, protocol=5)
     except (pickle.PicklingError, TypeError, AttributeError, ValueError):  # a free-form value (exposed_values)
         blob = pickle.dumps(_picklable(body), protocol=5)  # that does not pickle: kept as its JSON reads
-    return (*map(values.__getitem__, _HEAD), blob, held_values(values["skills"]) if held is None else held)
+    return (*head, blob, held)
 
 
 def _picklable(value: Any) -> Any:
@@ -526,10 +542,15 @@ class Recorder(History):
                 markers.popleft()
         seq = self._first_seq + len(frames)
 
+        held = self._held
+        changed: list[int] = []  # the robots a skill's held values (code version) changed for
         for rid, rows in frame.skills.items():
+            mine = held.get(rid, _NO_HELD)
             for row in rows:  # frustration onset: evaluate() turned False in this frame
                 if row.has_been_run and row.last_evaluation is False and row.frustrated_for_s == 0.0:
                     self._mark(seq, MarkerKind.FRUSTRATED, fn, t, f"{row.name} frustrated (robot {rid})", rid, row.name)
+                if mine.get(row.name) != row[_HELD_FROM:] and (not changed or changed[-1] != rid):
+                    changed.append(rid)
         for event in frame.events:
             kind = _EVENT_MARKERS.get(event.kind)
             if kind is not None:
@@ -557,14 +578,11 @@ class Recorder(History):
             self._outcome_seen = True
             self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {frame.reason}")
 
-        held = self._held
-        for rid, rows in frame.skills.items():  # the table kept anew only where a code version changed
-            mine = held.get(rid, {})
-            for row in rows:
-                if mine.get(row.name) != row[_HELD_FROM:]:
-                    self._held = held = {**held, rid: {**mine, **held_values({rid: rows})[rid]}}
-                    break
-        frames.append(pack_frame(held, **frame._asdict()))
+        if changed:  # the table kept anew only where a code version changed
+            skills = frame.skills
+            held = self._held = {**held, **{rid: {**held.get(rid, _NO_HELD), **held_values({rid: skills[rid]})[rid]}
+                                            for rid in changed}}
+        frames.append(pack_frame_value(frame, held))
 
     def _on_event(self, session: Session, event: Event) -> None:
         if session is not self._session:
@@ -593,7 +611,7 @@ def live_frame(session: Session) -> Frame:
     live frame and a recorded one read alike, to the decimal). Valid between frames (after
     ``reset``, a step, or a paused edit); the headless loop never builds one.
     """
-    return unpack_frame(pack_frame(**session.frame()._asdict()), 0)
+    return unpack_frame(pack_frame_value(session.frame()), 0)
 
 _MISSING = object()
 _EVENT_MARKERS = {

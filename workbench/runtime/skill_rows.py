@@ -10,7 +10,6 @@ rows of the frames it builds whole (under a Recorder or the browser); headless t
 from __future__ import annotations
 
 import enum
-import functools
 from collections.abc import Mapping
 from typing import Any
 
@@ -21,6 +20,8 @@ from workbench.workspace import code_version
 
 __all__ = ["SkillRows"]
 
+_new_row = tuple.__new__
+
 
 def _raised(exc: Exception) -> str:
     return f"raised {type(exc).__name__}"
@@ -30,12 +31,16 @@ def _state_value(value: Any) -> Any:
     return value if value is None or isinstance(value, str | int | float | bool) else str(value)
 
 
-@functools.cache  # an Enum member's name and value are slow to read, and never change
-def _state(state: enum.Enum | None) -> tuple[str | None, Any]:
-    """The state Enum member's name and its value (None, None without a state)."""
-    if state is None:
-        return None, None
-    return state.name, _state_value(state.value)
+# The state Enum member's name and value, by the member's id (an Enum member's name and value
+# are slow to read, and never change; its hash is a Python call): (member, name, value). The
+# member is held, so its id is never another object's.
+_STATES: dict[int, tuple[enum.Enum, str, Any]] = {}
+
+
+def _state(state: enum.Enum) -> tuple[enum.Enum, str, Any]:
+    """The state Enum member, its name and its value (kept in ``_STATES``)."""
+    got = _STATES[id(state)] = (state, state.name, _state_value(state.value))
+    return got
 
 
 class _Shown:
@@ -71,23 +76,21 @@ class _Shown:
             )
         except Exception as exc:
             exposed = _raised(exc)
-        since = skill.frustrated_since_s
-        state, state_value = _state(skill.state)
-        return SkillRecord(
-            self.name,
-            initialized,
-            has_been_run,
-            skill.timer.elapsed_s() if initialized else None,
-            valid,
-            skill.last_evaluation,
-            None if not initialized else 0.0 if since is None else vision_time_s - since,
-            finished,
-            state,
-            state_value,
-            exposed,
-            skill.last_error,
-            self.code,
-        )
+        state = skill.state
+        if state is None:
+            name = value = None
+        else:
+            known = _STATES.get(id(state))
+            _, name, value = known if known is not None and known[0] is state else _state(state)
+        if initialized:
+            since = skill.frustrated_since_s
+            timer_s: float | None = skill.timer.elapsed_s()
+            frustrated_s: float | None = 0.0 if since is None else vision_time_s - since
+        else:
+            timer_s = frustrated_s = None
+        # The row made as the tuple it is (a NamedTuple's own __new__ is a Python call).
+        return _new_row(SkillRecord, (self.name, initialized, has_been_run, timer_s, valid, skill.last_evaluation,
+                                      frustrated_s, finished, name, value, exposed, skill.last_error, self.code))
 
 
 class SkillRows:
