@@ -129,6 +129,41 @@ def _q(v: float) -> float:
     return round(v * _QUANTUM) / _QUANTUM if -1e12 < v < 1e12 else v
 
 
+# ----- unpacks written out ------------------------------------------------------------------
+#
+# A record's unpack is a function written from its declaration (``_record_unpacker``). Where a
+# field's unpack is one of the common ones (a measured float rounded, a free-form value, a
+# dict of them, a union dispatching on the compact value's type), its steps are written out
+# there as statements on a local (``unpack.inline(name, scope)``: the source lines, the names
+# they need put in ``scope``) instead of one or more Python calls a field. They do exactly what
+# the function does.
+
+
+_ROUNDER = 6755399441055744.0  # 1.5 * 2**52: x + it - it is x rounded to an integer, half to even
+
+
+def _q_source(var: str) -> str:
+    """:func:`_q` of the local ``var``, as an expression (``var`` read more than once; ``_q``
+    in the scope). Where ``|var * 1e6| < 2**51`` adding and taking away ``_ROUNDER`` rounds it
+    to the nearest integer, half to even, exactly as ``round`` does (the sum lies in
+    [2**52, 2**53), where the doubles are the integers and ``_ROUNDER`` is even), without a
+    call; larger values and non-finite ones go through ``_q``."""
+    return (f"({var} * {_QUANTUM!r} + {_ROUNDER!r} - {_ROUNDER!r}) / {_QUANTUM!r} "
+            f"if -2e9 < {var} < 2e9 else _q({var})")
+
+
+def _inline(unpack: Callable[[Any], Any]) -> Callable[[str, dict[str, Any]], list[str]] | None:
+    return getattr(unpack, "inline", None)
+
+
+def _set_inline(unpack: Any, inline: Callable[[str, dict[str, Any]], list[str]]) -> Any:
+    unpack.inline = inline
+    return unpack
+
+
+_set_inline(_q, lambda var, _scope: [f"{var} = {_q_source(var)}"])
+
+
 def _identity(v: Any) -> Any:
     return v
 
@@ -275,6 +310,9 @@ def _any_unpack(v: Any) -> Any:
     return _q(v) if type(v) is float else v
 
 
+_set_inline(_any_unpack, lambda var, _scope: [f"if type({var}) is float:", f"    {var} = {_q_source(var)}"])
+
+
 def _any_codec() -> Codec:
     def anything(_v: Any) -> bool:
         return True
@@ -394,12 +432,39 @@ def _union_codec(members: tuple[Codec, ...]) -> Codec:
                     return m.unpack(c)
             return c
 
-        codec.unpack = unpack
+        def union_inline(var: str, scope: dict[str, Any]) -> list[str]:
+            # By the compact value's type as ``unpack`` dispatches, each member's unpack written
+            # out where it can be; any other type through ``unpack`` itself.
+            key = f"_union{len(scope)}"
+            scope[key] = unpack
+            lines = [f"_t = type({var})"]
+            for i, (t, u) in enumerate(by_compact.items()):
+                scope[f"{key}_t{i}"] = t
+                lines.append(f"{'if' if i == 0 else 'elif'} _t is {key}_t{i}:")
+                if u is _identity:
+                    lines.append("    pass")
+                elif (inline := _inline(u)) is not None:
+                    lines += ["    " + line for line in inline(var, scope)]
+                else:
+                    scope[f"{key}_u{i}"] = u
+                    lines.append(f"    {var} = {key}_u{i}({var})")
+            lines += ["else:" if by_compact else "if True:", f"    {var} = {key}({var})"]
+            return lines
+
+        codec.unpack = _set_inline(unpack, union_inline)
         others = [u for t, u in by_compact.items() if t is not float and t is not int]
         if by_compact.get(float) is _q and all(u is _identity for u in others):
             # A measured float or an atom (a timer or None): the rounding written out, the rest kept.
             kept = tuple(t for t, u in by_compact.items() if u is _identity)
-            codec.unpack = lambda c: _q(c) if type(c) is float else c if type(c) in kept else unpack(c)
+
+            def measured_inline(var: str, scope: dict[str, Any]) -> list[str]:
+                key = f"_kept{len(scope)}"
+                scope[key], scope[f"{key}_u"] = kept, unpack
+                return [f"if type({var}) is float:", f"    {var} = {_q_source(var)}",
+                        f"elif type({var}) not in {key}:", f"    {var} = {key}_u({var})"]
+
+            codec.unpack = _set_inline(
+                lambda c: _q(c) if type(c) is float else c if type(c) in kept else unpack(c), measured_inline)
     codec.compact_types = ()
     codec.packs = codec.pack is not _identity
     return codec
@@ -636,7 +701,10 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
         codec.pack = lambda v: dict(zip(v, map(pack_value, v.values()), strict=True))
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     elif unpack_value is _any_unpack:  # free-form values (exposed_values): the rounding written out
-        codec.unpack = lambda c: {k: _q(x) if type(x) is float else x for k, x in c.items()}
+        codec.unpack = _set_inline(
+            lambda c: {k: _q(x) if type(x) is float else x for k, x in c.items()},
+            lambda var, _scope: [f"{var} = {{k: ({_q_source('x')}) if type(x) is float else x "
+                                 f"for k, x in {var}.items()}}"])
     elif unpack_value is not _identity:  # kept as it is (pickled with its frame)
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     else:
@@ -766,21 +834,33 @@ def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable
     dataclass with slots and no ``__post_init__`` filled slot by slot (its ``__init__`` goes
     through ``object.__setattr__`` for every field), its other fields (held, not recorded) set
     to their defaults."""
-    values = [f"c[{i}]" if u is _identity else f"u{i}(c[{i}])" for i, u in enumerate(unpacks)]
-    scope: dict[str, Any] = {f"u{i}": u for i, u in enumerate(unpacks) if u is not _identity}
-    scope |= {"cls": cls, "new": tuple.__new__, "make": object.__new__}
+    scope: dict[str, Any] = {"cls": cls, "new": tuple.__new__, "make": object.__new__, "_q": _q}
+    prelude: list[str] = []  # the fields whose unpack is written out, each into its local x<i>
+    values = []
+    for i, u in enumerate(unpacks):
+        if u is _identity:
+            values.append(f"c[{i}]")
+        elif (inline := _inline(u)) is not None:
+            prelude += [f"x{i} = c[{i}]", *inline(f"x{i}", scope)]
+            values.append(f"x{i}")
+        else:
+            scope[f"u{i}"] = u
+            values.append(f"u{i}(c[{i}])")
     params = getattr(cls, "__dataclass_params__", None)
     fillable = (params is not None and params.frozen and "__slots__" in cls.__dict__
                 and not hasattr(cls, "__post_init__")
                 and all(f.name in names or f.default is not dataclasses.MISSING
                         or f.default_factory is not dataclasses.MISSING for f in dataclasses.fields(cls)))
+    signature = "c"
     if positional:  # every field in its place: a kept one from ``c``, the others their defaults
+        # (parameters: a caller may pass them, in declared order: a skill row's held values)
         given = dict(zip(names, values, strict=True))
         defaults = cls._field_defaults  # type: ignore[attr-defined]
         placed = []
         for i, n in enumerate(cls._fields):  # type: ignore[attr-defined]
             if n not in given:
                 scope[f"d{i}"] = defaults[n]
+                signature += f", d{i}=d{i}"
             placed.append(given.get(n, f"d{i}"))
         source = f"    return new(cls, ({', '.join(placed)},))\n"
     elif fillable:
@@ -799,7 +879,8 @@ def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable
         source = "\n".join(lines) + "\n    return o\n"
     else:
         source = f"    return cls({', '.join(values)})\n"
-    exec("def unpack(c):\n" + source, scope)  # noqa: S102 (the source is ours, from the declaration)
+    source = "".join(f"    {line}\n" for line in prelude) + source
+    exec(f"def unpack({signature}):\n" + source, scope)  # noqa: S102 (the source is ours, from the declaration)
     return scope["unpack"]
 
 

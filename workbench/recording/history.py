@@ -30,7 +30,7 @@ from typing import Any
 
 from workbench.model.world import Team
 from workbench.plays.play import behaviour_keys
-from workbench.recording.codec import declared_fields, field_codec
+from workbench.recording.codec import codec_for, declared_fields, field_codec
 from workbench.recording.errors import RecordingError, workbench_version
 from workbench.recording.frame import Marker, MarkerKind, RecordingMeta, ValidationInfo
 from workbench.runtime.frame import Frame, ParamChange, SkillRecord
@@ -43,6 +43,7 @@ __all__ = [
 ]
 
 DEFAULT_MAX_DURATION_S = 120.0
+RECENT = 16  # frames a history keeps as values once read (see History.frame)
 
 # ----- the compact form, derived from the declaration --------------------------------------
 #
@@ -141,15 +142,25 @@ def unpack_fields(packed: tuple[Any, ...], names: Iterable[str] = _BODY_NAMES) -
     """Fields of a compact frame (not its head), by name, read as :func:`unpack_frame` reads
     them: each skill row with its held fields from the frame's table."""
     body = _body(packed)
-    out = {name: un(body[i]) for name in names for i, un in [_BODY_BY_NAME[name]]}
     held = packed[_BLOB + 1]
-    if held and "skills" in out:
-        skills = out["skills"]
-        for rid, rows in skills.items():
-            mine = held.get(rid)
-            if mine:
-                skills[rid] = tuple(row if (values := mine.get(row.name)) is None
-                                    else SkillRecord._make(row[:_HELD_FROM] + values) for row in rows)
+    return {name: un(body[i]) if i != _SKILLS else _unpack_skills(body[i], held)
+            for name in names for i, un in [_BODY_BY_NAME[name]]}
+
+
+# A compact skill row and its held values (in declared order, the row's last fields) make its
+# SkillRecord in one call: the record's unpack takes the fields it does not keep as parameters.
+_ROW_UNPACK = codec_for(SkillRecord).unpack
+_ROW_NAME = SkillRecord._fields.index("name")  # a compact row keeps the fields before the held ones in place
+_SKILLS = _BODY_NAMES.index("skills")
+
+
+def _unpack_skills(compact: Mapping[int, Sequence[tuple[Any, ...]]], held: Held) -> dict[int, tuple[SkillRecord, ...]]:
+    """The skills field of a frame: each robot's rows, with the held values of the frame's table."""
+    un = _ROW_UNPACK
+    out = {}
+    for rid, rows in compact.items():
+        mine = held.get(rid) if held else None
+        out[rid] = tuple([un(r, *mine.get(r[_ROW_NAME], ())) for r in rows]) if mine else tuple(map(un, rows))
     return out
 
 
@@ -170,7 +181,8 @@ class History:
     """
 
     meta: RecordingMeta | None
-    _last_read: tuple[tuple[Any, ...], int, Frame] | None = None  # (compact frame, index, its value)
+    # The frames read lately, oldest first: id(compact frame) -> (it, its index then, its value).
+    _recent: dict[int, tuple[tuple[Any, ...], int, Frame]] | None = None
     _frames: Sequence[tuple[Any, ...]]
     _markers: Sequence[Marker]  # index: the frame's sequence number since the recording started
     _first_seq: int
@@ -188,30 +200,39 @@ class History:
     def frame(self, index: int) -> Frame:
         """The frame at ``index`` (negative counts from the newest), as objects.
 
-        The frame read last is kept: read again (the live frame, by the scene and then a
-        panel), it is the same value, not built twice."""
+        The frames read last (``RECENT`` of them) are kept: read again (the live frame, by the
+        scene and then a panel; the plot's samples of the frames shown live), a frame is the same
+        value, not built twice (with its new index, if the history has dropped older frames since)."""
         n = len(self._frames)
         i = index + n if index < 0 else index
         if not 0 <= i < n:
             raise IndexError(f"frame index {index} out of range (0..{n - 1})")
         self._meta()
         packed = self._frames[i]
-        last = self._last_read
-        if last is not None and last[0] is packed and last[1] == i:
-            return last[2]
-        frame = unpack_frame(packed, i)
-        self._last_read = (packed, i, frame)
+        recent = self._recent
+        if recent is None:
+            recent = self._recent = {}
+        got = recent.pop(id(packed), None)
+        if got is not None and got[0] is packed:  # (the compact frame is held: its id is no other's)
+            frame = got[2] if got[1] == i else got[2]._replace(index=i)
+        else:
+            frame = unpack_frame(packed, i)
+        recent[id(packed)] = (packed, i, frame)  # the newest read last
+        if len(recent) > RECENT:
+            del recent[next(iter(recent))]
         return frame
 
     def fields(self, index: int, names: Iterable[str]) -> dict[str, Any]:
         """Some fields of the frame at ``index`` (not its head), by name, as ``frame(index)``
-        holds them: for a panel that draws a few of every frame (the plot). Those of the frame
-        read last are its own."""
+        holds them: for a panel that draws a few of every frame (the plot). Those of a frame
+        read lately (``frame``) are its own."""
         self._meta()
         packed = self._frames[index]
-        last = self._last_read
-        if last is not None and last[0] is packed:
-            return {name: getattr(last[2], name) for name in names}
+        recent = self._recent
+        got = recent.get(id(packed)) if recent is not None else None
+        if got is not None and got[0] is packed:
+            frame = got[2]
+            return {name: getattr(frame, name) for name in names}
         return unpack_fields(packed, names)
 
     def frames(self) -> Iterator[Frame]:
