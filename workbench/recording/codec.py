@@ -179,7 +179,7 @@ class Codec:
     """
 
     __slots__ = ("name", "schema", "check", "json_check", "to_json", "from_json", "pack", "unpack",
-                 "packs", "floaty", "empty", "compact_check", "py_types", "compact_types")
+                 "packs", "floaty", "empty", "compact_check", "py_types", "compact_types", "optional")
 
     def __init__(self, name: str, schema: dict[str, Any], *, check: Callable[[Any], bool],
                  json_check: Callable[[Any], bool], to_json: Callable[[Any], Any],
@@ -201,6 +201,7 @@ class Codec:
         self.py_types = py_types  # the usual types of its values: a union packs them without a check
         # The types its compact values have, when known: a union unpacks them without a check.
         self.compact_types: tuple[type, ...] = py_types if not self.packs else ()
+        self.optional = False  # its pack may be left out by a record holding it (see _plain_items)
 
     def __repr__(self) -> str:
         return f"<Codec {self.name}>"
@@ -503,6 +504,7 @@ def _sequence_codec(container: type, item: Codec) -> Codec:
     pack, unpack = _items_packer(item, make)
     codec = Codec(name, schema, check=check, json_check=lambda d: type(d) is list, to_json=to_json,
                   from_json=from_json, pack=pack, unpack=unpack, empty=make(), py_types=(list, tuple))
+    codec.optional = pack is _plain_items
     codec.compact_check = _is_sequence
     codec.compact_types = ()  # a tuple, as a record's: a union checks
     return codec
@@ -513,10 +515,9 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
     columns = _COLUMNS.get(item)
     if columns is not None:
         return columns(make)
-    if not item.packs or item.pack is tuple:
-        # A list or tuple of atoms is kept as it is (pickled with its frame), and one of whole
-        # NamedTuples too (a DebugDraw's points are plain tuples; a per-item pack would cost a
-        # Python call a sequence, and its record's pack a Python frame more).
+    if item.pack is tuple:  # whole NamedTuples: plain tuples, but only where the sequence is a field of its own
+        return _plain_items, (make if item.unpack is _identity else lambda c: make(map(item.unpack, c)))
+    if not item.packs:  # a list or tuple of atoms is kept as it is (pickled with its frame)
         if item.unpack is _identity:
             return _identity, make
         unpack_item = item.unpack
@@ -528,6 +529,14 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
 
 def _packed_items(pack_item: Callable[[Any], Any], v: Any) -> list[Any]:
     return list(map(pack_item, v))
+
+
+def _plain_items(v: Any) -> tuple[Any, ...]:
+    """A sequence of NamedTuples as plain tuples (a NamedTuple pickles through a Python call).
+    Optional (``Codec.optional``): the sequence kept as it is reads back the same, so a record
+    holding such sequences (a DebugRecord's points) keeps them as they are, its own pack a C
+    call (the live ones are plain tuples already)."""
+    return tuple(map(tuple, v))
 
 
 @functools.cache
@@ -798,7 +807,7 @@ def _record_codec(cls: type) -> Codec:
         codec.unpack = _record_unpacker(cls, names, [bool if c.name == "bool" else c.unpack for _, c in fields],
                                         positional)
     else:
-        packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs]
+        packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs and not c.optional]
         unpacks2 = [c.unpack for _, c in fields]
 
         def pack(v: Any) -> tuple[Any, ...]:

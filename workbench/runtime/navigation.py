@@ -49,6 +49,7 @@ inputs, and navigation rewrites the motion inputs' destination to the point to d
 from __future__ import annotations
 
 import struct
+from collections.abc import Iterable
 from typing import Any
 
 from workbench.model.destination import Destination
@@ -144,6 +145,19 @@ class NavigationBatch:
         """Plan every robot from the packed inputs and the ball (as seen): rewrite the motion
         inputs' destinations."""
         lib.navigate(*self._args, ball_x, ball_y, ball_vx, ball_vy, self._via)
+
+    def planned(self, keys: Iterable[object]) -> list[list[tuple[float, float]]]:
+        """Each robot's planned path as :meth:`path` has it, but for its start (where it was
+        seen): for every robot of a frame at once (a Session's frame value holds them)."""
+        index, via = self.index, self._via
+        out = []
+        for key in keys:
+            j = 5 * index[key]
+            if via[j + 2] != 0.0:
+                out.append([(via[j], via[j + 1]), (via[j + 3], via[j + 4])])
+            else:
+                out.append([(via[j + 3], via[j + 4])])
+        return out
 
     def path(self, key: object) -> list[tuple[float, float]]:
         """The robot's planned path as last run: from where it was seen, through the

@@ -156,6 +156,7 @@ class External(Protocol):
 # The statuses most frames give (values: a frame's status may be the one of the frame before).
 _HOLDS = ValidationStatus(True, None, False)  # an always that holds
 _NOT_HOLDING = ValidationStatus()  # an eventually that does not hold
+_new_tuple = tuple.__new__  # a NamedTuple made as the tuple it is (its own __new__ is a Python call)
 
 
 class Session:
@@ -646,16 +647,17 @@ class Session:
     def _panel_parts(self, vision_time_s: float) -> dict[str, Any]:
         """The parts of a frame only the browser and a recording show: Destinations and paths,
         the panel's skill rows, the robots stopped, what the skills drew (fresh values)."""
-        path = self.navigation.path
         debug = {}
         for rid, skill_set in self.skill_sets.items():
             d = skill_set.debug
-            if d.points or d.lines or d.circles or d.texts:
-                debug[rid] = DebugRecord(tuple(d.points), tuple(d.lines), tuple(d.circles), tuple(d.texts))
+            if d.points or d.lines or d.circles or d.texts:  # made as the tuple it is (no Python __new__)
+                debug[rid] = _new_tuple(DebugRecord,
+                                        (tuple(d.points), tuple(d.lines), tuple(d.circles), tuple(d.texts)))
         return {
             "destinations": {rid: Destination(d.x, d.y, d.rotation, d.dribble, d.kick_speed_mps, d.chip,
                                               d.max_speed_mps) for rid, d in self.destinations.items()},
-            "paths": {rid: path((Team.OURS, rid))[1:] for rid in self.destinations},  # its start: in vision
+            "paths": dict(zip(self.destinations, self.navigation.planned(  # their starts: in vision
+                [(Team.OURS, rid) for rid in self.destinations]), strict=True)),
             "skills": self._skill_rows.rows(vision_time_s),
             "stopped": frozenset(rid for rid, a in self.assignments.items() if a.stopped),
             "debug": debug,
