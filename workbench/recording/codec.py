@@ -570,19 +570,33 @@ def _columns_for(cls: type, fields: Sequence[tuple[FieldInfo, Codec]]) -> Callab
     single_float = n_floaty == 1
     any_exact = any(p[0] and p[2] != "rounded" for p in plan)
 
+    # pack, written for the type (no loop over the columns in Python): (a tuple per other
+    # field, the doubles); ``pack.for_dict`` packs a dict of them as (its keys, that).
+    scope: dict[str, Any] = {"packer": _packer, "chain": chain.from_iterable, "get_floats": get_floats,
+                             "EMPTY": _EMPTY_BYTES}
+    columns = []
+    for k, (get, p) in enumerate(others):
+        scope[f"g{k}"] = get
+        if p is None:
+            columns.append(f"tuple(map(g{k}, items)), ")
+        else:
+            scope[f"p{k}"] = p
+            columns.append(f"tuple(map(p{k}, map(g{k}, items))), ")
+    doubles = "packer(n)(*map(get_floats, items))" if single_float else "packer(n)(*chain(map(get_floats, items)))"
+    packed = f"({''.join(columns)}), ({doubles} if n else EMPTY)"
+    exec(  # noqa: S102 (the source is ours, from the declaration)
+        "def pack(v):\n"
+        "    items = v if type(v) is list or type(v) is tuple else list(v)\n"
+        f"    n = len(items) * {n_floaty}\n"
+        f"    return {packed}\n"
+        "def pack_dict(v):\n"
+        "    items = list(v.values())\n"
+        f"    n = len(items) * {n_floaty}\n"
+        f"    return tuple(v), ({packed})\n", scope)
+    pack = scope["pack"]
+    pack.for_dict = scope["pack_dict"]
+
     def build(make: Callable[[Any], Any]) -> tuple[Callable[[Any], Any], Callable[[Any], Any]]:
-        def pack(v: Any) -> tuple[tuple[Any, ...], bytes]:
-            items = v if type(v) is list or type(v) is tuple else list(v)
-            n = len(items) * n_floaty
-            if not n:
-                floats = _EMPTY_BYTES
-            elif single_float:
-                floats = _packer(n)(*map(get_floats, items))
-            else:
-                floats = _packer(n)(*chain.from_iterable(map(get_floats, items)))
-            columns = tuple([tuple(map(get, items)) if p is None else tuple(map(p, map(get, items)))
-                             for get, p in others])
-            return columns, floats
 
         def unpack(c: tuple[tuple[Any, ...], bytes]) -> Any:
             # Column by column, each one array or map call: no Python frame per item and field.
@@ -694,13 +708,10 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
     if value in _COLUMNS:  # values with float fields: (keys, columns), as a sequence of them
         pack_values, unpack_values = _items_packer(value, tuple)
 
-        def pack(v: Mapping[Any, Any]) -> Any:
-            return tuple(v), pack_values(list(v.values()))
-
         def unpack(c: Any) -> dict[Any, Any]:
             return dict(zip(c[0], unpack_values(c[1]), strict=True))
 
-        codec.pack, codec.unpack = pack, unpack
+        codec.pack, codec.unpack = pack_values.for_dict, unpack  # (tuple(v), pack_values(list(v.values())))
     elif isinstance(pack_value, functools.partial) and pack_value.func is _packed_items:
         # Sequences of records (skill rows per robot): every step a C call, no Python frame a robot.
         by_item = functools.partial(map, pack_value.args[0])
