@@ -141,9 +141,12 @@ def test_the_planned_paths_are_each_path_without_its_start(repo_workspace, tmp_p
     session = _session(repo_workspace, play_text(12, 0, "B"), tmp_path, VisionPreset.REALISTIC, seed=2)
     navigation = session.navigation
     keys = [(Team.OURS, rid) for rid in session.destinations]
+    indices = [navigation.index[k] for k in keys]
     vias = 0
     for _ in range(120):
         session.step()
-        assert navigation.planned(keys) == [navigation.path(k)[1:] for k in keys]
-        vias += sum(len(p) == 2 for p in navigation.planned(keys))
+        assert navigation.planned(indices) == [navigation.path(k)[1:] for k in keys]
+        assert session.frame().paths == {rid: navigation.path((Team.OURS, rid))[1:] for rid in session.destinations}
+        assert list(session.frame().paths) == list(session.destinations)
+        vias += sum(len(p) == 2 for p in navigation.planned(indices))
     assert vias > 0  # some paths went through an intermediate point

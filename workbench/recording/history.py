@@ -246,6 +246,16 @@ class History:
     def frame_number(self, index: int) -> int:
         return self._frames[index][_NUMBER]
 
+    def times(self, indices: Iterable[int]) -> list[float]:
+        """``time_s`` of each frame at ``indices``, in one call (a plot's window)."""
+        frames = self._frames
+        return [frames[i][_TIME] for i in indices]
+
+    def frame_numbers(self, indices: Iterable[int]) -> list[int]:
+        """``frame_number`` of each frame at ``indices``, in one call."""
+        frames = self._frames
+        return [frames[i][_NUMBER] for i in indices]
+
     @property
     def start_time_s(self) -> float:
         return self._frames[0][_TIME] if self._frames else 0.0

@@ -146,13 +146,14 @@ class NavigationBatch:
         inputs' destinations."""
         lib.navigate(*self._args, ball_x, ball_y, ball_vx, ball_vy, self._via)
 
-    def planned(self, keys: Iterable[object]) -> list[list[tuple[float, float]]]:
-        """Each robot's planned path as :meth:`path` has it, but for its start (where it was
-        seen): for every robot of a frame at once (a Session's frame value holds them)."""
-        index, via = self.index, self._via
+    def planned(self, indices: Iterable[int]) -> list[list[tuple[float, float]]]:
+        """The planned paths of the robots at ``indices`` (their places in ``keys``) as
+        :meth:`path` has them, but for their start (where each was seen): every robot of a frame
+        at once (a Session's frame value holds them)."""
+        via = ffi.unpack(self._via, 5 * len(self.keys))  # a list: cheap to index
         out = []
-        for key in keys:
-            j = 5 * index[key]
+        for i in indices:
+            j = 5 * i
             if via[j + 2] != 0.0:
                 out.append([(via[j], via[j + 1]), (via[j + 3], via[j + 4])])
             else:

@@ -656,8 +656,8 @@ class Session:
         return {
             "destinations": {rid: Destination(d.x, d.y, d.rotation, d.dribble, d.kick_speed_mps, d.chip,
                                               d.max_speed_mps) for rid, d in self.destinations.items()},
-            "paths": dict(zip(self.destinations, self.navigation.planned(  # their starts: in vision
-                [(Team.OURS, rid) for rid in self.destinations]), strict=True)),
+            "paths": dict(zip([o[3] for o in self._our_inputs],  # (in the destinations' order) their starts: in vision
+                              self.navigation.planned([o[2] for o in self._our_inputs]), strict=True)),
             "skills": self._skill_rows.rows(vision_time_s),
             "stopped": frozenset(rid for rid, a in self.assignments.items() if a.stopped),
             "debug": debug,

@@ -430,8 +430,9 @@ class PlotPanel:
             set_prop(self.plot, "data", (t, *ys, np.array([0.0, float(index in param)]),
                                          np.array([0.0, float(index in code)])))
             return
-        rows = [self._row(history, i) for i in idx]
-        t = np.array([history.time_s(i) for i in idx], dtype=np.float64)
+        cached = self._rows.get
+        rows = [cached(n) or self._row(history, i) for i, n in zip(idx, history.frame_numbers(idx), strict=True)]
+        t = np.array(history.times(idx), dtype=np.float64)
         ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
         marks = np.array([float(i in param) for i in idx], dtype=np.float64)
         code_marks = np.array([float(i in code) for i in idx], dtype=np.float64)
@@ -482,25 +483,52 @@ def frame_row(ball: BallState, robot_list: Sequence[RobotState],
     row: dict[str, float] = {}
     row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
     row["ball height m"] = ball.z
-    robots = {(r.team, r.robot_id): r for r in robot_list}
+    ours = {r.robot_id: r for r in robot_list if r.team is Team.OURS}  # (an Enum in a key hashes by a Python call)
+    names = _SERIES.get
     for robot_id, rows in skills.items():
         if not rows:
             continue
         s = rows[0]  # the assigned one first
-        prefix = f"r{robot_id} {s.name}"
-        row[f"{prefix} evaluate"] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
-        row[f"{prefix} timer s"] = s.timer_s if isinstance(s.timer_s, int | float) else math.nan
-        row[f"{prefix} frustrated s"] = s.frustrated_for_s if isinstance(s.frustrated_for_s, int | float) else 0.0
-        me = robots.get((Team.OURS, robot_id))
+        got = names((robot_id, s.name))
+        evaluate, timer, frustrated, distance, speed = got if got is not None else _series(robot_id, s.name)
+        row[evaluate] = float(bool(s.last_evaluation)) if s.last_evaluation is not None else math.nan
+        row[timer] = s.timer_s if isinstance(s.timer_s, int | float) else math.nan
+        row[frustrated] = s.frustrated_for_s if isinstance(s.frustrated_for_s, int | float) else 0.0
+        me = ours.get(robot_id)
         if me is not None:
-            row[f"r{robot_id} distance to ball m"] = math.hypot(me.x - ball.x, me.y - ball.y)
-            row[f"r{robot_id} speed m/s"] = math.hypot(me.vx, me.vy)
+            row[distance] = math.hypot(me.x - ball.x, me.y - ball.y)
+            row[speed] = math.hypot(me.vx, me.vy)
         for sk in rows:
-            if isinstance(sk.exposed, dict):
+            if type(sk.exposed) is dict or isinstance(sk.exposed, dict):
+                exposed_name = _EXPOSED.get
                 for k, v in sk.exposed.items():
                     if isinstance(v, int | float):
-                        row[f"r{robot_id} {sk.name}.{k}"] = float(v)
+                        name = exposed_name((robot_id, sk.name, k))
+                        row[name if name is not None else _exposed(robot_id, sk.name, k)] = float(v)
     return row
+
+
+# Series names, made once for each robot and skill (and exposed value): (robot id, skill) ->
+# (evaluate, timer, frustrated, distance to ball, speed); (robot id, skill, key) -> its name.
+_SERIES: dict[tuple[int, str], tuple[str, str, str, str, str]] = {}
+_EXPOSED: dict[tuple[int, str, Any], str] = {}
+_NAMES_KEPT = 20_000  # at most (a skill exposing new keys every frame must not grow them for ever)
+
+
+def _series(robot_id: int, skill: str) -> tuple[str, str, str, str, str]:
+    if len(_SERIES) > _NAMES_KEPT:
+        _SERIES.clear()
+    prefix = f"r{robot_id} {skill}"
+    got = _SERIES[(robot_id, skill)] = (f"{prefix} evaluate", f"{prefix} timer s", f"{prefix} frustrated s",
+                                        f"r{robot_id} distance to ball m", f"r{robot_id} speed m/s")
+    return got
+
+
+def _exposed(robot_id: int, skill: str, key: Any) -> str:
+    if len(_EXPOSED) > _NAMES_KEPT:
+        _EXPOSED.clear()
+    name = _EXPOSED[(robot_id, skill, key)] = f"r{robot_id} {skill}.{key}"
+    return name
 
 
 # ----- the params panel ------------------------------------------------------------------
