@@ -516,15 +516,27 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
     if columns is not None:
         return columns(make)
     if item.pack is tuple:  # whole NamedTuples: plain tuples, but only where the sequence is a field of its own
-        return _plain_items, (make if item.unpack is _identity else lambda c: make(map(item.unpack, c)))
+        return _plain_items, _items_unpacker(item.unpack, make)
     if not item.packs:  # a list or tuple of atoms is kept as it is (pickled with its frame)
-        if item.unpack is _identity:
-            return _identity, make
-        unpack_item = item.unpack
-        return _identity, lambda c: make(map(unpack_item, c))
-    pack_item, unpack_item = item.pack, item.unpack
-    pack = functools.partial(_packed_items, pack_item)  # a dict of such sequences maps it in C
-    return pack, (lambda c: make(map(unpack_item, c)))
+        return _identity, _items_unpacker(item.unpack, make)
+    pack = functools.partial(_packed_items, item.pack)  # a dict of such sequences maps it in C
+    return pack, _items_unpacker(item.unpack, make)
+
+
+def _items_unpacker(unpack_item: Callable[[Any], Any], make: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """A sequence's unpack: ``make`` of its items unpacked (written out in a record's unpack)."""
+    if unpack_item is _identity:
+        return make  # (a C call: nothing to write out)
+
+    def unpack(c: Any) -> Any:
+        return make(map(unpack_item, c))
+
+    def items_inline(var: str, scope: dict[str, Any]) -> list[str]:
+        key = f"_items{len(scope)}"
+        scope[key], scope[f"{key}_u"] = make, unpack_item
+        return [f"{var} = {key}(map({key}_u, {var}))"]
+
+    return _set_inline(unpack, items_inline)
 
 
 def _packed_items(pack_item: Callable[[Any], Any], v: Any) -> list[Any]:
