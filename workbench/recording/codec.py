@@ -405,6 +405,8 @@ def _union_codec(members: tuple[Codec, ...]) -> Codec:
             by_type.update(dict.fromkeys(m.py_types, m.pack))
 
         def pack(v: Any) -> Any:
+            if v is None:  # (kept as it is by any member: the common case of an optional field)
+                return v
             got = by_type.get(type(v))
             if got is not None:
                 return got(v)

@@ -91,16 +91,37 @@ def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
 
 
 _HEAD_OF = itemgetter(*(Frame._fields.index(name) for name in _HEAD))
-_BODY_OF = itemgetter(*(Frame._fields.index(name) for name in _BODY_NAMES))
+
+
+def _body_packer() -> Any:
+    """The packed body of a Frame, by a function written from the declaration: each field read
+    by position and packed where its codec packs (no loop, no call for a field kept as it is)."""
+    scope: dict[str, Any] = {}
+    values = []
+    for i, (name, p) in enumerate(zip(_BODY_NAMES, _BODY_PACKS, strict=True)):
+        at = Frame._fields.index(name)
+        if p is None:
+            values.append(f"f[{at}]")
+        else:
+            scope[f"p{i}"] = p
+            values.append(f"p{i}(f[{at}])")
+    exec(f"def pack_body(f):\n    return [{', '.join(values)}]\n", scope)  # noqa: S102 (our own source)
+    return scope["pack_body"]
+
+
+_PACK_BODY = _body_packer()
 
 
 def pack_frame_value(frame: Frame, held: Held | None = None) -> tuple[Any, ...]:
     """:func:`pack_frame` of a Frame (its fields read by position, not passed by name)."""
-    return _packed(_HEAD_OF(frame), _BODY_OF(frame), held_values(frame.skills) if held is None else held)
+    return _dumped(_HEAD_OF(frame), _PACK_BODY(frame), held_values(frame.skills) if held is None else held)
 
 
 def _packed(head: tuple[Any, ...], body_values: Iterable[Any], held: Held) -> tuple[Any, ...]:
-    body = [v if p is None else p(v) for p, v in zip(_BODY_PACKS, body_values, strict=True)]
+    return _dumped(head, [v if p is None else p(v) for p, v in zip(_BODY_PACKS, body_values, strict=True)], held)
+
+
+def _dumped(head: tuple[Any, ...], body: list[Any], held: Held) -> tuple[Any, ...]:
     try:
         blob = pickle.dumps(body, protocol=5)
     except (pickle.PicklingError, TypeError, AttributeError, ValueError):  # a free-form value (exposed_values)
