@@ -11,14 +11,17 @@ reader at once:
 - ``pack`` / ``unpack``: the compact form a Recorder keeps, plain tuples, lists, dicts and
   atoms that a frame pickles into one bytes object (called in the frame loop, so each step is
   a C call where it can be: attribute getters, ``map``, ``struct``; the floats of dataclasses
-  in a sequence are packed by column, 8 bytes each, Enums kept as their values);
+  in a sequence are packed by column, 8 bytes each, by a function written for the type; Enums
+  kept as their values; a NamedTuple as a plain tuple, which pickles without a Python call);
   ``unpack`` rounds measured floats to 6 decimals (1 um, 1 urad, 1 us), so a frame read from
   memory equals the same frame read back from its file. A field whose metadata says
   ``exact`` (a frame's time) is kept exactly; one that says ``held`` (a skill row's code
   version) is left out of the compact form (its history keeps it where it changes) and is not
   required in the schema (the file writes it where it changes). ``unpack`` works a column or a
   record at a time: the doubles of a column rounded by numpy, each record by a function
-  written from its declaration.
+  written from its declaration, with its fields' common unpacks (the rounding, a free-form
+  value, a union's dispatch, a sequence's items) written out in it as statements rather than
+  called (see ``_q_source``: the rounding without a call, bit for bit ``round``'s).
 
 ``pack`` reads a value's declared attributes by name, so it packs a live object (a Session's
 ``BallState``, a skill set's ``DebugDraw``) as well as a recorded one.

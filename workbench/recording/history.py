@@ -8,7 +8,9 @@ A frame is kept in the compact form :mod:`workbench.recording.codec` derives fro
 fields (their code version, ``held`` in the declaration): a table shared by every frame it
 holds for, made anew only when a skill's code changes. Frames never change once stored, so a
 snapshot shares them. Objects (:class:`Frame`) are built only when a frame
-is read; measured values are read to 6 decimals, exactly what the file holds.
+is read; measured values are read to 6 decimals, exactly what the file holds. A history keeps
+the last ``RECENT`` frames it built (the live frame the browser draws, which the plot samples
+later) and hands them out again instead of building them twice.
 """
 
 from __future__ import annotations
