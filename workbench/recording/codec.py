@@ -11,14 +11,17 @@ reader at once:
 - ``pack`` / ``unpack``: the compact form a Recorder keeps, plain tuples, lists, dicts and
   atoms that a frame pickles into one bytes object (called in the frame loop, so each step is
   a C call where it can be: attribute getters, ``map``, ``struct``; the floats of dataclasses
-  in a sequence are packed by column, 8 bytes each, Enums kept as their values);
+  in a sequence are packed by column, 8 bytes each, by a function written for the type; Enums
+  kept as their values; a NamedTuple as a plain tuple, which pickles without a Python call);
   ``unpack`` rounds measured floats to 6 decimals (1 um, 1 urad, 1 us), so a frame read from
   memory equals the same frame read back from its file. A field whose metadata says
   ``exact`` (a frame's time) is kept exactly; one that says ``held`` (a skill row's code
   version) is left out of the compact form (its history keeps it where it changes) and is not
   required in the schema (the file writes it where it changes). ``unpack`` works a column or a
   record at a time: the doubles of a column rounded by numpy, each record by a function
-  written from its declaration.
+  written from its declaration, with its fields' common unpacks (the rounding, a free-form
+  value, a union's dispatch, a sequence's items) written out in it as statements rather than
+  called (see ``_q_source``: the rounding without a call, bit for bit ``round``'s).
 
 ``pack`` reads a value's declared attributes by name, so it packs a live object (a Session's
 ``BallState``, a skill set's ``DebugDraw``) as well as a recorded one.
@@ -129,6 +132,41 @@ def _q(v: float) -> float:
     return round(v * _QUANTUM) / _QUANTUM if -1e12 < v < 1e12 else v
 
 
+# ----- unpacks written out ------------------------------------------------------------------
+#
+# A record's unpack is a function written from its declaration (``_record_unpacker``). Where a
+# field's unpack is one of the common ones (a measured float rounded, a free-form value, a
+# dict of them, a union dispatching on the compact value's type), its steps are written out
+# there as statements on a local (``unpack.inline(name, scope)``: the source lines, the names
+# they need put in ``scope``) instead of one or more Python calls a field. They do exactly what
+# the function does.
+
+
+_ROUNDER = 6755399441055744.0  # 1.5 * 2**52: x + it - it is x rounded to an integer, half to even
+
+
+def _q_source(var: str) -> str:
+    """:func:`_q` of the local ``var``, as an expression (``var`` read more than once; ``_q``
+    in the scope). Where ``|var * 1e6| < 2**51`` adding and taking away ``_ROUNDER`` rounds it
+    to the nearest integer, half to even, exactly as ``round`` does (the sum lies in
+    [2**52, 2**53), where the doubles are the integers and ``_ROUNDER`` is even), without a
+    call; larger values and non-finite ones go through ``_q``."""
+    return (f"({var} * {_QUANTUM!r} + {_ROUNDER!r} - {_ROUNDER!r}) / {_QUANTUM!r} "
+            f"if -2e9 < {var} < 2e9 else _q({var})")
+
+
+def _inline(unpack: Callable[[Any], Any]) -> Callable[[str, dict[str, Any]], list[str]] | None:
+    return getattr(unpack, "inline", None)
+
+
+def _set_inline(unpack: Any, inline: Callable[[str, dict[str, Any]], list[str]]) -> Any:
+    unpack.inline = inline
+    return unpack
+
+
+_set_inline(_q, lambda var, _scope: [f"{var} = {_q_source(var)}"])
+
+
 def _identity(v: Any) -> Any:
     return v
 
@@ -144,7 +182,7 @@ class Codec:
     """
 
     __slots__ = ("name", "schema", "check", "json_check", "to_json", "from_json", "pack", "unpack",
-                 "packs", "floaty", "empty", "compact_check", "py_types", "compact_types")
+                 "packs", "floaty", "empty", "compact_check", "py_types", "compact_types", "optional")
 
     def __init__(self, name: str, schema: dict[str, Any], *, check: Callable[[Any], bool],
                  json_check: Callable[[Any], bool], to_json: Callable[[Any], Any],
@@ -166,6 +204,7 @@ class Codec:
         self.py_types = py_types  # the usual types of its values: a union packs them without a check
         # The types its compact values have, when known: a union unpacks them without a check.
         self.compact_types: tuple[type, ...] = py_types if not self.packs else ()
+        self.optional = False  # its pack may be left out by a record holding it (see _plain_items)
 
     def __repr__(self) -> str:
         return f"<Codec {self.name}>"
@@ -275,6 +314,9 @@ def _any_unpack(v: Any) -> Any:
     return _q(v) if type(v) is float else v
 
 
+_set_inline(_any_unpack, lambda var, _scope: [f"if type({var}) is float:", f"    {var} = {_q_source(var)}"])
+
+
 def _any_codec() -> Codec:
     def anything(_v: Any) -> bool:
         return True
@@ -366,6 +408,8 @@ def _union_codec(members: tuple[Codec, ...]) -> Codec:
             by_type.update(dict.fromkeys(m.py_types, m.pack))
 
         def pack(v: Any) -> Any:
+            if v is None:  # (kept as it is by any member: the common case of an optional field)
+                return v
             got = by_type.get(type(v))
             if got is not None:
                 return got(v)
@@ -394,12 +438,39 @@ def _union_codec(members: tuple[Codec, ...]) -> Codec:
                     return m.unpack(c)
             return c
 
-        codec.unpack = unpack
+        def union_inline(var: str, scope: dict[str, Any]) -> list[str]:
+            # By the compact value's type as ``unpack`` dispatches, each member's unpack written
+            # out where it can be; any other type through ``unpack`` itself.
+            key = f"_union{len(scope)}"
+            scope[key] = unpack
+            lines = [f"_t = type({var})"]
+            for i, (t, u) in enumerate(by_compact.items()):
+                scope[f"{key}_t{i}"] = t
+                lines.append(f"{'if' if i == 0 else 'elif'} _t is {key}_t{i}:")
+                if u is _identity:
+                    lines.append("    pass")
+                elif (inline := _inline(u)) is not None:
+                    lines += ["    " + line for line in inline(var, scope)]
+                else:
+                    scope[f"{key}_u{i}"] = u
+                    lines.append(f"    {var} = {key}_u{i}({var})")
+            lines += ["else:" if by_compact else "if True:", f"    {var} = {key}({var})"]
+            return lines
+
+        codec.unpack = _set_inline(unpack, union_inline)
         others = [u for t, u in by_compact.items() if t is not float and t is not int]
         if by_compact.get(float) is _q and all(u is _identity for u in others):
             # A measured float or an atom (a timer or None): the rounding written out, the rest kept.
             kept = tuple(t for t, u in by_compact.items() if u is _identity)
-            codec.unpack = lambda c: _q(c) if type(c) is float else c if type(c) in kept else unpack(c)
+
+            def measured_inline(var: str, scope: dict[str, Any]) -> list[str]:
+                key = f"_kept{len(scope)}"
+                scope[key], scope[f"{key}_u"] = kept, unpack
+                return [f"if type({var}) is float:", f"    {var} = {_q_source(var)}",
+                        f"elif type({var}) not in {key}:", f"    {var} = {key}_u({var})"]
+
+            codec.unpack = _set_inline(
+                lambda c: _q(c) if type(c) is float else c if type(c) in kept else unpack(c), measured_inline)
     codec.compact_types = ()
     codec.packs = codec.pack is not _identity
     return codec
@@ -438,6 +509,7 @@ def _sequence_codec(container: type, item: Codec) -> Codec:
     pack, unpack = _items_packer(item, make)
     codec = Codec(name, schema, check=check, json_check=lambda d: type(d) is list, to_json=to_json,
                   from_json=from_json, pack=pack, unpack=unpack, empty=make(), py_types=(list, tuple))
+    codec.optional = pack is _plain_items
     codec.compact_check = _is_sequence
     codec.compact_types = ()  # a tuple, as a record's: a union checks
     return codec
@@ -448,18 +520,40 @@ def _items_packer(item: Codec, make: Callable[[Any], Any]) -> tuple[Callable[[An
     columns = _COLUMNS.get(item)
     if columns is not None:
         return columns(make)
+    if item.pack is tuple:  # whole NamedTuples: plain tuples, but only where the sequence is a field of its own
+        return _plain_items, _items_unpacker(item.unpack, make)
     if not item.packs:  # a list or tuple of atoms is kept as it is (pickled with its frame)
-        if item.unpack is _identity:
-            return _identity, make
-        unpack_item = item.unpack
-        return _identity, lambda c: make(map(unpack_item, c))
-    pack_item, unpack_item = item.pack, item.unpack
-    pack = functools.partial(_packed_items, pack_item)  # a dict of such sequences maps it in C
-    return pack, (lambda c: make(map(unpack_item, c)))
+        return _identity, _items_unpacker(item.unpack, make)
+    pack = functools.partial(_packed_items, item.pack)  # a dict of such sequences maps it in C
+    return pack, _items_unpacker(item.unpack, make)
+
+
+def _items_unpacker(unpack_item: Callable[[Any], Any], make: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """A sequence's unpack: ``make`` of its items unpacked (written out in a record's unpack)."""
+    if unpack_item is _identity:
+        return make  # (a C call: nothing to write out)
+
+    def unpack(c: Any) -> Any:
+        return make(map(unpack_item, c))
+
+    def items_inline(var: str, scope: dict[str, Any]) -> list[str]:
+        key = f"_items{len(scope)}"
+        scope[key], scope[f"{key}_u"] = make, unpack_item
+        return [f"{var} = {key}(map({key}_u, {var}))"]
+
+    return _set_inline(unpack, items_inline)
 
 
 def _packed_items(pack_item: Callable[[Any], Any], v: Any) -> list[Any]:
     return list(map(pack_item, v))
+
+
+def _plain_items(v: Any) -> tuple[Any, ...]:
+    """A sequence of NamedTuples as plain tuples (a NamedTuple pickles through a Python call).
+    Optional (``Codec.optional``): the sequence kept as it is reads back the same, so a record
+    holding such sequences (a DebugRecord's points) keeps them as they are, its own pack a C
+    call (the live ones are plain tuples already)."""
+    return tuple(map(tuple, v))
 
 
 @functools.cache
@@ -493,19 +587,33 @@ def _columns_for(cls: type, fields: Sequence[tuple[FieldInfo, Codec]]) -> Callab
     single_float = n_floaty == 1
     any_exact = any(p[0] and p[2] != "rounded" for p in plan)
 
+    # pack, written for the type (no loop over the columns in Python): (a tuple per other
+    # field, the doubles); ``pack.for_dict`` packs a dict of them as (its keys, that).
+    scope: dict[str, Any] = {"packer": _packer, "chain": chain.from_iterable, "get_floats": get_floats,
+                             "EMPTY": _EMPTY_BYTES}
+    columns = []
+    for k, (get, p) in enumerate(others):
+        scope[f"g{k}"] = get
+        if p is None:
+            columns.append(f"tuple(map(g{k}, items)), ")
+        else:
+            scope[f"p{k}"] = p
+            columns.append(f"tuple(map(p{k}, map(g{k}, items))), ")
+    doubles = "packer(n)(*map(get_floats, items))" if single_float else "packer(n)(*chain(map(get_floats, items)))"
+    packed = f"({''.join(columns)}), ({doubles} if n else EMPTY)"
+    exec(  # noqa: S102 (the source is ours, from the declaration)
+        "def pack(v):\n"
+        "    items = v if type(v) is list or type(v) is tuple else list(v)\n"
+        f"    n = len(items) * {n_floaty}\n"
+        f"    return {packed}\n"
+        "def pack_dict(v):\n"
+        "    items = list(v.values())\n"
+        f"    n = len(items) * {n_floaty}\n"
+        f"    return tuple(v), ({packed})\n", scope)
+    pack = scope["pack"]
+    pack.for_dict = scope["pack_dict"]
+
     def build(make: Callable[[Any], Any]) -> tuple[Callable[[Any], Any], Callable[[Any], Any]]:
-        def pack(v: Any) -> tuple[tuple[Any, ...], bytes]:
-            items = v if type(v) is list or type(v) is tuple else list(v)
-            n = len(items) * n_floaty
-            if not n:
-                floats = _EMPTY_BYTES
-            elif single_float:
-                floats = _packer(n)(*map(get_floats, items))
-            else:
-                floats = _packer(n)(*chain.from_iterable(map(get_floats, items)))
-            columns = tuple([tuple(map(get, items)) if p is None else tuple(map(p, map(get, items)))
-                             for get, p in others])
-            return columns, floats
 
         def unpack(c: tuple[tuple[Any, ...], bytes]) -> Any:
             # Column by column, each one array or map call: no Python frame per item and field.
@@ -617,13 +725,10 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
     if value in _COLUMNS:  # values with float fields: (keys, columns), as a sequence of them
         pack_values, unpack_values = _items_packer(value, tuple)
 
-        def pack(v: Mapping[Any, Any]) -> Any:
-            return tuple(v), pack_values(list(v.values()))
-
         def unpack(c: Any) -> dict[Any, Any]:
             return dict(zip(c[0], unpack_values(c[1]), strict=True))
 
-        codec.pack, codec.unpack = pack, unpack
+        codec.pack, codec.unpack = pack_values.for_dict, unpack  # (tuple(v), pack_values(list(v.values())))
     elif isinstance(pack_value, functools.partial) and pack_value.func is _packed_items:
         # Sequences of records (skill rows per robot): every step a C call, no Python frame a robot.
         by_item = functools.partial(map, pack_value.args[0])
@@ -633,7 +738,10 @@ def _dict_codec(key: Codec, value: Codec) -> Codec:
         codec.pack = lambda v: dict(zip(v, map(pack_value, v.values()), strict=True))
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     elif unpack_value is _any_unpack:  # free-form values (exposed_values): the rounding written out
-        codec.unpack = lambda c: {k: _q(x) if type(x) is float else x for k, x in c.items()}
+        codec.unpack = _set_inline(
+            lambda c: {k: _q(x) if type(x) is float else x for k, x in c.items()},
+            lambda var, _scope: [f"{var} = {{k: ({_q_source('x')}) if type(x) is float else x "
+                                 f"for k, x in {var}.items()}}"])
     elif unpack_value is not _identity:  # kept as it is (pickled with its frame)
         codec.unpack = lambda c: {k: unpack_value(x) for k, x in c.items()}
     else:
@@ -727,7 +835,7 @@ def _record_codec(cls: type) -> Codec:
         codec.unpack = _record_unpacker(cls, names, [bool if c.name == "bool" else c.unpack for _, c in fields],
                                         positional)
     else:
-        packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs]
+        packing = [(i, c.pack) for i, (_, c) in enumerate(fields) if c.packs and not c.optional]
         unpacks2 = [c.unpack for _, c in fields]
 
         def pack(v: Any) -> tuple[Any, ...]:
@@ -739,10 +847,11 @@ def _record_codec(cls: type) -> Codec:
                 out[i] = p(out[i])
             return tuple(out)
 
-        # A NamedTuple whose fields keep as they are is kept as it is (pickled with its frame; a
-        # live one, a DebugDraw's point, is a plain tuple).
+        # A NamedTuple whose fields keep as they are is kept as a plain tuple of them, ``tuple``
+        # (a C call: a NamedTuple pickles through its Python ``__getnewargs__``, a Python call
+        # each); in a sequence it is kept as it is (see _items_packer).
         if not packing:  # the attribute getter alone (no Python frame in the hot path)
-            codec.pack = _identity if whole else (lambda v: (get_all(v),)) if single else get_all
+            codec.pack = tuple if whole else (lambda v: (get_all(v),)) if single else get_all
         else:
             codec.pack = pack
         codec.unpack = _record_unpacker(cls, names, unpacks2, positional)
@@ -762,21 +871,33 @@ def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable
     dataclass with slots and no ``__post_init__`` filled slot by slot (its ``__init__`` goes
     through ``object.__setattr__`` for every field), its other fields (held, not recorded) set
     to their defaults."""
-    values = [f"c[{i}]" if u is _identity else f"u{i}(c[{i}])" for i, u in enumerate(unpacks)]
-    scope: dict[str, Any] = {f"u{i}": u for i, u in enumerate(unpacks) if u is not _identity}
-    scope |= {"cls": cls, "new": tuple.__new__, "make": object.__new__}
+    scope: dict[str, Any] = {"cls": cls, "new": tuple.__new__, "make": object.__new__, "_q": _q}
+    prelude: list[str] = []  # the fields whose unpack is written out, each into its local x<i>
+    values = []
+    for i, u in enumerate(unpacks):
+        if u is _identity:
+            values.append(f"c[{i}]")
+        elif (inline := _inline(u)) is not None:
+            prelude += [f"x{i} = c[{i}]", *inline(f"x{i}", scope)]
+            values.append(f"x{i}")
+        else:
+            scope[f"u{i}"] = u
+            values.append(f"u{i}(c[{i}])")
     params = getattr(cls, "__dataclass_params__", None)
     fillable = (params is not None and params.frozen and "__slots__" in cls.__dict__
                 and not hasattr(cls, "__post_init__")
                 and all(f.name in names or f.default is not dataclasses.MISSING
                         or f.default_factory is not dataclasses.MISSING for f in dataclasses.fields(cls)))
+    signature = "c"
     if positional:  # every field in its place: a kept one from ``c``, the others their defaults
+        # (parameters: a caller may pass them, in declared order: a skill row's held values)
         given = dict(zip(names, values, strict=True))
         defaults = cls._field_defaults  # type: ignore[attr-defined]
         placed = []
         for i, n in enumerate(cls._fields):  # type: ignore[attr-defined]
             if n not in given:
                 scope[f"d{i}"] = defaults[n]
+                signature += f", d{i}=d{i}"
             placed.append(given.get(n, f"d{i}"))
         source = f"    return new(cls, ({', '.join(placed)},))\n"
     elif fillable:
@@ -795,7 +916,8 @@ def _record_unpacker(cls: type, names: Sequence[str], unpacks: Sequence[Callable
         source = "\n".join(lines) + "\n    return o\n"
     else:
         source = f"    return cls({', '.join(values)})\n"
-    exec("def unpack(c):\n" + source, scope)  # noqa: S102 (the source is ours, from the declaration)
+    source = "".join(f"    {line}\n" for line in prelude) + source
+    exec(f"def unpack({signature}):\n" + source, scope)  # noqa: S102 (the source is ours, from the declaration)
     return scope["unpack"]
 
 

@@ -8,7 +8,9 @@ A frame is kept in the compact form :mod:`workbench.recording.codec` derives fro
 fields (their code version, ``held`` in the declaration): a table shared by every frame it
 holds for, made anew only when a skill's code changes. Frames never change once stored, so a
 snapshot shares them. Objects (:class:`Frame`) are built only when a frame
-is read; measured values are read to 6 decimals, exactly what the file holds.
+is read; measured values are read to 6 decimals, exactly what the file holds. A history keeps
+the last ``RECENT`` frames it built (the live frame the browser draws, which the plot samples
+later) and hands them out again instead of building them twice.
 """
 
 from __future__ import annotations
@@ -24,12 +26,13 @@ import threading
 import weakref
 from collections import deque
 from collections.abc import Iterable, Iterator, Mapping, Sequence
+from operator import itemgetter
 from pathlib import Path
 from typing import Any
 
 from workbench.model.world import Team
 from workbench.plays.play import behaviour_keys
-from workbench.recording.codec import declared_fields, field_codec
+from workbench.recording.codec import codec_for, declared_fields, field_codec
 from workbench.recording.errors import RecordingError, workbench_version
 from workbench.recording.frame import Marker, MarkerKind, RecordingMeta, ValidationInfo
 from workbench.runtime.frame import Frame, ParamChange, SkillRecord
@@ -38,10 +41,11 @@ from workbench.runtime.skill import Event, EventKind
 
 __all__ = [
     "DEFAULT_MAX_DURATION_S", "HELD", "History", "Recorder", "Recording", "held_values", "live_frame",
-    "pack_frame", "unpack_fields", "unpack_frame",
+    "pack_frame", "pack_frame_value", "unpack_fields", "unpack_frame",
 ]
 
 DEFAULT_MAX_DURATION_S = 120.0
+RECENT = 16  # frames a history keeps as values once read (see History.frame)
 
 # ----- the compact form, derived from the declaration --------------------------------------
 #
@@ -71,6 +75,7 @@ _HELD_FROM = len(SkillRecord._fields) - len(HELD)  # a row's held fields are its
 assert SkillRecord._fields[_HELD_FROM:] == HELD, "SkillRecord's held fields must be declared last"
 
 Held = dict[int, dict[str, tuple[Any, ...]]]  # robot id -> skill name -> the held fields' values
+_NO_HELD: dict[str, tuple[Any, ...]] = {}  # a robot without any (never changed)
 
 
 def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
@@ -83,12 +88,47 @@ def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
 
     ``held``: the held fields' values in force (a Recorder passes the table it keeps, the same
     object from frame to frame until a skill's code changes); None reads them from the rows."""
-    body = [v if p is None else p(v) for p, v in zip(_BODY_PACKS, map(values.__getitem__, _BODY_NAMES), strict=True)]
+    return _packed(tuple(map(values.__getitem__, _HEAD)), map(values.__getitem__, _BODY_NAMES),
+                   held_values(values["skills"]) if held is None else held)
+
+
+_HEAD_OF = itemgetter(*(Frame._fields.index(name) for name in _HEAD))
+
+
+def _body_packer() -> Any:
+    """The packed body of a Frame, by a function written from the declaration: each field read
+    by position and packed where its codec packs (no loop, no call for a field kept as it is)."""
+    scope: dict[str, Any] = {}
+    values = []
+    for i, (name, p) in enumerate(zip(_BODY_NAMES, _BODY_PACKS, strict=True)):
+        at = Frame._fields.index(name)
+        if p is None:
+            values.append(f"f[{at}]")
+        else:
+            scope[f"p{i}"] = p
+            values.append(f"p{i}(f[{at}])")
+    exec(f"def pack_body(f):\n    return [{', '.join(values)}]\n", scope)  # noqa: S102 (our own source)
+    return scope["pack_body"]
+
+
+_PACK_BODY = _body_packer()
+
+
+def pack_frame_value(frame: Frame, held: Held | None = None) -> tuple[Any, ...]:
+    """:func:`pack_frame` of a Frame (its fields read by position, not passed by name)."""
+    return _dumped(_HEAD_OF(frame), _PACK_BODY(frame), held_values(frame.skills) if held is None else held)
+
+
+def _packed(head: tuple[Any, ...], body_values: Iterable[Any], held: Held) -> tuple[Any, ...]:
+    return _dumped(head, [v if p is None else p(v) for p, v in zip(_BODY_PACKS, body_values, strict=True)], held)
+
+
+def _dumped(head: tuple[Any, ...], body: list[Any], held: Held) -> tuple[Any, ...]:
     try:
         blob = pickle.dumps(body, protocol=5)
     except (pickle.PicklingError, TypeError, AttributeError, ValueError):  # a free-form value (exposed_values)
         blob = pickle.dumps(_picklable(body), protocol=5)  # that does not pickle: kept as its JSON reads
-    return (*map(values.__getitem__, _HEAD), blob, held_values(values["skills"]) if held is None else held)
+    return (*head, blob, held)
 
 
 def _picklable(value: Any) -> Any:
@@ -125,15 +165,25 @@ def unpack_fields(packed: tuple[Any, ...], names: Iterable[str] = _BODY_NAMES) -
     """Fields of a compact frame (not its head), by name, read as :func:`unpack_frame` reads
     them: each skill row with its held fields from the frame's table."""
     body = _body(packed)
-    out = {name: un(body[i]) for name in names for i, un in [_BODY_BY_NAME[name]]}
     held = packed[_BLOB + 1]
-    if held and "skills" in out:
-        skills = out["skills"]
-        for rid, rows in skills.items():
-            mine = held.get(rid)
-            if mine:
-                skills[rid] = tuple(row if (values := mine.get(row.name)) is None
-                                    else SkillRecord._make(row[:_HELD_FROM] + values) for row in rows)
+    return {name: un(body[i]) if i != _SKILLS else _unpack_skills(body[i], held)
+            for name in names for i, un in [_BODY_BY_NAME[name]]}
+
+
+# A compact skill row and its held values (in declared order, the row's last fields) make its
+# SkillRecord in one call: the record's unpack takes the fields it does not keep as parameters.
+_ROW_UNPACK = codec_for(SkillRecord).unpack
+_ROW_NAME = SkillRecord._fields.index("name")  # a compact row keeps the fields before the held ones in place
+_SKILLS = _BODY_NAMES.index("skills")
+
+
+def _unpack_skills(compact: Mapping[int, Sequence[tuple[Any, ...]]], held: Held) -> dict[int, tuple[SkillRecord, ...]]:
+    """The skills field of a frame: each robot's rows, with the held values of the frame's table."""
+    un = _ROW_UNPACK
+    out = {}
+    for rid, rows in compact.items():
+        mine = held.get(rid) if held else None
+        out[rid] = tuple([un(r, *mine.get(r[_ROW_NAME], ())) for r in rows]) if mine else tuple(map(un, rows))
     return out
 
 
@@ -154,7 +204,8 @@ class History:
     """
 
     meta: RecordingMeta | None
-    _last_read: tuple[tuple[Any, ...], int, Frame] | None = None  # (compact frame, index, its value)
+    # The frames read lately, oldest first: id(compact frame) -> (it, its index then, its value).
+    _recent: dict[int, tuple[tuple[Any, ...], int, Frame]] | None = None
     _frames: Sequence[tuple[Any, ...]]
     _markers: Sequence[Marker]  # index: the frame's sequence number since the recording started
     _first_seq: int
@@ -172,30 +223,39 @@ class History:
     def frame(self, index: int) -> Frame:
         """The frame at ``index`` (negative counts from the newest), as objects.
 
-        The frame read last is kept: read again (the live frame, by the scene and then a
-        panel), it is the same value, not built twice."""
+        The frames read last (``RECENT`` of them) are kept: read again (the live frame, by the
+        scene and then a panel; the plot's samples of the frames shown live), a frame is the same
+        value, not built twice (with its new index, if the history has dropped older frames since)."""
         n = len(self._frames)
         i = index + n if index < 0 else index
         if not 0 <= i < n:
             raise IndexError(f"frame index {index} out of range (0..{n - 1})")
         self._meta()
         packed = self._frames[i]
-        last = self._last_read
-        if last is not None and last[0] is packed and last[1] == i:
-            return last[2]
-        frame = unpack_frame(packed, i)
-        self._last_read = (packed, i, frame)
+        recent = self._recent
+        if recent is None:
+            recent = self._recent = {}
+        got = recent.pop(id(packed), None)
+        if got is not None and got[0] is packed:  # (the compact frame is held: its id is no other's)
+            frame = got[2] if got[1] == i else got[2]._replace(index=i)
+        else:
+            frame = unpack_frame(packed, i)
+        recent[id(packed)] = (packed, i, frame)  # the newest read last
+        if len(recent) > RECENT:
+            del recent[next(iter(recent))]
         return frame
 
     def fields(self, index: int, names: Iterable[str]) -> dict[str, Any]:
         """Some fields of the frame at ``index`` (not its head), by name, as ``frame(index)``
-        holds them: for a panel that draws a few of every frame (the plot). Those of the frame
-        read last are its own."""
+        holds them: for a panel that draws a few of every frame (the plot). Those of a frame
+        read lately (``frame``) are its own."""
         self._meta()
         packed = self._frames[index]
-        last = self._last_read
-        if last is not None and last[0] is packed:
-            return {name: getattr(last[2], name) for name in names}
+        recent = self._recent
+        got = recent.get(id(packed)) if recent is not None else None
+        if got is not None and got[0] is packed:
+            frame = got[2]
+            return {name: getattr(frame, name) for name in names}
         return unpack_fields(packed, names)
 
     def frames(self) -> Iterator[Frame]:
@@ -208,6 +268,16 @@ class History:
 
     def frame_number(self, index: int) -> int:
         return self._frames[index][_NUMBER]
+
+    def times(self, indices: Iterable[int]) -> list[float]:
+        """``time_s`` of each frame at ``indices``, in one call (a plot's window)."""
+        frames = self._frames
+        return [frames[i][_TIME] for i in indices]
+
+    def frame_numbers(self, indices: Iterable[int]) -> list[int]:
+        """``frame_number`` of each frame at ``indices``, in one call."""
+        frames = self._frames
+        return [frames[i][_NUMBER] for i in indices]
 
     @property
     def start_time_s(self) -> float:
@@ -526,10 +596,15 @@ class Recorder(History):
                 markers.popleft()
         seq = self._first_seq + len(frames)
 
+        held = self._held
+        changed: list[int] = []  # the robots a skill's held values (code version) changed for
         for rid, rows in frame.skills.items():
+            mine = held.get(rid, _NO_HELD)
             for row in rows:  # frustration onset: evaluate() turned False in this frame
                 if row.has_been_run and row.last_evaluation is False and row.frustrated_for_s == 0.0:
                     self._mark(seq, MarkerKind.FRUSTRATED, fn, t, f"{row.name} frustrated (robot {rid})", rid, row.name)
+                if mine.get(row.name) != row[_HELD_FROM:] and (not changed or changed[-1] != rid):
+                    changed.append(rid)
         for event in frame.events:
             kind = _EVENT_MARKERS.get(event.kind)
             if kind is not None:
@@ -557,14 +632,11 @@ class Recorder(History):
             self._outcome_seen = True
             self._mark(seq, MarkerKind.OUTCOME, fn, t, f"{outcome.value}: {frame.reason}")
 
-        held = self._held
-        for rid, rows in frame.skills.items():  # the table kept anew only where a code version changed
-            mine = held.get(rid, {})
-            for row in rows:
-                if mine.get(row.name) != row[_HELD_FROM:]:
-                    self._held = held = {**held, rid: {**mine, **held_values({rid: rows})[rid]}}
-                    break
-        frames.append(pack_frame(held, **frame._asdict()))
+        if changed:  # the table kept anew only where a code version changed
+            skills = frame.skills
+            held = self._held = {**held, **{rid: {**held.get(rid, _NO_HELD), **held_values({rid: skills[rid]})[rid]}
+                                            for rid in changed}}
+        frames.append(pack_frame_value(frame, held))
 
     def _on_event(self, session: Session, event: Event) -> None:
         if session is not self._session:
@@ -593,7 +665,7 @@ def live_frame(session: Session) -> Frame:
     live frame and a recorded one read alike, to the decimal). Valid between frames (after
     ``reset``, a step, or a paused edit); the headless loop never builds one.
     """
-    return unpack_frame(pack_frame(**session.frame()._asdict()), 0)
+    return unpack_frame(pack_frame_value(session.frame()), 0)
 
 _MISSING = object()
 _EVENT_MARKERS = {

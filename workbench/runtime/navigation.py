@@ -49,6 +49,7 @@ inputs, and navigation rewrites the motion inputs' destination to the point to d
 from __future__ import annotations
 
 import struct
+from collections.abc import Iterable
 from typing import Any
 
 from workbench.model.destination import Destination
@@ -144,6 +145,20 @@ class NavigationBatch:
         """Plan every robot from the packed inputs and the ball (as seen): rewrite the motion
         inputs' destinations."""
         lib.navigate(*self._args, ball_x, ball_y, ball_vx, ball_vy, self._via)
+
+    def planned(self, indices: Iterable[int]) -> list[list[tuple[float, float]]]:
+        """The planned paths of the robots at ``indices`` (their places in ``keys``) as
+        :meth:`path` has them, but for their start (where each was seen): every robot of a frame
+        at once (a Session's frame value holds them)."""
+        via = ffi.unpack(self._via, 5 * len(self.keys))  # a list: cheap to index
+        out = []
+        for i in indices:
+            j = 5 * i
+            if via[j + 2] != 0.0:
+                out.append([(via[j], via[j + 1]), (via[j + 3], via[j + 4])])
+            else:
+                out.append([(via[j + 3], via[j + 4])])
+        return out
 
     def path(self, key: object) -> list[tuple[float, float]]:
         """The robot's planned path as last run: from where it was seen, through the
