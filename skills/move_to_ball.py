@@ -133,6 +133,8 @@ class MoveToBall(Skill):
         there (at least ball_lookahead_s ahead, at most max_lookahead_s), so the robot does not
         drive into a ball coming at it nor trail one going away."""
         p, ball = self.params, self.frame.ball
+        if ball.speed < 1e-6:
+            return ball.x, ball.y  # a ball at rest is met where it lies
         decel = self.system.ball.rolling_deceleration_mps2
         ahead_s = p.ball_lookahead_s
         for _ in range(2):
