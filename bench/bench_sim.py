@@ -1,6 +1,7 @@
 """Headless simulation speed: simulated seconds per wall second (real-time factor), one core.
 
     python bench/bench_sim.py [--seconds 20] [--json] [--no-scaling]
+    python bench/bench_sim.py --against DIR [--rounds 3] [--seconds 3]
 
 Measures, at 60 Hz frames with perfect vision:
 - a one-skill play: one robot running intercept_ball, the ball, one opponent (target >= 200x);
@@ -15,6 +16,11 @@ every 20 simulated seconds. Prints one JSON line per case and a table.
 
 Both the wall-clock real-time factor and the one from the process's CPU time are printed: on
 a shared machine the CPU figure is what the code costs, the wall figure what this run got.
+
+``--against DIR`` compares this tree with another checkout (an older commit from ``git archive``,
+its compiled parts built): the three main cases, each tree in its own process with its own
+``bench_sim.measure`` and this interpreter, the two alternating ``--rounds`` times, so that a
+machine whose speed drifts treats both alike. It prints the CPU real-time factors per round.
 """
 
 from __future__ import annotations
@@ -23,6 +29,8 @@ import argparse
 import json
 import os
 import platform
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -115,12 +123,53 @@ def measure(ws: Workspace, ours: int, theirs: int, division: str, seconds: float
     }
 
 
+AGAINST_CHILD = """
+import json, sys
+from pathlib import Path
+tree = Path.cwd()
+sys.path[:0] = [str(tree / "bench"), str(tree)]
+import bench_sim
+from workbench.workspace import Workspace
+ws = Workspace(tree)
+cases = ((1, 1, "B"), (12, 0, "B"), (22, 0, "A"))
+print(json.dumps([bench_sim.measure(ws, *case, float(sys.argv[1]))["real_time_factor_cpu"] for case in cases]))
+"""
+
+
+def against(other: Path, rounds: int, seconds: float) -> None:
+    """This tree and ``other`` alternately, ``rounds`` times: the three main cases' CPU factors."""
+    print("| round | tree | load | one-skill play | 12 robots | 22 robots |")
+    print("|---|---|---|---|---|---|")
+    for round_number in range(1, rounds + 1):
+        for tree in (other, REPO):
+            load = os.getloadavg()[0]
+            run = subprocess.run(
+                [sys.executable, "-c", AGAINST_CHILD, str(seconds)],
+                cwd=tree,
+                env=os.environ | {"PYTHONPATH": str(tree)},
+                capture_output=True,
+                text=True,
+                check=False,
+            )
+            if run.returncode != 0:
+                sys.exit(f"bench_sim: the run in {tree} failed:\n{run.stderr[-2000:]}")
+            factors = json.loads(run.stdout.strip().splitlines()[-1])
+            print(
+                f"| {round_number} | {tree} | {load:.1f} | " + " | ".join(f"{f}x" for f in factors) + " |", flush=True
+            )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=10.0, help="wall time per case")
     parser.add_argument("--json", action="store_true", help="JSON lines only")
     parser.add_argument("--no-scaling", action="store_true", help="only the four cases, not the robot-count sweep")
+    parser.add_argument("--against", type=Path, help="another checkout to alternate with (the three main cases)")
+    parser.add_argument("--rounds", type=int, default=3, help="with --against: how many times each tree runs")
     args = parser.parse_args()
+    if args.against is not None:
+        against(args.against.resolve(), args.rounds, args.seconds)
+        return
     ws = Workspace(REPO)
     cases = [
         ("one-skill play (1 robot + 1 opponent)", 1, 1, "B", 200),
