@@ -164,8 +164,4 @@ class NavigationBatch:
         """The robot's planned path as last run: from where it was seen, through the
         intermediate point if the straight way was blocked, to its (kept-in-field) target."""
         i = self.index[key]
-        m, v = self._motion, self._via[5 * i : 5 * i + 5]
-        start = (m[7 * i], m[7 * i + 1])
-        if v[2] != 0.0:
-            return [start, (v[0], v[1]), (v[3], v[4])]
-        return [start, (v[3], v[4])]
+        return [(self._motion[7 * i], self._motion[7 * i + 1]), *self.planned([i])[0]]
