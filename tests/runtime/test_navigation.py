@@ -127,6 +127,16 @@ def test_nothing_in_the_way_the_path_is_the_straight_line(workspace_factory) -> 
     assert straight - 0.03 <= travelled <= straight * 1.02
 
 
+def test_no_path_is_planned_before_the_first_frame(workspace_factory) -> None:
+    # A frame before any step (the page's first view of a play) shows no planned path: not one
+    # to wherever navigation's unwritten output points (the field's centre).
+    s = session_of(workspace_factory, goto_play((3.0, 1.0), start=(-3.0, 0.0)))
+    s.every_part = True
+    assert s.frame().paths == {0: []}
+    s.step()
+    assert s.frame().paths[0][-1] == pytest.approx((3.0, 1.0))
+
+
 def test_it_replans_when_an_obstacle_moves_onto_the_way_and_off_it(workspace_factory) -> None:
     s = session_of(workspace_factory, goto_play((3.0, 0.0), start=(-3.0, 0.0), opponents=[(0.0, -2.5)]))
     for _ in range(10):

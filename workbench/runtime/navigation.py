@@ -140,16 +140,21 @@ class NavigationBatch:
         self._motion_view = ffi.from_buffer(motion_inputs)  # kept: the pointer below lives on it
         self._motion = ffi.cast("double *", self._motion_view)
         self._args = (self._limits, n, self._motion, self._inputs)
+        self.has_run = False  # no path is planned before the first run
+
 
     def run(self, ball_x: float, ball_y: float, ball_vx: float, ball_vy: float) -> None:
         """Plan every robot from the packed inputs and the ball (as seen): rewrite the motion
         inputs' destinations."""
         lib.navigate(*self._args, ball_x, ball_y, ball_vx, ball_vy, self._via)
+        self.has_run = True
 
     def planned(self, indices: Iterable[int]) -> list[list[tuple[float, float]]]:
         """The planned paths of the robots at ``indices`` (their places in ``keys``) as
         :meth:`path` has them, but for their start (where each was seen): every robot of a frame
-        at once (a Session's frame value holds them)."""
+        at once (a Session's frame value holds them). Before the first run, none: empty paths."""
+        if not self.has_run:
+            return [[] for _ in indices]
         via = ffi.unpack(self._via, 5 * len(self.keys))  # a list: cheap to index
         out = []
         for i in indices:

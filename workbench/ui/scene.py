@@ -674,21 +674,18 @@ class FieldScene:
         """Each of our robots' planned path (navigation): from where it was seen (the frame's
         vision), through its intermediate point if the straight way was blocked, to its target
         kept in the field."""
-        ours = self._teams[Team.OURS].keys
-        show = self.options.planned_paths and bool(ours)
-        self._put(self.planned_paths, "visible", show, show)
-        if not show:
-            return
         seen, paths = frame.vision.ours, frame.paths
         segs = []
-        for rid in ours:
+        for rid in self._teams[Team.OURS].keys if self.options.planned_paths else ():
             path = paths.get(rid)
-            if not path:
+            if not path:  # none planned yet (a frame before the first step)
                 continue
             me = seen.get(rid)
             points = [(me.x, me.y), *path] if me is not None else path
             segs += [(a[0], a[1], b[0], b[1]) for a, b in zip(points, points[1:], strict=False)]
-        if not segs:
+        show = bool(segs)
+        self._put(self.planned_paths, "visible", show, show)
+        if not show:
             return
         arr = np.array(segs, dtype=np.float64)
 
