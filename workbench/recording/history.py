@@ -84,12 +84,9 @@ def held_values(skills: Mapping[int, Sequence[Any]]) -> Held:
 
 
 def pack_frame(held: Held | None = None, **values: Any) -> tuple[Any, ...]:
-    """A frame's compact form from its fields' values (live objects or recorded ones, by name).
-
-    ``held``: the held fields' values in force (a Recorder passes the table it keeps, the same
-    object from frame to frame until a skill's code changes); None reads them from the rows."""
-    return _packed(tuple(map(values.__getitem__, _HEAD)), map(values.__getitem__, _BODY_NAMES),
-                   held_values(values["skills"]) if held is None else held)
+    """A frame's compact form from its fields' values (live objects or recorded ones, by name):
+    :func:`pack_frame_value` of the Frame they make (its ``index`` is not recorded)."""
+    return pack_frame_value(Frame(**{"index": 0, **values}), held)
 
 
 _HEAD_OF = itemgetter(*(Frame._fields.index(name) for name in _HEAD))
@@ -115,20 +112,16 @@ _PACK_BODY = _body_packer()
 
 
 def pack_frame_value(frame: Frame, held: Held | None = None) -> tuple[Any, ...]:
-    """:func:`pack_frame` of a Frame (its fields read by position, not passed by name)."""
-    return _dumped(_HEAD_OF(frame), _PACK_BODY(frame), held_values(frame.skills) if held is None else held)
+    """A Frame's compact form (its fields read by position).
 
-
-def _packed(head: tuple[Any, ...], body_values: Iterable[Any], held: Held) -> tuple[Any, ...]:
-    return _dumped(head, [v if p is None else p(v) for p, v in zip(_BODY_PACKS, body_values, strict=True)], held)
-
-
-def _dumped(head: tuple[Any, ...], body: list[Any], held: Held) -> tuple[Any, ...]:
+    ``held``: the held fields' values in force (a Recorder passes the table it keeps, the same
+    object from frame to frame until a skill's code changes); None reads them from the rows."""
+    body = _PACK_BODY(frame)
     try:
         blob = pickle.dumps(body, protocol=5)
     except (pickle.PicklingError, TypeError, AttributeError, ValueError):  # a free-form value (exposed_values)
         blob = pickle.dumps(_picklable(body), protocol=5)  # that does not pickle: kept as its JSON reads
-    return (*head, blob, held)
+    return (*_HEAD_OF(frame), blob, held_values(frame.skills) if held is None else held)
 
 
 def _picklable(value: Any) -> Any:
