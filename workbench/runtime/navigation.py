@@ -142,7 +142,6 @@ class NavigationBatch:
         self._args = (self._limits, n, self._motion, self._inputs)
         self.has_run = False  # no path is planned before the first run
 
-
     def run(self, ball_x: float, ball_y: float, ball_vx: float, ball_vy: float) -> None:
         """Plan every robot from the packed inputs and the ball (as seen): rewrite the motion
         inputs' destinations."""

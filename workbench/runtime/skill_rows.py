@@ -94,8 +94,8 @@ class _Shown:
 
 
 class SkillRows:
-    """The rows of every robot's skills, frame by frame (kept per Session run: ``follow`` again
-    when the robots' skill objects change, at a reset or a live-code reload)."""
+    """The rows of every robot's skills, frame by frame (made anew by
+    ``Session.follow_skills`` when the robots' skill objects change, at a reset or a live-code reload)."""
 
     def __init__(self, skill_sets: Mapping[int, SkillSet], assigned: Mapping[int, Skill | None],
                  catalog: Mapping[str, type]) -> None:

@@ -393,8 +393,8 @@ class PlotPanel:
         self.known = sorted(frame_row(frame.ball, frame.robot_list, frame.skills))
         self._pick()  # offered in the pickers now, before the first frame is drawn
 
-    def _row(self, history: History, index: int) -> dict[str, float]:
-        number = history.frame_number(index)
+    def _row(self, history: History, index: int, number: int) -> dict[str, float]:
+        """The plot's row of the frame at ``index`` (its ``number``), read once a frame."""
         row = self._rows.get(number)
         if row is None:  # read once a frame: only the fields the plot draws
             row = self._rows[number] = frame_row(**history.fields(index, _PLOT_FIELDS))
@@ -410,7 +410,7 @@ class PlotPanel:
         if history.meta is not self._run:
             self._run, self._rows = history.meta, {}
             self._shown = None
-        row = self._row(history, index)
+        row = self._row(history, index, history.frame_number(index))
         selection = self._pick()
         key = (id(history), history.frame_number(index), selection)
         if key == self._shown:
@@ -430,8 +430,7 @@ class PlotPanel:
             set_prop(self.plot, "data", (t, *ys, np.array([0.0, float(index in param)]),
                                          np.array([0.0, float(index in code)])))
             return
-        cached = self._rows.get
-        rows = [cached(n) or self._row(history, i) for i, n in zip(idx, history.frame_numbers(idx), strict=True)]
+        rows = [self._row(history, i, n) for i, n in zip(idx, history.frame_numbers(idx), strict=True)]
         t = np.array(history.times(idx), dtype=np.float64)
         ys = [np.array([r.get(k, math.nan) for r in rows], dtype=np.float64) for k in selection]
         marks = np.array([float(i in param) for i in idx], dtype=np.float64)
@@ -484,7 +483,7 @@ def frame_row(ball: BallState, robot_list: Sequence[RobotState],
     row["ball speed m/s"] = math.hypot(ball.vx, ball.vy)
     row["ball height m"] = ball.z
     ours = {r.robot_id: r for r in robot_list if r.team is Team.OURS}  # (an Enum in a key hashes by a Python call)
-    names = _SERIES.get
+    names, exposed_name = _SERIES.get, _EXPOSED.get
     for robot_id, rows in skills.items():
         if not rows:
             continue
@@ -499,8 +498,7 @@ def frame_row(ball: BallState, robot_list: Sequence[RobotState],
             row[distance] = math.hypot(me.x - ball.x, me.y - ball.y)
             row[speed] = math.hypot(me.vx, me.vy)
         for sk in rows:
-            if type(sk.exposed) is dict or isinstance(sk.exposed, dict):
-                exposed_name = _EXPOSED.get
+            if isinstance(sk.exposed, dict):
                 for k, v in sk.exposed.items():
                     if isinstance(v, int | float):
                         name = exposed_name((robot_id, sk.name, k))
