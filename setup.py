@@ -1,13 +1,16 @@
-"""Builds the simulator's C code (workbench/sim/native.c, declared in native.h) at install.
+"""Builds the workbench's C code at install: the simulator's (workbench/sim/native.c, declared
+in native.h) and the trajectory estimates (workbench/runtime/trajectory.c).
 
 It also compiles the SSL protocols' ``.proto`` files (workbench/ssl/proto/) into ``_pb2``
 modules beside them, with grpcio-tools' ``protoc`` (workbench/ssl/proto_build.py), in the
 ``build_py`` step that wheel and editable installs both run.
 
 Everything else about the package is in pyproject.toml. cffi compiles ``workbench.sim._native``
-from ``workbench/sim/native_build.py``; an editable install (``uv pip install -e .``) puts the
-built file beside the sources. Without a working C compiler the install stops with one line
-saying so: the workbench has no other simulator code to fall back on.
+from ``workbench/sim/native_build.py``, and setuptools ``workbench.runtime._trajectory`` (the
+trajectory estimates, ``workbench/runtime/trajectory.c``) from the Extension it describes; an
+editable install (``uv pip install -e .``) puts the built files beside the sources. Without a
+working C compiler the install stops with one line saying so: the workbench has no other code
+to fall back on.
 """
 
 from __future__ import annotations
@@ -29,7 +32,8 @@ class BuildNative(build_ext):
         except Exception as exc:  # the compiler's own output is above: say in one line what it means
             compiler = getattr(self.compiler, "compiler_so", None) or ["the C compiler"]
             sys.exit(
-                "skill-workbench: cannot build the simulator's C code (workbench/sim/native.c): "
+                "skill-workbench: cannot build the workbench's C code (workbench/sim/native.c, "
+                "workbench/runtime/trajectory.c): "
                 f"{compiler[0]} failed ({type(exc).__name__}); install a C compiler (or set CC) "
                 "and Python's headers, then install again"
             )
@@ -50,7 +54,13 @@ class BuildProtos(build_py):
         super().run()
 
 
+sys.path.insert(0, str(Path(__file__).resolve().parent / "workbench" / "sim"))
+from native_build import trajectory_extension  # noqa: E402 (the package is not importable before its install)
+
+sys.path.pop(0)
+
 setup(
     cffi_modules=["workbench/sim/native_build.py:ffibuilder"],
+    ext_modules=[trajectory_extension()],
     cmdclass={"build_ext": BuildNative, "build_py": BuildProtos},
 )

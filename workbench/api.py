@@ -19,12 +19,11 @@ from workbench.model.geometry import (
     passes_near,
     point_at,
     point_segment_distance,
-    rolled_position,
     wrap_angle,
 )
 from workbench.model.system import BallConstants, RobotConstants, SystemParams
 from workbench.model.world import Team
-from workbench.runtime.motion import time_to_distance, time_to_reach
+from workbench.runtime.motion import rolled_position, time_to_distance, time_to_reach
 from workbench.runtime.navigation import BALL_ZONE_M
 from workbench.runtime.skill import DebugDraw, Skill, Strategy, VisionTimer
 from workbench.runtime.skill_set import SkillSet

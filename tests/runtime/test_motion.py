@@ -1,10 +1,13 @@
-"""Motion control (MotionBatch, C in workbench/sim/native.c) and the trajectory estimates."""
+"""Motion control (MotionBatch, C in workbench/sim/native.c) and the trajectory estimates (C in
+workbench/runtime/trajectory.c)."""
 
 from __future__ import annotations
 
 import math
 import random
 import struct
+import subprocess
+import sys
 
 import pytest
 from helpers import REPO
@@ -12,9 +15,9 @@ from helpers import REPO
 from workbench.model.system import load_system
 from workbench.model.world import RobotState, Team
 from workbench.plays.play import load_play
-from workbench.runtime.motion import MotionBatch, time_to_distance, time_to_reach
+from workbench.runtime.motion import MotionBatch, rolled_position, time_to_distance, time_to_reach
 from workbench.runtime.runner import Session
-from workbench.sim import native
+from workbench.sim import native, native_build
 from workbench.sim.physics import Simulator
 from workbench.workspace import Workspace
 
@@ -156,3 +159,89 @@ def test_time_to_reach_is_time_to_distance_along_the_line_or_the_braking_across_
         braking = abs(-robot.vx * uy + robot.vy * ux) / limits.max_acceleration_mps2
         assert time_to_reach(robot, x, y, limits) == max(along, braking)
     assert time_to_reach(robot, robot.x, robot.y, limits) == 0.0
+
+
+def test_time_to_distance_arriving_at_rest_is_the_bang_bang_profile() -> None:
+    a, v_max = 2.0, 3.0
+    # Too short to reach the top speed: accelerate half way, brake the other half.
+    assert time_to_distance(1.0, 0.0, v_max, a, final_speed_mps=0.0) == pytest.approx(2 * math.sqrt(1.0 / a))
+    # Long enough to cruise: up to the top speed, cruise, brake.
+    assert time_to_distance(10.0, 0.0, v_max, a, final_speed_mps=0.0) == pytest.approx(10.0 / v_max + v_max / a)
+    # Arriving slower never takes less time than flying through.
+    for d in (0.1, 1.0, 5.0):
+        for v in (-1.0, 0.0, 1.5, 3.0):
+            assert time_to_distance(d, v, v_max, a, final_speed_mps=0.0) >= time_to_distance(d, v, v_max, a)
+
+
+def test_time_to_distance_too_fast_to_stop_overshoots_and_comes_back_without_a_jump() -> None:
+    a, v_max, v = 2.0, 3.0, 2.0
+    hard = 1.25 * a  # the braking reserve: up to this the robot is taken to brake in time
+    boundary = v * v / (2 * hard)
+    just_in, just_over = (
+        time_to_distance(d, v, v_max, a, final_speed_mps=0.0) for d in (boundary, boundary * (1 - 1e-6))
+    )
+    assert just_in == pytest.approx(2 * boundary / v)
+    assert just_over == pytest.approx(just_in, rel=1e-2)
+    # Much too close: stop (v / hard), then come back the overshoot from rest.
+    over = boundary - 0.01
+    expected = v / hard + time_to_distance(over, 0.0, v_max, a, final_speed_mps=0.0)
+    assert time_to_distance(0.01, v, v_max, a, final_speed_mps=0.0) == pytest.approx(expected)
+
+
+def test_the_trajectory_estimates_raise_what_python_arithmetic_would() -> None:
+    robot = RobotState(Team.OURS, 0, 0.0, 0.0, 0.0, 0.5, 0.0)
+    with pytest.raises(ZeroDivisionError):
+        time_to_distance(1.0, 0.5, 2.0, 0.0)
+    with pytest.raises(ValueError, match="math domain error"):
+        time_to_distance(-5.0, 0.0, 2.0, 1.0)  # a negative distance (documented: >= 0)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'final'"):
+        time_to_reach(robot, 1.0, 1.0, LIMITS, final=1.0)  # type: ignore[call-arg]
+    with pytest.raises(TypeError):
+        time_to_reach(robot, "1.0", 1.0, LIMITS)  # type: ignore[arg-type]
+    with pytest.raises(AttributeError, match="'x'"):
+        time_to_reach(object(), 1.0, 1.0, LIMITS)  # type: ignore[arg-type]
+    with pytest.raises(AttributeError, match="max_acceleration_mps2"):
+        time_to_reach(robot, 1.0, 1.0, object())  # type: ignore[arg-type]
+
+
+def test_the_trajectory_estimates_document_their_signatures() -> None:
+    import inspect
+
+    assert str(inspect.signature(time_to_reach)) == "(robot, x, y, limits, /, *, final_speed_mps=None)"
+    assert "rolling" in (rolled_position.__doc__ or "")
+
+
+def import_motion_with(setup: str) -> str:
+    """The last stderr line of a fresh Python importing motion control after ``setup`` ran."""
+    code = f"{setup}\nimport workbench.runtime.motion\n"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert result.returncode != 0
+    return result.stderr.strip().splitlines()[-1]
+
+
+def test_the_compiled_trajectory_module_is_the_build_of_the_sources_beside_it() -> None:
+    from workbench.runtime import _trajectory
+
+    assert _trajectory.source_hash == native_build.source_hash(native_build.TRAJECTORY_SOURCES)
+
+
+def test_a_trajectory_module_built_from_other_sources_is_refused_with_how_to_rebuild() -> None:
+    last = import_motion_with(
+        "from workbench.sim import native_build\n"
+        "real = native_build.source_hash\n"
+        "native_build.source_hash = lambda sources=native_build.SOURCES: "
+        "'edited' if sources == native_build.TRAJECTORY_SOURCES else real(sources)"
+    )
+    assert last.startswith("ImportError: workbench.runtime._trajectory was built from another trajectory.c")
+    assert "uv pip install -e ." in last
+
+
+def test_without_the_trajectory_module_the_import_says_how_to_build_it_in_one_line() -> None:
+    last = import_motion_with(
+        "import sys\n"
+        "class Block:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        "        if name == 'workbench.runtime._trajectory': raise ImportError('not built')\n"
+        "sys.meta_path.insert(0, Block())"
+    )
+    assert last.startswith("ImportError: workbench.runtime._trajectory") and "uv pip install -e ." in last

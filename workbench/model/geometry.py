@@ -29,7 +29,6 @@ __all__ = [
     "passes_near",
     "point_at",
     "point_segment_distance",
-    "rolled_position",
     "wrap_angle",
 ]
 
@@ -138,14 +137,3 @@ def goalie_box(field: FieldGeometry, *, robot_radius_m: float, margin_m: float) 
     x_lo = -field.half_length_m + robot_radius_m + 0.01
     x_hi = -field.half_length_m + field.defense_area_depth_m - margin_m
     return x_lo, x_hi, field.defense_area_width_m / 2 - margin_m
-
-
-def rolled_position(x: float, y: float, vx: float, vy: float, t_s: float, decel_mps2: float) -> tuple[float, float]:
-    """Where a ball at (x, y) rolling at (vx, vy) m/s is ``t_s`` later, slowing at
-    ``decel_mps2`` until it stops (0: it keeps its speed)."""
-    speed = math.hypot(vx, vy)
-    if speed < 1e-6:
-        return x, y
-    t_s = min(t_s, speed / decel_mps2) if decel_mps2 > 0 else t_s
-    d = speed * t_s - 0.5 * decel_mps2 * t_s * t_s
-    return x + vx / speed * d, y + vy / speed * d

@@ -2,29 +2,48 @@
 
 Motion control (:class:`MotionBatch`) turns every robot's :class:`Destination` into its drive
 command each frame: a time-optimal (bang-bang) approach to the target pose, clipped to the
-robot's speed and acceleration limits, in the robot's own frame. The trajectory helpers answer the question
-skills ask most (the seed's intercept does): how long until this robot can be there?
+robot's speed and acceleration limits, in the robot's own frame.
+
+The trajectory estimates answer the questions skills ask most (the seed's intercept does): how
+long until this robot can be there (:func:`time_to_reach`, :func:`time_to_distance`), and where
+will the rolling ball be (:func:`rolled_position`)? Skills call them in searches, dozens of
+times a robot a frame, so they are compiled: ``trajectory.c`` beside this module, built at
+install (``workbench.runtime._trajectory``), is their one implementation and says how they
+work; ``help()`` on each gives its documentation. Importing this module fails, with one line
+saying how to build it, where that compiled module is missing or stale.
 """
 
 from __future__ import annotations
 
-import math
 import struct
 from collections.abc import Sequence
 from typing import Any
 
 from workbench.model.system import RobotConstants
-from workbench.runtime.vision import RobotObservation
+from workbench.sim import native_build
 from workbench.sim.native import ffi, lib
 
-__all__ = ["MotionBatch", "time_to_distance", "time_to_reach"]
+try:
+    from workbench.runtime._trajectory import rolled_position, time_to_distance, time_to_reach
+    from workbench.runtime._trajectory import source_hash as _built_from
+except ImportError as exc:  # not built (or built for another Python): there is nothing to run instead
+    raise ImportError(
+        "workbench.runtime._trajectory (the trajectory estimates, workbench/runtime/trajectory.c) is not built "
+        "for this Python: install the workbench with a C compiler present (`uv pip install -e .` or "
+        "scripts/install.sh)"
+    ) from exc
+if native_build.source_hash(native_build.TRAJECTORY_SOURCES) not in (None, _built_from):
+    raise ImportError(
+        "workbench.runtime._trajectory was built from another trajectory.c/python_hypot.h than the ones beside "
+        "it: install again (`uv pip install -e .` or scripts/install.sh) to rebuild it"
+    )
+
+__all__ = ["MotionBatch", "rolled_position", "time_to_distance", "time_to_reach"]
 
 # Proportional gains close to the target, where sqrt(2 a d) would overshoot in one frame.
 _POSITION_GAIN_PER_S = 6.0
 _ANGLE_GAIN_PER_S = 8.0
 _ARRIVED_M = 0.002  # closer than this, the robot is there: no translation
-BRAKING_RESERVE = 1.25  # a braking estimate allows this much more than the acceleration limit
-_hypot, _sqrt = math.hypot, math.sqrt
 
 
 class MotionBatch:
@@ -112,119 +131,3 @@ class MotionBatch:
         i = self.index[key]
         v = self._velocity
         return v[3 * i], v[3 * i + 1], v[3 * i + 2]
-
-
-def time_to_distance(
-    distance_m: float,
-    speed_mps: float,
-    max_speed_mps: float,
-    max_accel_mps2: float,
-    *,
-    final_speed_mps: float | None = None,
-) -> float:
-    """Least time to cover ``distance_m`` (>= 0) along a line, starting at ``speed_mps``.
-
-    ``speed_mps`` is the starting speed along the line (negative: moving away). Bang-bang with
-    a speed cap. ``final_speed_mps`` None: arriving at any speed (flying through); a number:
-    arriving no faster than that (0: at rest), braking included (see :func:`_time_to_arrive`).
-    """
-    a, v_max = max_accel_mps2, max_speed_mps
-    if final_speed_mps is not None:
-        return _time_to_arrive(distance_m, speed_mps, final_speed_mps, v_max, a)
-    t = 0.0
-    d = distance_m
-    v = speed_mps
-    if v < 0:  # first brake to zero, which carries us further away
-        t += -v / a
-        d += v * v / (2 * a)
-        v = 0.0
-    if v_max < v:  # min(v, v_max)
-        v = v_max
-    # Accelerate to v_max, then cruise.
-    t_acc = (v_max - v) / a
-    d_acc = (v + v_max) / 2 * t_acc
-    if d_acc >= d:
-        # Reach d while still accelerating: d = v t + a t^2 / 2.
-        return t + (-v + math.sqrt(v * v + 2 * a * d)) / a
-    return t + t_acc + (d - d_acc) / v_max
-
-
-def _time_to_arrive(d: float, v: float, v_final: float, v_max: float, a: float) -> float:
-    """Least time to cover ``d`` >= 0 from speed ``v`` (negative: moving away), arriving at
-    ``v_final`` or slower: accelerate, cruise at ``v_max`` if there is room, brake.
-
-    A robot on its braking curve needs a little more than ``a`` now and then (motion control
-    brakes from where it is seen, a frame late): up to ``BRAKING_RESERVE`` times ``a`` it is
-    taken to brake that hard, so the estimate does not jump as the robot rides the curve. Faster
-    still, it overshoots and comes back: stopping, then the way back from rest. Too short to
-    reach ``v_final``, it accelerates all the way.
-    """
-    t = 0.0
-    if v < 0:  # brake to zero first, which carries the robot further away
-        t += -v / a
-        d += v * v / (2 * a)
-        v = 0.0
-    if v_max < v:
-        v = v_max
-    vf = v_final if v_final < v_max else v_max
-    if v > vf and (v * v - vf * vf) / (2 * a) > d:  # cannot brake in time at a
-        hard = BRAKING_RESERVE * a
-        if (v * v - vf * vf) / (2 * hard) <= d:  # it can, braking a little harder
-            return t + 2 * d / (v + vf)
-        # Overshoot braking that hard, and come back (the same time at the boundary: no jump).
-        over = v * v / (2 * hard) - d
-        return t + v / hard + _time_to_arrive(over, 0.0, vf, v_max, a)
-    if v * v + 2 * a * d <= vf * vf:  # accelerating all the way stays at or under v_final
-        return t + (-v + _sqrt(v * v + 2 * a * d)) / a
-    peak2 = a * d + (v * v + vf * vf) / 2  # accelerate to the peak, brake to v_final: d in all
-    if peak2 <= v_max * v_max:
-        peak = _sqrt(peak2)
-        return t + (peak - v) / a + (peak - vf) / a
-    d_acc = (v_max * v_max - v * v) / (2 * a)
-    d_dec = (v_max * v_max - vf * vf) / (2 * a)
-    return t + (v_max - v) / a + (v_max - vf) / a + (d - d_acc - d_dec) / v_max
-
-
-def time_to_reach(
-    robot: RobotObservation,
-    x: float,
-    y: float,
-    limits: RobotConstants,
-    *,
-    final_speed_mps: float | None = None,
-) -> float:
-    """Estimated time for ``robot`` to reach (x, y) under its limits, from its current velocity.
-
-    The velocity along the line to the target helps or hurts; the part across it must be
-    braked away, which is taken as happening at the same time. ``final_speed_mps`` None: the
-    robot may fly through (x, y) at any speed; a number: it arrives no faster (0: at rest, as
-    a robot that must stand there and receive), braking included.
-    """
-    dx, dy = x - robot.x, y - robot.y
-    d = _hypot(dx, dy)
-    if d < 1e-9:
-        return 0.0
-    ux, uy = dx / d, dy / d
-    vx, vy = robot.vx, robot.vy
-    v = vx * ux + vy * uy  # along the line
-    across = abs(-vx * uy + vy * ux)
-    a, v_max = limits.max_acceleration_mps2, limits.max_speed_mps
-    if final_speed_mps is not None:
-        t = _time_to_arrive(d, v, final_speed_mps, v_max, a)
-        braking = across / a
-        return braking if braking > t else t
-    # time_to_distance(d, v, v_max, a) written out (skills call this in searches, many times
-    # a frame): the same operations in the same order.
-    t = 0.0
-    if v < 0:
-        t += -v / a
-        d += v * v / (2 * a)
-        v = 0.0
-    if v_max < v:
-        v = v_max
-    t_acc = (v_max - v) / a
-    d_acc = (v + v_max) / 2 * t_acc
-    # Reach d while still accelerating (d = v t + a t^2 / 2), or accelerate, then cruise.
-    t = t + (-v + _sqrt(v * v + 2 * a * d)) / a if d_acc >= d else t + t_acc + (d - d_acc) / v_max
-    braking = across / a
-    return braking if braking > t else t  # max(t, braking)

@@ -20,6 +20,7 @@
 #include <math.h>
 
 #include "native.h"
+#include "python_hypot.h"
 
 /* Shape A of the handler is a hull grown by margin_a; B is a hull grown by margin_b, or a
  * static wall (margin_b = 0). For each contact point the real gap is the hull distance plus
@@ -155,54 +156,9 @@ void robots_drive(const BodyApi *api, void *const *bodies, void *const *controls
 
 /* ------------------------------------------------------------------------- motion control */
 
-/* CPython's math.hypot for two arguments (3.10 and later: Modules/mathmodule.c, vector_norm),
- * not libm's hypot, which rounds differently in about 1 case in 7000: scaled by a power of
- * two, squared exactly (Veltkamp-Dekker split), summed with compensation, and the square root
- * corrected once. Skills measure distances with math.hypot: motion control rounds as they do
- * (tests/runtime/test_motion.py compares the two on 200,000 pairs). */
-static inline void exact_square_part(double x, double y, double *hi, double *lo) {
-    double t = x * 134217729.0; /* 2**27 + 1 */
-    double xh = t - (t - x);
-    double xl = x - xh;
-    t = y * 134217729.0;
-    double yh = t - (t - y);
-    double yl = y - yh;
-    double p = xh * yh;
-    double q = xh * yl + xl * yh;
-    *hi = p + q;
-    *lo = p - *hi + q + xl * yl;
-}
-
-double python_hypot(double x, double y) {
-    x = fabs(x);
-    y = fabs(y);
-    double max = x > y ? x : y;
-    if (isinf(x) || isinf(y)) return INFINITY;
-    if (isnan(x) || isnan(y)) return NAN;
-    if (max == 0.0) return max;
-    int max_e;
-    frexp(max, &max_e);
-    if (max_e < -1023) return DBL_MIN * python_hypot(x / DBL_MIN, y / DBL_MIN);
-    double scale = ldexp(1.0, -max_e);
-    double csum = 1.0, frac1 = 0.0, frac2 = 0.0, hi, lo, sum;
-    double v[2] = {x * scale, y * scale};
-    for (int i = 0; i < 2; i++) {
-        exact_square_part(v[i], v[i], &hi, &lo);
-        sum = csum + hi;
-        frac2 += (csum - sum) + hi;
-        csum = sum;
-        frac1 += lo;
-    }
-    double h = sqrt(csum - 1.0 + (frac1 + frac2));
-    exact_square_part(-h, h, &hi, &lo);
-    sum = csum + hi;
-    frac2 += (csum - sum) + hi;
-    csum = sum;
-    frac1 += lo;
-    double c = csum - 1.0 + (frac1 + frac2);
-    h += c / (2.0 * h);
-    return h / scale;
-}
+/* CPython's math.hypot for two arguments (python_hypot.h), for the binding's test. Motion
+ * control measures distances with it, rounding as the skills do. */
+double python_hypot(double x, double y) { return hypot_as_python(x, y); }
 
 /* Motion control of count robots: a time-optimal (bang-bang) approach to each destination,
  * clipped to the speed and acceleration limits, predicted across the vision delay from the
@@ -232,7 +188,7 @@ void motion_control(const MotionLimits *m, int count, const double *in, double *
         double v_max = r[6];
         if (v_max <= 0 || m->v_max < v_max) v_max = m->v_max;
         double ex = r[3] - x, ey = r[4] - y;
-        double dist = python_hypot(ex, ey);
+        double dist = hypot_as_python(ex, ey);
         double want_x, want_y;
         if (dist < m->arrived) {
             want_x = want_y = 0.0;
@@ -249,7 +205,7 @@ void motion_control(const MotionLimits *m, int count, const double *in, double *
         double *vel = velocity + 3 * i;
         double vx = vel[0], vy = vel[1];
         double dvx = want_x - vx, dvy = want_y - vy;
-        double dv = python_hypot(dvx, dvy);
+        double dv = hypot_as_python(dvx, dvy);
         if (dv > m->a_dt) {
             dvx = dvx / dv * m->a_max * dt;
             dvy = dvy / dv * m->a_max * dt;

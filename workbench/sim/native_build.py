@@ -1,10 +1,16 @@
-"""The build of the simulator's compiled code: cffi's builder for ``workbench.sim._native``.
+"""The build of the workbench's compiled code: its two extension modules.
 
-setup.py hands :func:`ffibuilder` to setuptools (``cffi_modules``), so ``pip install`` /
-``uv pip install -e .`` compiles ``native.c`` into ``workbench/sim/_native*.so``. The binding's
-declarations are ``native.h``, the same file ``native.c`` includes: one declaration for every
-caller. The module remembers the :func:`source_hash` it was built from, so an edit of the C
-that was not rebuilt is refused at import (:mod:`workbench.sim.native`), not run stale.
+- ``workbench.sim._native``, the simulator's hot paths: setup.py hands :func:`ffibuilder` to
+  setuptools (``cffi_modules``), so ``pip install`` / ``uv pip install -e .`` compiles
+  ``native.c`` into ``workbench/sim/_native*.so``. The binding's declarations are ``native.h``,
+  the same file ``native.c`` includes: one declaration for every caller.
+- ``workbench.runtime._trajectory``, the trajectory estimates skills call
+  (``workbench/runtime/trajectory.c``, a plain CPython extension: it takes and returns Python
+  objects): :func:`trajectory_extension`, in setup.py's ``ext_modules``.
+
+Both share ``python_hypot.h`` and are compiled with :data:`CFLAGS`. Each module remembers the
+:func:`source_hash` of the files it was built from, so an edit of the C that was not rebuilt is
+refused at import (:mod:`workbench.sim.native`, :mod:`workbench.runtime.motion`), not run stale.
 """
 
 from __future__ import annotations
@@ -14,7 +20,8 @@ from pathlib import Path
 from typing import Any
 
 HERE = Path(__file__).resolve().parent
-SOURCES = (HERE / "native.h", HERE / "native.c")
+SOURCES = (HERE / "native.h", HERE / "native.c", HERE / "python_hypot.h")
+TRAJECTORY_SOURCES = (HERE.parent / "runtime" / "trajectory.c", HERE / "python_hypot.h")
 # Every operation rounds as written, in the order written: no fused multiply-add, no fast-math
 # (a build never changes a seeded run: bench/fingerprint.py). -O3 (after Python's own flags)
 # only adds optimizations that keep IEEE results (no reassociation without fast-math): a
@@ -22,10 +29,11 @@ SOURCES = (HERE / "native.h", HERE / "native.c")
 CFLAGS = ["-O3", "-ffp-contract=off", "-fno-fast-math"]
 
 
-def source_hash() -> str | None:
-    """A digest of native.h and native.c as they are now (None where they are not installed)."""
+def source_hash(sources: tuple[Path, ...] = SOURCES) -> str | None:
+    """A digest of the C sources (default: ``_native``'s) as they are now (None where they are
+    not installed)."""
     digest = hashlib.sha256()
-    for path in SOURCES:
+    for path in sources:
         try:
             digest.update(path.read_bytes())
         except FileNotFoundError:
@@ -55,3 +63,17 @@ def ffibuilder() -> Any:
         libraries=["m"],
     )
     return builder
+
+
+def trajectory_extension() -> Any:
+    """setuptools' Extension that builds ``workbench.runtime._trajectory`` (setup.py's ``ext_modules``)."""
+    from setuptools import Extension
+
+    return Extension(
+        "workbench.runtime._trajectory",
+        sources=["workbench/runtime/trajectory.c"],  # relative to the project, as above
+        include_dirs=["workbench/sim"],
+        define_macros=[("TRAJECTORY_SOURCE_HASH", f'"{source_hash(TRAJECTORY_SOURCES)}"')],
+        extra_compile_args=CFLAGS,
+        libraries=["m"],
+    )
