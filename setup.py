@@ -1,22 +1,25 @@
 """Builds the workbench's C code at install: the simulator's (workbench/sim/native.c, declared
-in native.h) and the trajectory estimates (workbench/runtime/trajectory.c).
+in native.h), the trajectory estimates (workbench/runtime/trajectory.c) and the plane geometry
+(workbench/model/geometry.c).
 
 It also compiles the SSL protocols' ``.proto`` files (workbench/ssl/proto/) into ``_pb2``
 modules beside them, with grpcio-tools' ``protoc`` (workbench/ssl/proto_build.py), in the
 ``build_py`` step that wheel and editable installs both run.
 
-Everything else about the package is in pyproject.toml. cffi compiles ``workbench.sim._native``
-from ``workbench/sim/native_build.py``, and setuptools ``workbench.runtime._trajectory`` (the
-trajectory estimates, ``workbench/runtime/trajectory.c``) from the Extension it describes; an
-editable install (``uv pip install -e .``) puts the built files beside the sources. Without a
-working C compiler the install stops with one line saying so: the workbench has no other code
-to fall back on.
+Everything else about the package is in pyproject.toml. ``workbench/native_build.py`` describes
+the three extension modules (``workbench.sim._native`` through cffi; ``_trajectory`` and
+``_geometry``, the estimates and geometry skills call, as plain Extensions); an editable install
+(``uv pip install -e .``) puts the built files beside the sources. Without a working C
+compiler the install stops with one line saying so: the workbench has no other code to fall
+back on.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import sys
 from pathlib import Path
+from types import ModuleType
 
 from setuptools import setup
 from setuptools.command.build_ext import build_ext
@@ -33,10 +36,11 @@ class BuildNative(build_ext):
             compiler = getattr(self.compiler, "compiler_so", None) or ["the C compiler"]
             sys.exit(
                 "skill-workbench: cannot build the workbench's C code (workbench/sim/native.c, "
-                "workbench/runtime/trajectory.c): "
+                "workbench/runtime/trajectory.c, workbench/model/geometry.c): "
                 f"{compiler[0]} failed ({type(exc).__name__}); install a C compiler (or set CC) "
                 "and Python's headers, then install again"
             )
+
 
 class BuildProtos(build_py):
     """setuptools' build_py, after generating the SSL protocols' ``_pb2`` modules into the sources."""
@@ -54,13 +58,17 @@ class BuildProtos(build_py):
         super().run()
 
 
-sys.path.insert(0, str(Path(__file__).resolve().parent / "workbench" / "sim"))
-from native_build import trajectory_extension  # noqa: E402 (the package is not importable before its install)
+def native_build() -> ModuleType:
+    """workbench/native_build.py, read from its file (the package is not importable before its install)."""
+    path = Path(__file__).resolve().parent / "workbench" / "native_build.py"
+    spec = importlib.util.spec_from_file_location("native_build", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
-sys.path.pop(0)
 
 setup(
-    cffi_modules=["workbench/sim/native_build.py:ffibuilder"],
-    ext_modules=[trajectory_extension()],
+    cffi_modules=["workbench/native_build.py:ffibuilder"],
+    ext_modules=native_build().extensions(),
     cmdclass={"build_ext": BuildNative, "build_py": BuildProtos},
 )

@@ -1,8 +1,9 @@
-"""Motion control (MotionBatch, C in workbench/sim/native.c) and the trajectory estimates (C in
-workbench/runtime/trajectory.c)."""
+"""Motion control (MotionBatch, C in workbench/sim/native.c), the trajectory estimates (C in
+workbench/runtime/trajectory.c), and the builds of the compiled helper modules."""
 
 from __future__ import annotations
 
+import importlib
 import math
 import random
 import struct
@@ -12,12 +13,13 @@ import sys
 import pytest
 from helpers import REPO
 
+from workbench import native_build
 from workbench.model.system import load_system
 from workbench.model.world import RobotState, Team
 from workbench.plays.play import load_play
 from workbench.runtime.motion import MotionBatch, rolled_position, time_to_distance, time_to_reach
 from workbench.runtime.runner import Session
-from workbench.sim import native, native_build
+from workbench.sim import native
 from workbench.sim.physics import Simulator
 from workbench.workspace import Workspace
 
@@ -211,37 +213,52 @@ def test_the_trajectory_estimates_document_their_signatures() -> None:
     assert "rolling" in (rolled_position.__doc__ or "")
 
 
-def import_motion_with(setup: str) -> str:
-    """The last stderr line of a fresh Python importing motion control after ``setup`` ran."""
-    code = f"{setup}\nimport workbench.runtime.motion\n"
+def import_with(setup: str, module: str) -> str:
+    """The last stderr line of a fresh Python importing ``module`` after ``setup`` ran."""
+    code = f"{setup}\nimport {module}\n"
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert result.returncode != 0
     return result.stderr.strip().splitlines()[-1]
 
 
-def test_the_compiled_trajectory_module_is_the_build_of_the_sources_beside_it() -> None:
-    from workbench.runtime import _trajectory
+# The two compiled modules of skills' helpers: (name, its sources' name in native_build, a module importing it).
+HELPER_MODULES = [
+    ("workbench.runtime._trajectory", "TRAJECTORY_SOURCES", "workbench.runtime.motion"),
+    ("workbench.model._geometry", "GEOMETRY_SOURCES", "workbench.model.geometry"),
+]
 
-    assert _trajectory.source_hash == native_build.source_hash(native_build.TRAJECTORY_SOURCES)
+
+@pytest.mark.parametrize(("name", "sources", "importer"), HELPER_MODULES)
+def test_a_compiled_helper_module_is_the_build_of_the_sources_beside_it(name: str, sources: str, importer: str) -> None:
+    module = importlib.import_module(name)
+    assert module.source_hash == native_build.source_hash(getattr(native_build, sources))
 
 
-def test_a_trajectory_module_built_from_other_sources_is_refused_with_how_to_rebuild() -> None:
-    last = import_motion_with(
-        "from workbench.sim import native_build\n"
+@pytest.mark.parametrize(("name", "sources", "importer"), HELPER_MODULES)
+def test_a_helper_module_built_from_other_sources_is_refused_with_how_to_rebuild(
+    name: str, sources: str, importer: str
+) -> None:
+    last = import_with(
+        "from workbench import native_build\n"
         "real = native_build.source_hash\n"
         "native_build.source_hash = lambda sources=native_build.SOURCES: "
-        "'edited' if sources == native_build.TRAJECTORY_SOURCES else real(sources)"
+        f"'edited' if sources == native_build.{sources} else real(sources)",
+        importer,
     )
-    assert last.startswith("ImportError: workbench.runtime._trajectory was built from another trajectory.c")
+    assert last.startswith(f"ImportError: {name} was not built from workbench/")
     assert "uv pip install -e ." in last
 
 
-def test_without_the_trajectory_module_the_import_says_how_to_build_it_in_one_line() -> None:
-    last = import_motion_with(
+@pytest.mark.parametrize(("name", "sources", "importer"), HELPER_MODULES)
+def test_without_a_helper_module_the_import_says_how_to_build_it_in_one_line(
+    name: str, sources: str, importer: str
+) -> None:
+    last = import_with(
         "import sys\n"
         "class Block:\n"
         "    def find_spec(self, name, path=None, target=None):\n"
-        "        if name == 'workbench.runtime._trajectory': raise ImportError('not built')\n"
-        "sys.meta_path.insert(0, Block())"
+        f"        if name == {name!r}: raise ImportError('not built')\n"
+        "sys.meta_path.insert(0, Block())",
+        importer,
     )
-    assert last.startswith("ImportError: workbench.runtime._trajectory") and "uv pip install -e ." in last
+    assert last.startswith(f"ImportError: {name}") and "uv pip install -e ." in last

@@ -11,9 +11,10 @@ from pathlib import Path
 import pymunk
 import pytest
 
+from workbench import native_build
 from workbench.model.system import SystemParams, load_system
 from workbench.model.world import RobotCommand, RobotKey, RobotState, Team
-from workbench.sim import native, native_build
+from workbench.sim import native
 from workbench.sim.physics import Simulator, _robot_vertices
 
 SYSTEM = load_system(Path(__file__).parents[2] / "params" / "system.yaml")
@@ -635,7 +636,7 @@ def test_the_compiled_module_is_the_build_of_the_sources_beside_it() -> None:
 
 def test_a_compiled_module_built_from_other_sources_is_refused_with_how_to_rebuild() -> None:
     last = import_physics_with(
-        "from workbench.sim import native_build\nnative_build.source_hash = lambda: 'an edited native.c'"
+        "from workbench import native_build\nnative_build.source_hash = lambda: 'an edited native.c'"
     )
     assert last.startswith("ImportError: workbench.sim._native was built from another native.c")
     assert "uv pip install -e ." in last

@@ -19,24 +19,14 @@ import struct
 from collections.abc import Sequence
 from typing import Any
 
+from workbench import native_build
 from workbench.model.system import RobotConstants
-from workbench.sim import native_build
 from workbench.sim.native import ffi, lib
 
-try:
-    from workbench.runtime._trajectory import rolled_position, time_to_distance, time_to_reach
-    from workbench.runtime._trajectory import source_hash as _built_from
-except ImportError as exc:  # not built (or built for another Python): there is nothing to run instead
-    raise ImportError(
-        "workbench.runtime._trajectory (the trajectory estimates, workbench/runtime/trajectory.c) is not built "
-        "for this Python: install the workbench with a C compiler present (`uv pip install -e .` or "
-        "scripts/install.sh)"
-    ) from exc
-if native_build.source_hash(native_build.TRAJECTORY_SOURCES) not in (None, _built_from):
-    raise ImportError(
-        "workbench.runtime._trajectory was built from another trajectory.c/python_hypot.h than the ones beside "
-        "it: install again (`uv pip install -e .` or scripts/install.sh) to rebuild it"
-    )
+_trajectory = native_build.load_extension("workbench.runtime._trajectory", native_build.TRAJECTORY_SOURCES)
+rolled_position = _trajectory.rolled_position
+time_to_distance = _trajectory.time_to_distance
+time_to_reach = _trajectory.time_to_reach
 
 __all__ = ["MotionBatch", "rolled_position", "time_to_distance", "time_to_reach"]
 

@@ -5,7 +5,7 @@
  *
  * Built at install by setuptools (setup.py: the extension workbench.runtime._trajectory) and
  * exported to skills by workbench/runtime/motion.py and workbench.api, which document them.
- * Compiled like native.c (-ffp-contract=off, no fast-math: workbench/sim/native_build.py's
+ * Compiled like native.c (-ffp-contract=off, no fast-math: workbench/native_build.py's
  * CFLAGS): every operation rounds as written, in the order written, and distances are
  * measured with CPython's own hypot (python_hypot.h), so a result is the float the same
  * arithmetic gives in Python. Errors are Python's: a negative square root is "math domain
@@ -242,7 +242,7 @@ static PyMethodDef methods[] = {
 };
 
 static int exec_module(PyObject *module) {
-    if (PyModule_AddStringConstant(module, "source_hash", TRAJECTORY_SOURCE_HASH) < 0) return -1;
+    if (PyModule_AddStringConstant(module, "source_hash", SOURCE_HASH) < 0) return -1;
     return 0;
 }
 

@@ -1,5 +1,5 @@
 /* The simulator's hot paths, the one implementation of each (declared in native.h, built at
- * install by setuptools through cffi: workbench/sim/native_build.py, setup.py).
+ * install by setuptools through cffi: workbench/native_build.py, setup.py).
  *
  * - speculative_pre_solve: the speculative robot contact (workbench/sim/speculative.py says
  *   what it does). Chipmunk calls it for every hull contact in every substep (Python never

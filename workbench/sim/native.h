@@ -1,6 +1,6 @@
 /* The simulator's compiled hot paths: the one declaration of their structs and functions.
  *
- * Read by native.c (#include) and by the Python binding (workbench/sim/native_build.py hands
+ * Read by native.c (#include) and by the Python binding (workbench/native_build.py hands
  * this file, without its preprocessor lines, to cffi's cdef), so the C code and Python see
  * the same layouts. Chipmunk is reached through function pointers taken from pymunk's own
  * library (workbench/sim/pymunk_edge.py); the mirrors of Chipmunk's structs below are checked

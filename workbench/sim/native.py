@@ -5,7 +5,7 @@
 (:class:`workbench.sim.physics.Simulator`) and of every robot's motion control
 (:class:`workbench.runtime.motion.MotionBatch`). ``native.h`` declares its structs and functions
 for ``native.c`` and for this binding alike; setuptools compiles the module ``_native`` at install
-(``setup.py``, ``native_build.py``). Chipmunk's functions reach the C code as pointers taken from
+(``setup.py``, ``workbench/native_build.py``). Chipmunk's functions reach the C code as pointers taken from
 pymunk's library (:mod:`workbench.sim.pymunk_edge`).
 
 ``ffi`` and ``lib`` are the binding; :func:`body_api` the Chipmunk body functions the robot
@@ -19,7 +19,8 @@ from __future__ import annotations
 import functools
 from typing import Any
 
-from workbench.sim import native_build, pymunk_edge
+from workbench import native_build
+from workbench.sim import pymunk_edge
 
 try:
     from workbench.sim._native import ffi, lib
