@@ -322,8 +322,8 @@ static int crosses_defense(const NavLimits *n, double ax, double ay, double bx, 
  * the square of half-side r_out (a hair more than sqrt(r2), so that rounding cannot bring a
  * point between them inside) is never: no division. */
 static inline double closest_within(double sx, double sy, double ex, double ey, double r2, double r_out) {
-    if (((sx > r_out) & (ex > r_out)) | ((sx < -r_out) & (ex < -r_out)) | ((sy > r_out) & (ey > r_out)) |
-        ((sy < -r_out) & (ey < -r_out)))
+    if ((sx > r_out && ex > r_out) || (sx < -r_out && ex < -r_out) || (sy > r_out && ey > r_out) ||
+        (sy < -r_out && ey < -r_out))
         return -1.0;
     double dx = ex - sx, dy = ey - sy;
     double len2 = dx * dx + dy * dy;
@@ -357,11 +357,35 @@ static Leg leg_of(const NavLimits *n, double ax, double ay, double bx, double by
     return g;
 }
 
+/* Where meets predicts an obstacle on one axis, h seconds ahead (a leg's h0 or h1: a time along
+ * a path, >= 0, up to the horizon, so |h| <= |horizon|): along its velocity but never through
+ * the field's box (the wall), clamped to |x| <= box; a robot already beyond the box stays where
+ * it is (AXIS_STAYS). One that keeps inside the box whatever h is (AXIS_INSIDE, axis_of) is not
+ * clamped: the clamp would return it unchanged. */
+enum { AXIS_INSIDE, AXIS_CLAMPED, AXIS_STAYS };
+
+static inline double predicted(double p, double v, double h, double box, int axis) {
+    if (axis == AXIS_INSIDE) return p + v * h;
+    if (axis == AXIS_STAYS) return p;
+    return clamp_to(p + v * h, -box, box);
+}
+
+/* Which of the three an obstacle at p moving at v is on that axis (robot: not the ball), once a
+ * frame. Inside: |p| + |v| |horizon| as rounded is within the box; then p + v h as rounded, for
+ * any |h| <= |horizon|, is no further out (rounding is monotone and symmetric), so it is finite
+ * and within the box. A non-finite v or p is never inside. */
+static int axis_of(double p, double v, double box, double horizon, int robot) {
+    if (robot && fabs(p) > box) return AXIS_STAYS;
+    return fabs(p) + fabs(v) * fabs(horizon) <= box ? AXIS_INSIDE : AXIS_CLAMPED;
+}
+
 /* What a leg is tested against, read once a frame (navigate): robot j for j < count, the ball
  * for j = count; where it is and its velocity (as seen), how far it reaches (the two bodies'
- * reach), and |vx| + |vy| (how fast it can leave a box, for meets' quick test). */
+ * reach), |vx| + |vy| (how fast it can leave a box, for meets' quick test), and how meets
+ * predicts it on each axis (axis_of). */
 typedef struct {
     double px, py, vx, vy, reach, spread;
+    int axis_x, axis_y;
 } Obstacle;
 
 /* The obstacles robot i's legs are tested against, by flags: j from *first to *last (both
@@ -377,23 +401,21 @@ static inline void obstacle_range(int count, int flags, int *first, int *last) {
  * relative positions). An obstacle the robot starts inside of and moves away from is no
  * obstacle; on the last leg neither is one the destination is inside of (the skill wants to
  * be there). */
-static inline double meets(const NavLimits *n, const Leg *g, int j, int count, const Obstacle *obs) {
+__attribute__((always_inline)) /* left a call, it costs navigate some 6 % more instructions */
+static inline double meets(const NavLimits *n, const Leg *g, int j, const Obstacle *obs) {
     const Obstacle *o = obs + j;
     double px = o->px, py = o->py, vx = o->vx, vy = o->vy, reach = o->reach;
+    /* (|| rather than |: most obstacles are told apart by the first side or two of a test.) */
     { /* far from the leg's box, whatever it does within the horizon: not in the way */
         double reach_out = reach + o->spread * g->h1;
-        if ((px + reach_out < g->lo_x) | (px - reach_out > g->hi_x) | (py + reach_out < g->lo_y) |
-            (py - reach_out > g->hi_y))
+        if (px + reach_out < g->lo_x || px - reach_out > g->hi_x || py + reach_out < g->lo_y ||
+            py - reach_out > g->hi_y)
             return -1.0;
     }
-    /* Where it will be, along its velocity but never through the field's box (the wall). */
+    /* Where it will be (predicted), at the leg's start and where the horizon ends. */
     double h0 = g->h0, h1 = g->h1, f = g->f;
-    double qx0 = clamp_to(px + vx * h0, -n->box_x, n->box_x), qy0 = clamp_to(py + vy * h0, -n->box_y, n->box_y);
-    double qx1 = clamp_to(px + vx * h1, -n->box_x, n->box_x), qy1 = clamp_to(py + vy * h1, -n->box_y, n->box_y);
-    if (j < count) { /* a robot already beyond the box stays where it is */
-        if (fabs(px) > n->box_x) qx0 = qx1 = px;
-        if (fabs(py) > n->box_y) qy0 = qy1 = py;
-    }
+    double qx0 = predicted(px, vx, h0, n->box_x, o->axis_x), qy0 = predicted(py, vy, h0, n->box_y, o->axis_y);
+    double qx1 = predicted(px, vx, h1, n->box_x, o->axis_x), qy1 = predicted(py, vy, h1, n->box_y, o->axis_y);
     double sx = g->ax - qx0, sy = g->ay - qy0; /* relative: at the start, at the split, at the end */
     double kx = g->mx - qx1, ky = g->my - qy1;
     double ex = g->bx - qx1, ey = g->by - qy1;
@@ -425,7 +447,7 @@ static int first_obstacle(const NavLimits *n, int i, int count, const Obstacle *
     obstacle_range(count, flags, &first, &final);
     for (int j = first; j <= final; j++) {
         if (j == i) continue;
-        double t = meets(n, &g, j, count, obs);
+        double t = meets(n, &g, j, obs);
         if (t >= 0.0 && t < best) {
             best = t;
             found = j;
@@ -447,10 +469,10 @@ static int blocked(const NavLimits *n, int i, int count, const Obstacle *obs, in
                    double bx, double by, double t0, double t1, int last, int *hint) {
     Leg g = leg_of(n, ax, ay, bx, by, t0, t1, last);
     int h = *hint, first, final; /* h: an obstacle of the range (one blocked or first_obstacle found) */
-    if (h >= 0 && meets(n, &g, h, count, obs) >= 0.0) return 1;
+    if (h >= 0 && meets(n, &g, h, obs) >= 0.0) return 1;
     obstacle_range(count, flags, &first, &final);
     for (int j = first; j <= final; j++) {
-        if (j != h && j != i && meets(n, &g, j, count, obs) >= 0.0) {
+        if (j != h && j != i && meets(n, &g, j, obs) >= 0.0) {
             *hint = j;
             return 1;
         }
@@ -505,6 +527,8 @@ void navigate(const NavLimits *n, int count, double *motion, const double *nav, 
             o->px = ball[0], o->py = ball[1], o->vx = ball[2], o->vy = ball[3], o->reach = n->ball_reach;
         }
         o->spread = fabs(o->vx) + fabs(o->vy);
+        o->axis_x = axis_of(o->px, o->vx, n->box_x, n->horizon, j < count);
+        o->axis_y = axis_of(o->py, o->vy, n->box_y, n->horizon, j < count);
     }
     /* First every robot's target kept in the field (and out of the defense areas), in via[5 i
      * + 3, 4]: where each one wants to be, so that two of ours do not aim at one spot. */
