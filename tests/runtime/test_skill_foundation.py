@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from workbench.model.world import Team
+from workbench.model.world import BallState, RobotState, Team
 from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
+from workbench.runtime.vision import VisionPreset
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -145,3 +146,43 @@ def test_has_ball_answers_for_the_frame_vision_has_now(workspace_factory) -> Non
     s.reset()
     skill = s.assigned_skill(0)
     assert not skill.has_ball()  # the play's ball again, 5 m away
+
+
+def test_me_is_the_robot_in_the_frame_vision_has_now(workspace_factory) -> None:
+    # A skill's ``me`` is its robot's own view, which vision renews with every frame it makes: it
+    # must be the robot in the current frame for every skill of every robot (also one that has
+    # not run: a teammate's skill reads it), after a step, a move, a reset and a restored world.
+    text = """
+skill: move_to_ball
+timeout_s: 30
+ball: {position: [1.0, 0.5]}
+ours:
+  - {id: 0, position: [-2.0, 0.0], heading_deg: 0, skill: move_to_ball}
+  - {id: 3, position: [-1.0, 1.0], heading_deg: 90, skill: intercept_ball}
+validations:
+  - {eventually: ball_in_goal, goal: ours}
+"""
+
+    def check(s: Session) -> None:
+        for rid, skill_set in s.skill_sets.items():
+            for skill in skill_set.skills.values():
+                assert skill.me is s.vision.current.ours[rid]
+
+    for preset in VisionPreset:
+        s = play_session(workspace_factory, "move_to_ball", text)
+        s.vision_preset = preset
+        s.reset()
+        check(s)
+        for _ in range(5):
+            s.step()
+            check(s)
+        s.move_robot((Team.OURS, 3), 2.0, -1.0, 0.0)
+        for _ in range(4):  # realistic vision shows the move a few frames late
+            s.step()
+            check(s)
+        assert abs(s.assigned_skill(3).me.x - 2.0) < 0.1
+        s.reset()
+        check(s)
+        s.restore_world(BallState(0.0, 0.0), [RobotState(Team.OURS, 0, 1.5, 1.5, 0.0)])
+        check(s)
+        assert abs(s.skill_sets[0].get_skill("simple_kick").me.x - 1.5) < 0.01

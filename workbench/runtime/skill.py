@@ -186,6 +186,7 @@ class Skill:
         self.command = command
         self.debug = debug
         self.timer = VisionTimer(vision)
+        self._own_view = vision.own_view(robot_id)
         robot = system.robot
         touching_m = robot.front_distance_m + system.ball.radius_m
         # has_ball's constants: (nearest the ball centre may be ahead, ball touching the front,
@@ -276,10 +277,8 @@ class Skill:
     # through a C getter (a skill reads it often, and a Python property call is slow to make).
     frame: VisionFrame = property(attrgetter("vision.current"), doc="The current vision frame.")  # type: ignore[assignment]
 
-    @property
-    def me(self) -> RobotObservation:
-        """This robot as vision sees it this frame."""
-        return self.vision.current.ours[self.robot_id]
+    # This robot in the current vision frame: its own view's (vision renews it with every frame).
+    me: RobotObservation = property(attrgetter("_own_view.me"), doc="This robot as vision sees it this frame.")  # type: ignore[assignment]
 
     def ball_in_robot_frame(self) -> tuple[float, float]:
         """The ball seen from this robot: (ahead, left) in metres from its centre."""
@@ -298,18 +297,16 @@ class Skill:
             ahead, left = self.ball_in_robot_frame()
             return nearest_m <= ahead <= farthest_m and abs(left) <= half_width_m
         # ball_in_robot_frame written out, once a vision frame for all of this robot's skills
-        # (has_ball runs several times a robot a frame). Keyed on the frame object itself:
-        # vision builds a new one every frame, and holding it keeps its identity unique.
-        frame = self.vision.current
-        skill_set = self.skill_set
-        view = skill_set.ball_view
-        if view[0] is not frame:
-            me, ball = frame.ours[self.robot_id], frame.ball
+        # (has_ball runs several times a robot a frame), kept on the robot's own view of the frame.
+        view = self._own_view
+        seen = view.ball
+        if seen is None:
+            me, ball = view.me, self.vision.current.ball
             heading = me.heading
             c, s = _cos(heading), _sin(heading)
             dx, dy = ball.x - me.x, ball.y - me.y
-            skill_set.ball_view = view = (frame, c * dx + s * dy, -s * dx + c * dy)
-        return nearest_m <= view[1] <= farthest_m and abs(view[2]) <= half_width_m
+            view.ball = seen = (c * dx + s * dy, -s * dx + c * dy)
+        return nearest_m <= seen[0] <= farthest_m and abs(seen[1]) <= half_width_m
 
     @property
     def frustrated_for_s(self) -> float:

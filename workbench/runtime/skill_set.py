@@ -76,9 +76,6 @@ class SkillSet:
         self.ran: list[Skill] = []  # run() appends; reset_skills() moves it to last_ran
         self.last_ran: tuple[str, ...] = ()
         self._last_ran_skills: list[Skill] = []  # the skills that ran last frame
-        # The ball seen from this robot, (vision frame, ahead, left): Skill.has_ball's, shared
-        # by the robot's skills and computed afresh whenever vision has a new frame.
-        self.ball_view: tuple[Any, float, float] = (None, 0.0, 0.0)
         self._system, self._vision = system, vision
         for name, cls in skill_classes.items():
             self.skills[name] = self.new_skill(cls)

@@ -118,8 +118,24 @@ class Track:
         self.last_x, self.last_y, self.since_s = x, y, 0.0
 
 
+class OwnView:
+    """One of our robots in the current vision frame, for its skills: ``me``, the robot itself (what
+    they read as ``Skill.me``; None if the frame has no such robot), and ``ball``, the ball seen
+    from it as (ahead, left) in metres, which ``Skill.has_ball`` works out for all of the robot's
+    skills the first time one asks in a frame (None until then). The VisionModule renews both
+    with every frame it makes."""
+
+    __slots__ = ("robot_id", "me", "ball")
+
+    def __init__(self, robot_id: int, me: RobotObservation | None) -> None:
+        self.robot_id = robot_id
+        self.me = me
+        self.ball: tuple[float, float] | None = None
+
+
 class VisionModule:
-    """Turns the true world into the frame skills see; ``current`` is the latest frame."""
+    """Turns the true world into the frame skills see; ``current`` is the latest frame (made only
+    by ``observe``: our robots' own views follow it)."""
 
     def __init__(self, preset: VisionPreset, *, frame_dt_s: float, rng: np.random.Generator) -> None:
         self.preset = preset
@@ -133,7 +149,24 @@ class VisionModule:
         self._pending: deque[tuple[BallState, list[RobotState]]] = deque()
         self._tracks: dict[tuple[Team, int], Track] = {}
         self._ball_track = Track()
+        self._own_views: dict[int, OwnView] = {}
         self.current: VisionFrame = VisionFrame(0, 0.0, BallObservation(0, 0, 0, 0, 0, seen=False))
+
+    def own_view(self, robot_id: int) -> OwnView:
+        """Our robot ``robot_id``'s view of every frame from now on (one a robot, shared by its skills)."""
+        view = self._own_views.get(robot_id)
+        if view is None:
+            view = self._own_views[robot_id] = OwnView(robot_id, self.current.ours.get(robot_id))
+        return view
+
+    def _show(self, frame: VisionFrame) -> VisionFrame:
+        """Make ``frame`` the current one, and each robot's own view of it."""
+        self.current = frame
+        ours = frame.ours
+        for robot_id, view in self._own_views.items():
+            view.me = ours.get(robot_id)
+            view.ball = None
+        return frame
 
     def forget(self) -> None:
         """Drop the delayed frames and the trackers' estimates: the world jumped (a restored
@@ -148,8 +181,7 @@ class VisionModule:
             keys = [(r.team, r.robot_id) for r in robots]
             values = [v for r in robots for v in (r.x, r.y, r.heading, r.vx, r.vy, r.omega)]
             return self.observe_values(frame_number, time_s, ball, keys, values)
-        frame = self.current = self._realistic(frame_number, time_s, ball, robots)
-        return frame
+        return self._show(self._realistic(frame_number, time_s, ball, robots))
 
     @property
     def perfect(self) -> bool:
@@ -173,10 +205,9 @@ class VisionModule:
             (ours if team is Team.OURS else theirs)[robot_id] = RobotObservation(
                 team, robot_id, x, y, heading, vx, vy, omega
             )
-        frame = self.current = VisionFrame(
-            frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs
+        return self._show(
+            VisionFrame(frame_number, time_s, BallObservation(ball.x, ball.y, ball.z, ball.vx, ball.vy), ours, theirs)
         )
-        return frame
 
     def _realistic(
         self, frame_number: int, time_s: float, ball: BallState, robots: Sequence[RobotState]
