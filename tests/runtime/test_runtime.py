@@ -334,3 +334,42 @@ def test_get_skill_hands_back_the_skill_typed_as_what_the_caller_relies_on(sessi
         skill_set.get_skill("child", Gains)
     with pytest.raises(KeyError, match="no skill 'kid'"):
         skill_set.get_skill("kid", Counts)
+
+
+DRAWER = """
+from workbench.api import Skill
+
+class Drawer(Skill):
+    def execute(self):
+        me = self.me
+        self.debug.line(me.x, me.y, 0.0, 0.0, "cyan")
+        self.debug.text(me.x, me.y, str(self.frame.frame_number))
+"""
+
+DRAWER_PLAY = """
+skill: drawer
+timeout_s: 1.0
+ball: {position: [0.0, 0.0]}
+ours:
+  - {id: 0, position: [-2.0, 1.0], heading_deg: 0, skill: drawer}
+validations:
+  - {eventually: ball_speed_below, speed_mps: -1.0}
+"""
+
+
+def test_debug_drawing_is_kept_only_while_every_part_is_on(workspace_factory) -> None:
+    ws = workspace_factory({"skills/drawer.py": DRAWER, "plays/d.yaml": DRAWER_PLAY})
+    s = Session(ws, load_play(ws.play_file("d"), skill_names=set(ws.skills().classes)), seed=1)
+    s.step()
+    assert s.frame().debug == {}  # headless: nobody draws its frames, so the drawing is not kept
+    s.every_part = True
+    for number in (1, 2):  # each frame has its own drawing: the last frame's was cleared
+        frame = s.step()
+        assert len(frame.debug[0].lines) == 1 and [t[2] for t in frame.debug[0].texts] == [str(number)]
+    s.every_part = False
+    assert s.frame().debug == {}
+    s.step()
+    assert s.frame().debug == {}
+    s.every_part = True
+    s.reset()  # new skill sets draw as the session says
+    assert len(s.step().debug[0].lines) == 1

@@ -466,6 +466,7 @@ class _NoDrag:
 def test_scene_draws_robots_ids_destinations_and_debug(workspace_factory) -> None:
     ws = workspace_factory({"skills/go.py": SKILL, "params/go.yaml": PARAMS, "plays/duel.yaml": PLAY_WITH_OPPONENTS})
     session = Session(ws, load_play(ws.play_file("duel"), skill_names=set(ws.skills().classes)), seed=0)
+    session.every_part = True  # drawn, as the browser's session is (its Recorder turns it on)
     server = viser.ViserServer(port=free_port(), verbose=False)
     try:
         scene = FieldScene(server, session.system, _NoDrag())

@@ -197,9 +197,7 @@ class Session:
         self.skill_budget = Budget(SKILL_BUDGET_S)
         self._listeners: list[Callable[[Event], None]] = [on_event] if on_event else []
         self._frame_listeners: list[Callable[[Frame], None]] = []
-        # Build every part of each frame (the panel's skill rows, Destinations, paths, debug
-        # drawing), not only the parts the validations read: a Recorder or the browser asks.
-        self.every_part = False
+        self._every_part = False  # see every_part
         self._new_events: list[Event] = []  # reported since the last frame: the next frame's events
         self._inbox: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
         self.seed = seed
@@ -293,6 +291,8 @@ class Session:
         self.follow_skills()
         self._skill_validations = [v for v in self.play.validations if v.reads & SKILL_READS]
         self._debug_draws = [skill_set.debug for skill_set in self.skill_sets.values()]
+        for debug in self._debug_draws:
+            debug.drawing = self._every_part
         # The frame loop's per-robot work, looked up once: (input offset, robot index, id,
         # Destination) for ours, (..., key, id, decide, whether it needs holds_ball) for theirs.
         index, offsets = self.motion.index, self.motion.offsets
@@ -318,6 +318,21 @@ class Session:
     @property
     def frame_dt_s(self) -> float:
         return self._frame_dt_s
+
+    @property
+    def every_part(self) -> bool:
+        """Build every part of each frame (the panel's skill rows, Destinations, paths, debug
+        drawing), not only the parts the validations read: a Recorder or the browser turns it
+        on. While it is off the skills' debug drawing is not kept (nobody would draw it)."""
+        return self._every_part
+
+    @every_part.setter
+    def every_part(self, on: bool) -> None:
+        self._every_part = on
+        for debug in self._debug_draws:
+            debug.drawing = on
+            if not on:
+                debug.clear()
 
     @property
     def robots(self) -> dict[RobotKey, RobotState]:
@@ -356,8 +371,9 @@ class Session:
             seen = vision.observe_values(frame_number, time_s, self.ball, self._robot_keys, self._robot_values)
         else:
             seen = vision.observe(frame_number, time_s, self.ball, self.robot_list)
-        for debug in self._debug_draws:
-            debug.clear()
+        if self._every_part:
+            for debug in self._debug_draws:
+                debug.clear()
         budget = self.skill_budget
         budget.arm()  # a skill that never returns is stopped, not the run (see watchdog.py)
         try:
@@ -378,7 +394,7 @@ class Session:
         for skill_set in self.skill_sets.values():
             skill_set.reset_skills()
         self.frame_number = frame_number + 1
-        frame = self.frame(every_part=self.every_part)
+        frame = self.frame(every_part=self._every_part)
         if self._new_events:
             self._new_events = []
         self._judge(frame)
@@ -610,7 +626,8 @@ class Session:
         """This frame's value as it stands (after the last step, a reset or an edit while paused),
         with the validations' standing of the last step. ``every_part`` False: only the parts the
         play's validations read (the head, the ball, vision and events always), as a headless
-        step builds it; the skills are asked in the order of the play's validations."""
+        step builds it; the skills are asked in the order of the play's validations. The debug
+        drawing is the last step's only if the session's own ``every_part`` was on for it."""
         reads = self._reads if not every_part else None
         sim = self.sim
         answers: dict[int, SkillAnswers] = {}

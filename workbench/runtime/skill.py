@@ -82,25 +82,32 @@ class VisionTimer:
 class DebugDraw:
     """What one robot's skills ask to be drawn this frame; cleared every frame.
 
-    Like the seed system's debug points: cheap to call, shown in the browser, ignored headless.
+    Like the seed system's debug points: cheap to call, shown in the browser. Ignored headless:
+    while ``drawing`` is off (a Session whose frames nobody draws, see ``Session.every_part``)
+    a call keeps nothing.
     """
 
     points: list[tuple[float, float, str]] = field(default_factory=list)
     lines: list[tuple[float, float, float, float, str]] = field(default_factory=list)
     circles: list[tuple[float, float, float, str]] = field(default_factory=list)
     texts: list[tuple[float, float, str]] = field(default_factory=list)
+    drawing: bool = True
 
     def point(self, x: float, y: float, color: str = "magenta") -> None:
-        self.points.append((x, y, color))
+        if self.drawing:
+            self.points.append((x, y, color))
 
     def line(self, x0: float, y0: float, x1: float, y1: float, color: str = "magenta") -> None:
-        self.lines.append((x0, y0, x1, y1, color))
+        if self.drawing:
+            self.lines.append((x0, y0, x1, y1, color))
 
     def circle(self, x: float, y: float, radius_m: float, color: str = "magenta") -> None:
-        self.circles.append((x, y, radius_m, color))
+        if self.drawing:
+            self.circles.append((x, y, radius_m, color))
 
     def text(self, x: float, y: float, text: str) -> None:
-        self.texts.append((x, y, text))
+        if self.drawing:
+            self.texts.append((x, y, text))
 
     def clear(self) -> None:
         if self.points:
