@@ -125,10 +125,9 @@ class OwnView:
     skills the first time one asks in a frame (None until then). The VisionModule renews both
     with every frame it makes."""
 
-    __slots__ = ("robot_id", "me", "ball")
+    __slots__ = ("me", "ball")
 
-    def __init__(self, robot_id: int, me: RobotObservation | None) -> None:
-        self.robot_id = robot_id
+    def __init__(self, me: RobotObservation | None) -> None:
         self.me = me
         self.ball: tuple[float, float] | None = None
 
@@ -156,7 +155,7 @@ class VisionModule:
         """Our robot ``robot_id``'s view of every frame from now on (one a robot, shared by its skills)."""
         view = self._own_views.get(robot_id)
         if view is None:
-            view = self._own_views[robot_id] = OwnView(robot_id, self.current.ours.get(robot_id))
+            view = self._own_views[robot_id] = OwnView(self.current.ours.get(robot_id))
         return view
 
     def _show(self, frame: VisionFrame) -> VisionFrame:
