@@ -1,9 +1,11 @@
-"""Helpers the skill tests share (imported as ``from helpers import ...``; pytest puts tests/ on
-the path): the repo's own skill and params files for a throwaway workspace, and stepping a
-session until something happens."""
+"""Helpers the tests share (imported as ``from helpers import ...``; pytest puts tests/ on the
+path): the repo's own skill and params files for a throwaway workspace, stepping a session until
+something happens, and the error a fresh Python's import ends with."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -26,3 +28,23 @@ def step_until(s: Session, done: Callable[[], bool], seconds: float) -> None:
         if done():
             return
     raise AssertionError("condition not reached in time")
+
+
+def import_error(setup: str, module: str) -> str:
+    """The last stderr line of a fresh Python that fails to import ``module`` after ``setup`` ran
+    (how a compiled module that is missing or stale is refused)."""
+    code = f"{setup}\nimport {module}\n"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert result.returncode != 0
+    return result.stderr.strip().splitlines()[-1]
+
+
+def without_module(name: str) -> str:
+    """Setup code for :func:`import_error`: importing ``name`` fails as an unbuilt module does."""
+    return (
+        "import sys\n"
+        "class Block:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        f"        if name == {name!r}: raise ImportError('not built')\n"
+        "sys.meta_path.insert(0, Block())"
+    )

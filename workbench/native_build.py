@@ -11,10 +11,11 @@ Three extension modules, each the one implementation of what it holds:
   :func:`extensions` in setup.py's ``ext_modules``.
 
 ``pip install`` / ``uv pip install -e .`` compiles them; an editable install puts the built files
-beside the sources. All share ``workbench/sim/python_hypot.h`` and are compiled with
-:data:`CFLAGS`. Each module remembers the :func:`source_hash` of the files it was built from, and
-:func:`load_extension` refuses a build of other sources, so an edit of the C that was not rebuilt
-fails at import with how to rebuild, instead of running stale.
+beside the sources. All share ``workbench/sim/python_hypot.h`` (the two CPython extensions
+``python_floats.h`` too) and are compiled with :data:`CFLAGS`. Each module remembers the
+:func:`source_hash` of the files it was built from, and :func:`load_extension` refuses a build
+of other sources, so an edit of the C that was not rebuilt fails at import with how to
+rebuild, instead of running stale.
 """
 
 from __future__ import annotations
@@ -27,9 +28,10 @@ from typing import Any
 
 HERE = Path(__file__).resolve().parent
 HYPOT = HERE / "sim" / "python_hypot.h"
+FLOATS = HERE / "sim" / "python_floats.h"
 SOURCES = (HERE / "sim" / "native.h", HERE / "sim" / "native.c", HYPOT)
-TRAJECTORY_SOURCES = (HERE / "runtime" / "trajectory.c", HYPOT)
-GEOMETRY_SOURCES = (HERE / "model" / "geometry.c", HYPOT)
+TRAJECTORY_SOURCES = (HERE / "runtime" / "trajectory.c", HYPOT, FLOATS)
+GEOMETRY_SOURCES = (HERE / "model" / "geometry.c", HYPOT, FLOATS)
 # Every operation rounds as written, in the order written: no fused multiply-add, no fast-math
 # (a build never changes a seeded run: bench/fingerprint.py). -O3 (after Python's own flags)
 # only adds optimizations that keep IEEE results (no reassociation without fast-math): a

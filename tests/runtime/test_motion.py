@@ -7,11 +7,9 @@ import importlib
 import math
 import random
 import struct
-import subprocess
-import sys
 
 import pytest
-from helpers import REPO
+from helpers import REPO, import_error, without_module
 
 from workbench import native_build
 from workbench.model.system import load_system
@@ -213,14 +211,6 @@ def test_the_trajectory_estimates_document_their_signatures() -> None:
     assert "rolling" in (rolled_position.__doc__ or "")
 
 
-def import_with(setup: str, module: str) -> str:
-    """The last stderr line of a fresh Python importing ``module`` after ``setup`` ran."""
-    code = f"{setup}\nimport {module}\n"
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
-    assert result.returncode != 0
-    return result.stderr.strip().splitlines()[-1]
-
-
 # The two compiled modules of skills' helpers: (name, its sources' name in native_build, a module importing it).
 HELPER_MODULES = [
     ("workbench.runtime._trajectory", "TRAJECTORY_SOURCES", "workbench.runtime.motion"),
@@ -238,7 +228,7 @@ def test_a_compiled_helper_module_is_the_build_of_the_sources_beside_it(name: st
 def test_a_helper_module_built_from_other_sources_is_refused_with_how_to_rebuild(
     name: str, sources: str, importer: str
 ) -> None:
-    last = import_with(
+    last = import_error(
         "from workbench import native_build\n"
         "real = native_build.source_hash\n"
         "native_build.source_hash = lambda sources=native_build.SOURCES: "
@@ -253,12 +243,5 @@ def test_a_helper_module_built_from_other_sources_is_refused_with_how_to_rebuild
 def test_without_a_helper_module_the_import_says_how_to_build_it_in_one_line(
     name: str, sources: str, importer: str
 ) -> None:
-    last = import_with(
-        "import sys\n"
-        "class Block:\n"
-        "    def find_spec(self, name, path=None, target=None):\n"
-        f"        if name == {name!r}: raise ImportError('not built')\n"
-        "sys.meta_path.insert(0, Block())",
-        importer,
-    )
+    last = import_error(without_module(name), importer)
     assert last.startswith(f"ImportError: {name}") and "uv pip install -e ." in last

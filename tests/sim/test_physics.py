@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 import pymunk
 import pytest
+from helpers import import_error, without_module
 
 from workbench import native_build
 from workbench.model.system import SystemParams, load_system
@@ -611,22 +610,8 @@ def test_adds_and_removes_from_a_callback_inside_the_step_wait_until_it_is_over(
     assert extra not in sim._space.bodies
 
 
-def import_physics_with(setup: str) -> str:
-    """The last stderr line of a fresh Python importing the simulator after ``setup`` ran."""
-    code = f"{setup}\nimport workbench.sim.physics\n"
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
-    assert result.returncode != 0
-    return result.stderr.strip().splitlines()[-1]
-
-
 def test_without_the_built_module_the_import_says_how_to_build_it_in_one_line() -> None:
-    last = import_physics_with(
-        "import sys\n"
-        "class Block:\n"
-        "    def find_spec(self, name, path=None, target=None):\n"
-        "        if name == 'workbench.sim._native': raise ImportError('not built')\n"
-        "sys.meta_path.insert(0, Block())"
-    )
+    last = import_error(without_module("workbench.sim._native"), "workbench.sim.physics")
     assert last.startswith("ImportError: workbench.sim._native") and "uv pip install -e ." in last
 
 
@@ -635,8 +620,9 @@ def test_the_compiled_module_is_the_build_of_the_sources_beside_it() -> None:
 
 
 def test_a_compiled_module_built_from_other_sources_is_refused_with_how_to_rebuild() -> None:
-    last = import_physics_with(
-        "from workbench import native_build\nnative_build.source_hash = lambda: 'an edited native.c'"
+    last = import_error(
+        "from workbench import native_build\nnative_build.source_hash = lambda: 'an edited native.c'",
+        "workbench.sim.physics",
     )
     assert last.startswith("ImportError: workbench.sim._native was built from another native.c")
     assert "uv pip install -e ." in last

@@ -12,36 +12,8 @@
  * max(low, min(high, value)) does.
  */
 
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-
+#include "python_floats.h"
 #include "python_hypot.h"
-
-/* The n float arguments of a call, or -1 with TypeError (wrong count) or the conversion's error. */
-static int doubles(const char *func, PyObject *const *args, Py_ssize_t nargs, Py_ssize_t n, double *out) {
-    if (nargs != n) {
-        PyErr_Format(PyExc_TypeError, "%s() takes %zd positional arguments (%zd given)", func, n, nargs);
-        return -1;
-    }
-    for (Py_ssize_t i = 0; i < n; i++) {
-        out[i] = PyFloat_AsDouble(args[i]);
-        if (out[i] == -1.0 && PyErr_Occurred()) return -1;
-    }
-    return 0;
-}
-
-static PyObject *pair(double a, double b) {
-    PyObject *pa = PyFloat_FromDouble(a);
-    PyObject *pb = pa == NULL ? NULL : PyFloat_FromDouble(b);
-    if (pb == NULL) {
-        Py_XDECREF(pa);
-        return NULL;
-    }
-    PyObject *out = PyTuple_Pack(2, pa, pb);
-    Py_DECREF(pa);
-    Py_DECREF(pb);
-    return out;
-}
 
 /* value limited to [low, high] as the comparisons max(low, min(high, value)) makes: min keeps
  * its first argument unless the next is smaller, max unless the next is larger (so a NaN, a
@@ -127,7 +99,7 @@ static PyObject *point_at(PyObject *module, PyObject *const *args, Py_ssize_t na
         PyErr_SetString(PyExc_ValueError, "math domain error");
         return NULL;
     }
-    return pair(a[0] + cos(a[2]) * a[3], a[1] + sin(a[2]) * a[3]);
+    return float_pair(a[0] + cos(a[2]) * a[3], a[1] + sin(a[2]) * a[3]);
 }
 
 PyDoc_STRVAR(in_frame_doc,
@@ -140,7 +112,7 @@ static PyObject *in_frame(PyObject *module, PyObject *const *args, Py_ssize_t na
     double a[6];
     if (doubles("in_frame", args, nargs, 6, a) < 0) return NULL;
     double rx = a[0] - a[2], ry = a[1] - a[3], ux = a[4], uy = a[5];
-    return pair(rx * ux + ry * uy, -rx * uy + ry * ux);
+    return float_pair(rx * ux + ry * uy, -rx * uy + ry * ux);
 }
 
 /* The distance from p to the segment ab, and the position 0..1 along ab of its point nearest p. */
@@ -167,7 +139,7 @@ static PyObject *point_segment_distance(PyObject *module, PyObject *const *args,
     double a[6], t;
     if (doubles("point_segment_distance", args, nargs, 6, a) < 0) return NULL;
     double miss = segment_distance(a, &t);
-    return pair(miss, t);
+    return float_pair(miss, t);
 }
 
 PyDoc_STRVAR(passes_near_doc,

@@ -12,9 +12,7 @@
  * error", a zero limit "float division by zero".
  */
 
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-
+#include "python_floats.h"
 #include "python_hypot.h"
 
 /* Python's x / y: ZeroDivisionError for y == 0 (returns 0 with the error set in *failed). */
@@ -37,16 +35,24 @@ static inline double checked_sqrt(double x, int *failed) {
     return sqrt(x);
 }
 
+/* Where both estimates start from a speed v along the line (negative: moving away): first
+ * braking to zero, which carries the robot further away (the seconds it takes are returned, *d
+ * grows by the way it goes), and no faster than v_max. */
+static double start_along(double *d, double *v, double v_max, double a, int *failed) {
+    double t = 0.0;
+    if (*v < 0) {
+        t += divide(-*v, a, failed);
+        *d += divide(*v * *v, 2 * a, failed);
+        *v = 0.0;
+    }
+    if (v_max < *v) *v = v_max;
+    return t;
+}
+
 /* Least time to cover d >= 0 along a line from speed v (negative: moving away), flying
  * through the end at any speed: bang-bang with a speed cap (accelerate to v_max, cruise). */
 static double fly_through_s(double d, double v, double v_max, double a, int *failed) {
-    double t = 0.0;
-    if (v < 0) { /* first brake to zero, which carries the robot further away */
-        t += divide(-v, a, failed);
-        d += divide(v * v, 2 * a, failed);
-        v = 0.0;
-    }
-    if (v_max < v) v = v_max;
+    double t = start_along(&d, &v, v_max, a, failed);
     double t_acc = divide(v_max - v, a, failed);
     double d_acc = (v + v_max) / 2 * t_acc;
     if (d_acc >= d) /* reach d while still accelerating: d = v t + a t^2 / 2 */
@@ -60,13 +66,7 @@ static const double braking_reserve = 1.25;
 /* Least time to cover d >= 0 from speed v, arriving at v_final or slower (time_to_distance's
  * documentation says how: accelerate, cruise, brake; overshoot and come back). */
 static double arrive_s(double d, double v, double v_final, double v_max, double a, int *failed) {
-    double t = 0.0;
-    if (v < 0) { /* brake to zero first, which carries the robot further away */
-        t += divide(-v, a, failed);
-        d += divide(v * v, 2 * a, failed);
-        v = 0.0;
-    }
-    if (v_max < v) v = v_max;
+    double t = start_along(&d, &v, v_max, a, failed);
     double vf = v_final < v_max ? v_final : v_max;
     if (v > vf && divide(v * v - vf * vf, 2 * a, failed) > d) { /* cannot brake in time at a */
         double hard = braking_reserve * a;
@@ -93,18 +93,19 @@ static double arrive_s(double d, double v, double v_final, double v_max, double 
 
 static PyObject *s_x, *s_y, *s_vx, *s_vy, *s_max_speed, *s_max_accel, *s_final_speed;
 
+/* obj as a float (-1 with an error set where it is not a number). */
+static int float_arg(PyObject *obj, double *out) {
+    *out = PyFloat_AsDouble(obj);
+    return (*out == -1.0 && PyErr_Occurred()) ? -1 : 0;
+}
+
 /* obj.<name> as a float (-1 with an error set where it is missing or not a number). */
 static int attr_double(PyObject *obj, PyObject *name, double *out) {
     PyObject *value = PyObject_GetAttr(obj, name);
     if (value == NULL) return -1;
-    *out = PyFloat_AsDouble(value);
+    int failed = float_arg(value, out);
     Py_DECREF(value);
-    return (*out == -1.0 && PyErr_Occurred()) ? -1 : 0;
-}
-
-static int arg_double(PyObject *obj, double *out) {
-    *out = PyFloat_AsDouble(obj);
-    return (*out == -1.0 && PyErr_Occurred()) ? -1 : 0;
+    return failed;
 }
 
 /* The keyword-only final_speed_mps of kwnames (NULL: none given; Py_None: None). */
@@ -139,18 +140,14 @@ PyDoc_STRVAR(time_to_distance_doc,
 
 static PyObject *time_to_distance(PyObject *module, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames) {
     (void)module;
-    if (nargs != 4) {
-        PyErr_Format(PyExc_TypeError, "time_to_distance() takes 4 positional arguments (%zd given)", nargs);
-        return NULL;
-    }
     PyObject *final_speed;
-    double d, v, v_max, a, v_final = 0.0;
-    if (final_speed_arg(args, nargs, kwnames, "time_to_distance", &final_speed) < 0) return NULL;
-    if (arg_double(args[0], &d) < 0 || arg_double(args[1], &v) < 0 || arg_double(args[2], &v_max) < 0 ||
-        arg_double(args[3], &a) < 0)
+    double in[4], v_final = 0.0;
+    if (doubles("time_to_distance", args, nargs, 4, in) < 0 ||
+        final_speed_arg(args, nargs, kwnames, "time_to_distance", &final_speed) < 0)
         return NULL;
+    double d = in[0], v = in[1], v_max = in[2], a = in[3];
     int arriving = final_speed != NULL && final_speed != Py_None;
-    if (arriving && arg_double(final_speed, &v_final) < 0) return NULL;
+    if (arriving && float_arg(final_speed, &v_final) < 0) return NULL;
     int failed = 0;
     double t = arriving ? arrive_s(d, v, v_final, v_max, a, &failed) : fly_through_s(d, v, v_max, a, &failed);
     return failed ? NULL : PyFloat_FromDouble(t);
@@ -176,11 +173,11 @@ static PyObject *time_to_reach(PyObject *module, PyObject *const *args, Py_ssize
     PyObject *final_speed;
     double rx, ry, vx, vy, x, y, v_max, a, v_final = 0.0;
     if (final_speed_arg(args, nargs, kwnames, "time_to_reach", &final_speed) < 0) return NULL;
-    if (attr_double(args[0], s_x, &rx) < 0 || attr_double(args[0], s_y, &ry) < 0 || arg_double(args[1], &x) < 0 ||
-        arg_double(args[2], &y) < 0)
+    if (attr_double(args[0], s_x, &rx) < 0 || attr_double(args[0], s_y, &ry) < 0 || float_arg(args[1], &x) < 0 ||
+        float_arg(args[2], &y) < 0)
         return NULL;
     int arriving = final_speed != NULL && final_speed != Py_None;
-    if (arriving && arg_double(final_speed, &v_final) < 0) return NULL;
+    if (arriving && float_arg(final_speed, &v_final) < 0) return NULL;
     double dx = x - rx, dy = y - ry;
     double d = hypot_as_python(dx, dy);
     if (d < 1e-9) return PyFloat_FromDouble(0.0);
@@ -205,32 +202,17 @@ PyDoc_STRVAR(rolled_position_doc,
 
 static PyObject *rolled_position(PyObject *module, PyObject *const *args, Py_ssize_t nargs) {
     (void)module;
-    if (nargs != 6) {
-        PyErr_Format(PyExc_TypeError, "rolled_position() takes 6 positional arguments (%zd given)", nargs);
-        return NULL;
-    }
-    double x, y, vx, vy, t, decel;
-    if (arg_double(args[2], &vx) < 0 || arg_double(args[3], &vy) < 0) return NULL;
+    double in[6];
+    if (doubles("rolled_position", args, nargs, 6, in) < 0) return NULL;
+    double x = in[0], y = in[1], vx = in[2], vy = in[3], t = in[4], decel = in[5];
     double speed = hypot_as_python(vx, vy);
     if (speed < 1e-6) return PyTuple_Pack(2, args[0], args[1]); /* at rest: where it lies, as given */
-    if (arg_double(args[0], &x) < 0 || arg_double(args[1], &y) < 0 || arg_double(args[4], &t) < 0 ||
-        arg_double(args[5], &decel) < 0)
-        return NULL;
     if (decel > 0) {
         double stop_s = speed / decel;
         if (stop_s < t) t = stop_s; /* min(t, stop_s) */
     }
     double d = speed * t - 0.5 * decel * t * t;
-    PyObject *px = PyFloat_FromDouble(x + vx / speed * d);
-    PyObject *py = px == NULL ? NULL : PyFloat_FromDouble(y + vy / speed * d);
-    if (py == NULL) {
-        Py_XDECREF(px);
-        return NULL;
-    }
-    PyObject *out = PyTuple_Pack(2, px, py);
-    Py_DECREF(px);
-    Py_DECREF(py);
-    return out;
+    return float_pair(x + vx / speed * d, y + vy / speed * d);
 }
 
 static PyMethodDef methods[] = {
