@@ -7,6 +7,7 @@ import importlib
 import math
 import random
 import struct
+from pathlib import Path
 
 import pytest
 from helpers import REPO, import_error, without_module
@@ -245,3 +246,24 @@ def test_without_a_helper_module_the_import_says_how_to_build_it_in_one_line(
 ) -> None:
     last = import_error(without_module(name), importer)
     assert last.startswith(f"ImportError: {name}") and "uv pip install -e ." in last
+
+
+@pytest.mark.parametrize(("name", "sources", "importer"), HELPER_MODULES)
+def test_a_helper_modules_type_stub_declares_its_functions_as_built(name: str, sources: str, importer: str) -> None:
+    # The .pyi beside the compiled module is what editors and type checkers read: the same
+    # functions, with the same parameters (names, kinds, defaults), as the module built.
+    import ast
+    import inspect
+
+    module = importlib.import_module(name)
+    stub = Path(module.__file__).with_name(name.rsplit(".", 1)[1] + ".pyi")
+    declared = {f.name: f for f in ast.parse(stub.read_text()).body if isinstance(f, ast.FunctionDef)}
+    built = {n: f for n, f in vars(module).items() if callable(f) and not n.startswith("_")}
+    assert sorted(declared) == sorted(built)
+    for fname, func in built.items():
+        a = declared[fname].args
+        kinds = [(p.arg, "POSITIONAL_ONLY") for p in a.posonlyargs] + [(p.arg, "KEYWORD_ONLY") for p in a.kwonlyargs]
+        params = inspect.signature(func).parameters.values()
+        assert [(p.name, p.kind.name) for p in params] == kinds, fname
+        defaults = [ast.literal_eval(d) for d in a.kw_defaults]
+        assert [p.default for p in params if p.kind is p.KEYWORD_ONLY] == defaults, fname

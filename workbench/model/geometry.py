@@ -42,15 +42,27 @@ __all__ = [
 
 TAU = 2 * math.pi
 
-_geometry = native_build.load_extension("workbench.model._geometry", native_build.GEOMETRY_SOURCES)
-clamp = _geometry.clamp
-clamp_point = _geometry.clamp_point
-distance = _geometry.distance
-angle_to = _geometry.angle_to
-point_at = _geometry.point_at
-in_frame = _geometry.in_frame
-point_segment_distance = _geometry.point_segment_distance
-passes_near = _geometry.passes_near
+if TYPE_CHECKING:  # their types: _geometry.pyi
+    from workbench.model._geometry import (
+        angle_to,
+        clamp,
+        clamp_point,
+        distance,
+        in_frame,
+        passes_near,
+        point_at,
+        point_segment_distance,
+    )
+else:
+    _geometry = native_build.load_extension("workbench.model._geometry", native_build.GEOMETRY_SOURCES)
+    clamp = _geometry.clamp
+    clamp_point = _geometry.clamp_point
+    distance = _geometry.distance
+    angle_to = _geometry.angle_to
+    point_at = _geometry.point_at
+    in_frame = _geometry.in_frame
+    point_segment_distance = _geometry.point_segment_distance
+    passes_near = _geometry.passes_near
 
 
 def wrap_angle(a: float) -> float:

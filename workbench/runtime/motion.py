@@ -17,16 +17,19 @@ from __future__ import annotations
 
 import struct
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from workbench import native_build
 from workbench.model.system import RobotConstants
 from workbench.sim.native import ffi, lib
 
-_trajectory = native_build.load_extension("workbench.runtime._trajectory", native_build.TRAJECTORY_SOURCES)
-rolled_position = _trajectory.rolled_position
-time_to_distance = _trajectory.time_to_distance
-time_to_reach = _trajectory.time_to_reach
+if TYPE_CHECKING:  # their types: _trajectory.pyi
+    from workbench.runtime._trajectory import rolled_position, time_to_distance, time_to_reach
+else:
+    _trajectory = native_build.load_extension("workbench.runtime._trajectory", native_build.TRAJECTORY_SOURCES)
+    rolled_position = _trajectory.rolled_position
+    time_to_distance = _trajectory.time_to_distance
+    time_to_reach = _trajectory.time_to_reach
 
 __all__ = ["MotionBatch", "rolled_position", "time_to_distance", "time_to_reach"]
 
