@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
+from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
 REPO = Path(__file__).resolve().parents[1]
@@ -19,6 +20,15 @@ def repo_skill_files(*names: str) -> dict[str, str]:
     files = {f"skills/{n}.py": (REPO / "skills" / f"{n}.py").read_text() for n in names}
     files |= {f"params/{n}.yaml": (REPO / "params" / f"{n}.yaml").read_text() for n in names}
     return files
+
+
+def play_session(workspace_factory: Callable, skills: Iterable[str], play: str, *, name: str, seed: int = 1) -> Session:
+    """A Session of the play text ``play`` (saved as ``plays/<name>.yaml``) in a throwaway
+    workspace holding the repo's files of ``skills`` (``workspace_factory``: the fixture)."""
+    files = repo_skill_files(*skills)
+    files[f"plays/{name}.yaml"] = play
+    ws = workspace_factory(files)
+    return Session(ws, load_play(ws.play_file(name)), seed=seed)
 
 
 def step_until(s: Session, done: Callable[[], bool], seconds: float) -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from helpers import REPO, repo_skill_files
+from helpers import REPO, play_session
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
@@ -42,10 +42,8 @@ theirs:
 
 
 def session(workspace_factory, speed: float = 0.0, theirs: str = "") -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/acquire.yaml"] = PLAY.replace("{SPEED}", str(speed)).replace("{THEIRS}", theirs)
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("acquire")), seed=1)
+    play = PLAY.replace("{SPEED}", str(speed)).replace("{THEIRS}", theirs)
+    return play_session(workspace_factory, SKILLS, play, name="acquire")
 
 
 def modes_until_success(s: Session) -> list[str]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from helpers import REPO, repo_skill_files, step_until
+from helpers import REPO, play_session, repo_skill_files, step_until
 
 from workbench.model.world import Team
 from workbench.plays.play import load_play
@@ -88,10 +88,8 @@ def test_losing_the_ball_frustrates_it_and_it_carries_slower(workspace_factory) 
 def test_against_a_close_defender_the_cut_never_crosses_its_front(workspace_factory) -> None:
     """The edge play's seed 3 (defender 0.5 m beyond the ball): the fake went to one side and the
     cut came back across the defender's front, into it; now it goes on past the side it is on."""
-    files = repo_skill_files(*SKILLS)
-    files["plays/close.yaml"] = (REPO / "plays" / "juke_around_opponent_edge_close.yaml").read_text()
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("close")), seed=3)
+    play = (REPO / "plays" / "juke_around_opponent_edge_close.yaml").read_text()
+    s = play_session(workspace_factory, SKILLS, play, name="close", seed=3)
     skill = s.assigned_skill(0)
     closest = math.inf
     while s.outcome is None and s.frame_number < 12 * 60:

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
 from workbench.model.world import Team
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
 SKILLS = ("pull_ball_off_corner",)
@@ -28,10 +27,7 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/corner.yaml"] = PLAY
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("corner")), seed=1)
+    return play_session(workspace_factory, SKILLS, PLAY, name="corner")
 
 
 def test_a_lost_pull_switches_to_the_spin_technique_which_then_gets_it_out(workspace_factory) -> None:
@@ -97,10 +93,7 @@ def test_in_a_division_a_corner_it_lines_up_in_the_deep_run_off_and_pulls_the_ba
     # 0.45 m behind the goal line (Division A's run-off there is 0.6 m): the line-up spot on the
     # diagonal lies in the run-off, where navigation lets only a target within 0.35 m of the ball
     # go (a line-up spot 0.35 m out sat at the field line's clamp, depending on rounding).
-    files = repo_skill_files(*SKILLS)
-    files["plays/corner_a.yaml"] = CORNER_A.replace("BALL", ball)
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("corner_a")), seed=1)
+    s = play_session(workspace_factory, SKILLS, CORNER_A.replace("BALL", ball), name="corner_a")
     skill = s.assigned_skill(0)
     f = s.system.field
     assert s.sim.ball().x - f.half_length_m > 0.4

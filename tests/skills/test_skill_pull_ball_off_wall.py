@@ -5,10 +5,9 @@ from __future__ import annotations
 import math
 
 import pytest
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
 from workbench.model.world import Team
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
 SKILLS = ("pull_ball_off_wall", "pull_ball_off_corner")
@@ -30,10 +29,7 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/wall.yaml"] = PLAY
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("wall")), seed=1)
+    return play_session(workspace_factory, SKILLS, PLAY, name="wall")
 
 
 def test_bumping_the_ball_away_frustrates_it_and_it_comes_in_squarer_and_slower(workspace_factory) -> None:
@@ -101,10 +97,7 @@ validations:
 
 
 def test_in_division_a_it_pulls_an_end_wall_ball_back_inside_the_goal_line(workspace_factory) -> None:
-    files = repo_skill_files(*SKILLS)
-    files["plays/end.yaml"] = END_WALL_A
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("end")), seed=1)
+    s = play_session(workspace_factory, SKILLS, END_WALL_A, name="end")
     skill = s.assigned_skill(0)
     f = s.system.field
     assert f.goal_boundary_width_m > f.boundary_width_m  # 0.6 m behind the goal line in A
@@ -119,10 +112,7 @@ def test_in_division_a_it_pulls_an_end_wall_ball_back_inside_the_goal_line(works
 def test_in_division_a_it_lines_up_for_a_ball_deep_behind_the_goal_line(workspace_factory, ball: str) -> None:
     # 0.4-0.45 m behind the goal line: the line-up spot lies in the run-off, where navigation lets
     # only a target within 0.35 m of the ball go (a spot 0.35 m out sat at the line's clamp).
-    files = repo_skill_files(*SKILLS)
-    files["plays/end.yaml"] = END_WALL_A.replace("[6.26, 2.5]", ball)
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("end")), seed=1)
+    s = play_session(workspace_factory, SKILLS, END_WALL_A.replace("[6.26, 2.5]", ball), name="end")
     skill = s.assigned_skill(0)
     f = s.system.field
     assert s.sim.ball().x - f.half_length_m > 0.35

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
 from workbench.model.world import Team
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
 SKILLS = ("receive_pass", "move_to_ball", "intercept_ball")
@@ -32,10 +31,7 @@ validations:
 
 
 def session(workspace_factory, args: str = "{}", ball: str = "[1.0, 0.0]") -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/receive.yaml"] = PLAY.replace("{ARGS}", args).replace("{BALL}", ball)
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("receive")), seed=1)
+    return play_session(workspace_factory, SKILLS, PLAY.replace("{ARGS}", args).replace("{BALL}", ball), name="receive")
 
 
 def test_a_pass_that_gets_past_frustrates_it_and_it_leads_more(workspace_factory) -> None:

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
 from workbench.model.world import Team
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Session
 
 SKILLS = ("rotate_around_ball",)
@@ -29,10 +28,7 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/rotate.yaml"] = PLAY
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("rotate")), seed=1)
+    return play_session(workspace_factory, SKILLS, PLAY, name="rotate")
 
 
 def test_held_in_place_it_gets_frustrated_and_goes_the_other_way(workspace_factory) -> None:
@@ -97,10 +93,7 @@ validations:
 
 
 def test_with_the_spot_behind_the_ball_beyond_a_wall_it_says_so_and_holds_still(workspace_factory) -> None:
-    files = repo_skill_files(*SKILLS)
-    files["plays/wall.yaml"] = WALL_PLAY
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    s = play_session(workspace_factory, SKILLS, WALL_PLAY, name="wall")
     skill = s.assigned_skill(0)
     key = (Team.OURS, 0)
     for _ in range(15):  # on its way round

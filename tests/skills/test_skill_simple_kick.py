@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
-from workbench.plays.play import load_play
-from workbench.runtime.runner import Outcome, Session
+from workbench.runtime.runner import Outcome
 
 SKILLS = ("simple_kick", "move_to_ball", "pull_ball_off_wall", "pull_ball_off_corner")
 
@@ -28,10 +27,7 @@ validations:
 
 
 def test_a_wall_ball_is_pulled_off_the_wall_first_then_shot_into_the_goal(workspace_factory) -> None:
-    files = repo_skill_files(*SKILLS)
-    files["plays/wall.yaml"] = PLAY
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    s = play_session(workspace_factory, SKILLS, PLAY, name="wall")
     skill = s.assigned_skill(0)
     off_wall = skill.skill_set.get_skill("pull_ball_off_wall")
     s.step()
@@ -68,10 +64,7 @@ def test_a_kick_taken_while_sliding_sideways_goes_where_it_aims(workspace_factor
     # The kicker adds the robot's own velocity to the ball's: a robot that kicks along its
     # heading while still sliding sideways sends the ball off the aim (0.8 m/s across a 6 m/s
     # kick is 7.6 degrees). The skill kicks only when the ball will leave along the aim.
-    files = repo_skill_files(*SKILLS)
-    files["plays/sliding.yaml"] = SLIDING
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("sliding")), seed=1)
+    s = play_session(workspace_factory, SKILLS, SLIDING, name="sliding")
     skill = s.assigned_skill(0)
     step_until(s, lambda: skill.state.value == "kicked", 3.0)
     s.step()

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
 from workbench.model.world import Team
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Outcome, Session
 
 SKILLS = ("strip_ball", "move_to_ball", "intercept_ball")
@@ -36,10 +35,8 @@ validations:
 
 
 def session(workspace_factory, params: str = "{}", hold_s: float = 0.5) -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/strip.yaml"] = PLAY.replace("{PARAMS}", params).replace("{HOLD}", str(hold_s))
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("strip")), seed=1)
+    play = PLAY.replace("{PARAMS}", params).replace("{HOLD}", str(hold_s))
+    return play_session(workspace_factory, SKILLS, play, name="strip")
 
 
 def test_it_takes_the_ball_off_a_standing_holder(workspace_factory) -> None:
@@ -94,10 +91,7 @@ validations:
 
 
 def test_a_loose_ball_nobody_held_is_not_its_job_and_it_holds_still(workspace_factory) -> None:
-    files = repo_skill_files(*SKILLS)
-    files["plays/loose.yaml"] = LOOSE_PLAY
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("loose")), seed=1)
+    s = play_session(workspace_factory, SKILLS, LOOSE_PLAY, name="loose")
     skill = s.assigned_skill(0)
     start = s.sim.robot((Team.OURS, 0))
     for _ in range(60):

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import math
 
-from helpers import repo_skill_files, step_until
+from helpers import play_session, step_until
 
-from workbench.plays.play import load_play
 from workbench.runtime.runner import Outcome, Session
 
 SKILLS = ("turn_and_kick", "move_to_ball", "intercept_ball", "pull_ball_off_wall", "pull_ball_off_corner")
@@ -30,10 +29,7 @@ validations:
 
 
 def session(workspace_factory) -> Session:
-    files = repo_skill_files(*SKILLS)
-    files["plays/turn.yaml"] = PLAY
-    ws = workspace_factory(files)
-    return Session(ws, load_play(ws.play_file("turn")), seed=1)
+    return play_session(workspace_factory, SKILLS, PLAY, name="turn")
 
 
 def test_a_ball_dropped_while_turning_frustrates_it_and_it_turns_slower(workspace_factory) -> None:
@@ -87,10 +83,7 @@ validations:
 def test_a_wall_ball_is_pulled_off_the_wall_first_then_turned_and_kicked(workspace_factory) -> None:
     # Collected straight on, a ball against the wall would need the robot behind it, in the wall:
     # move_to_ball says it does not fit and waits. The wall skill brings it back first.
-    files = repo_skill_files(*SKILLS)
-    files["plays/wall.yaml"] = WALL
-    ws = workspace_factory(files)
-    s = Session(ws, load_play(ws.play_file("wall")), seed=1)
+    s = play_session(workspace_factory, SKILLS, WALL, name="wall")
     skill = s.assigned_skill(0)
     s.step()
     assert skill.state.value == "off the wall"
